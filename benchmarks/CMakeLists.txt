@@ -1,0 +1,23 @@
+find_package(benchmark REQUIRED)
+
+# Micro benchmarks (Google Benchmark): benchmarks/micro/<layer>_<what>.cpp links <layer> and below.
+file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)
+foreach(_src ${_srcs})
+  get_filename_component(_name ${_src} NAME_WE)
+  string(REGEX MATCH "^[a-z]+" _layer ${_name})
+  add_executable(bench_${_name} ${_src})
+  set_target_properties(bench_${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  okr_link_layers(bench_${_name} ${_layer})
+  target_link_libraries(bench_${_name} PRIVATE benchmark::benchmark)
+  okr_apply_warnings(bench_${_name})
+endforeach()
+
+# OMPL Benchmark programs: benchmarks/ompl/*.cpp, linked with the whole library.
+file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ompl/*.cpp)
+foreach(_src ${_srcs})
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(ompl_${_name} ${_src})
+  set_target_properties(ompl_${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  target_link_libraries(ompl_${_name} PRIVATE ompl_kino_ro nlohmann_json::nlohmann_json)
+  okr_apply_warnings(ompl_${_name})
+endforeach()

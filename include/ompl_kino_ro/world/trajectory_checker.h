@@ -1,0 +1,55 @@
+#pragma once
+// Continuous collision checking along polynomial trajectories. Steps along the curve by a
+// distance certified by the clearance (clearance / max speed on the segment), never by a fixed
+// dt, so no obstacle between samples is skipped (thin walls included).
+
+#include <optional>
+#include <vector>
+
+#include "ompl_kino_ro/core/piecewise_trajectory.h"
+#include "ompl_kino_ro/world/world.h"
+
+namespace ompl_kino_ro::world {
+
+/// One contiguous colliding part of a trajectory (times are segment-local for a PolySegment,
+/// global for a PiecewiseTrajectory).
+struct CollisionInterval {
+  double t_entry = 0.0;             ///< first colliding time (to the checker's resolution)
+  double t_exit = 0.0;              ///< first free time after the collision (= t_end if it never exits)
+  Eigen::Vector3d p_entry;          ///< last free position before the collision
+  Eigen::Vector3d p_exit;           ///< first free position after the collision
+  bool exits = true;                ///< false if the trajectory ends inside the obstacle
+  bool out_of_bounds = false;       ///< the collision is with the scene bounds, not an obstacle
+};
+
+struct TrajectoryCheckOptions {
+  /// Time resolution (s) of the reported entry/exit times: intervals are bracketed to this.
+  double time_tolerance_s = 1e-3;
+  /// Smallest step (m) the marcher takes where the clearance is ~0 but positive.
+  double min_step_m = 1e-3;
+};
+
+class TrajectoryChecker {
+ public:
+  explicit TrajectoryChecker(std::shared_ptr<const World> world, const TrajectoryCheckOptions& options = {});
+
+  const World& world() const { return *world_; }
+
+  /// True iff every point of the segment is free.
+  bool isFree(const core::PolySegment& s) const;
+  bool isFree(const core::PiecewiseTrajectory& t) const;
+  /// Local time of the first collision, or nullopt if the segment is free.
+  std::optional<double> firstCollision(const core::PolySegment& s) const;
+  /// All collision intervals of the segment, in time order (local times).
+  std::vector<CollisionInterval> collisionIntervals(const core::PolySegment& s) const;
+  /// All collision intervals of the trajectory, in time order (global times).
+  std::vector<CollisionInterval> collisionIntervals(const core::PiecewiseTrajectory& t) const;
+  /// Minimum clearance (m) along the trajectory, exact to the checker's resolution.
+  double minClearance(const core::PiecewiseTrajectory& t) const;
+
+ private:
+  std::shared_ptr<const World> world_;
+  TrajectoryCheckOptions options_;
+};
+
+}  // namespace ompl_kino_ro::world

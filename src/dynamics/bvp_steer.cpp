@@ -1,0 +1,177 @@
+#include "ompl_kino_ro/dynamics/bvp_steer.h"
+
+#include <cmath>
+#include <limits>
+
+#include "ompl_kino_ro/core/real_roots.h"
+
+namespace ompl_kino_ro::dynamics {
+namespace {
+
+// Minimum jerk energy at fixed T as a Laurent polynomial: E(T) = sum_{k=1..5} e[k] T^-k.
+// Formulas of algorithm-notes §1.2 (variant 1), §1.3 (variant 2), §1.4 (variant 3), with
+// Δ = p0 - p1, re-derived from min ∫|j|² under the stated boundary conditions.
+struct EnergyLaurent {
+  double e[6] = {0, 0, 0, 0, 0, 0};
+  bool isZero() const { return e[1] == 0 && e[2] == 0 && e[3] == 0 && e[4] == 0 && e[5] == 0; }
+  double at(double T) const {
+    const double u = 1.0 / T;
+    return ((((e[5] * u + e[4]) * u + e[3]) * u + e[2]) * u + e[1]) * u;
+  }
+};
+
+EnergyLaurent energyLaurent(const KinoState& x0, const KinoState& x1, BoundaryVariant variant) {
+  const Eigen::Vector3d d = x0.p - x1.p;
+  const Eigen::Vector3d &v0 = x0.v, &v1 = x1.v, &a0 = x0.a, &a1 = x1.a;
+  EnergyLaurent L;
+  switch (variant) {
+    case BoundaryVariant::kFullyConstrained: {
+      const double t9 = d.squaredNorm();
+      const double t8 = d.dot(v0 + v1);
+      const double t7 = 8.0 * (v0.squaredNorm() + v1.squaredNorm()) + 14.0 * v0.dot(v1) + 5.0 * d.dot(a0 - a1);
+      const double t4 = 3.0 * (v0.dot(a0) - v1.dot(a1)) + 2.0 * (a0.dot(v1) - v0.dot(a1));
+      const double t2 = 3.0 * (a0.squaredNorm() + a1.squaredNorm()) - 2.0 * a0.dot(a1);
+      L.e[5] = 720.0 * t9;
+      L.e[4] = 720.0 * t8;
+      L.e[3] = 24.0 * t7;
+      L.e[2] = 24.0 * t4;
+      L.e[1] = 3.0 * t2;
+      break;
+    }
+    case BoundaryVariant::kEndAccelerationFree:
+      L.e[5] = 320.0 * d.squaredNorm();
+      L.e[4] = 80.0 * d.dot(5.0 * v0 + 3.0 * v1);
+      L.e[3] = 16.0 * (8.0 * v0.squaredNorm() + 3.0 * v1.squaredNorm() + 9.0 * v0.dot(v1) + 5.0 * a0.dot(d));
+      L.e[2] = 8.0 * (7.0 * v0.dot(a0) + 3.0 * a0.dot(v1));
+      L.e[1] = 8.0 * a0.squaredNorm();
+      break;
+    case BoundaryVariant::kStartAccelerationFree:
+      L.e[5] = 320.0 * d.squaredNorm();
+      L.e[4] = 80.0 * d.dot(3.0 * v0 + 5.0 * v1);
+      L.e[3] = 16.0 * (8.0 * v1.squaredNorm() + 3.0 * v0.squaredNorm() + 9.0 * v0.dot(v1) - 5.0 * a1.dot(d));
+      L.e[2] = -8.0 * (7.0 * v1.dot(a1) + 3.0 * a1.dot(v0));
+      L.e[1] = 8.0 * a1.squaredNorm();
+      break;
+  }
+  return L;
+}
+
+// T⁶ J'(T)/ρ with J = ρT + ½E: T⁶ - (1/2ρ) Σ k e_k T^(5-k)  (no T⁵ term).
+core::Polynomial stationarity(const EnergyLaurent& L, double rho) {
+  core::Polynomial p;
+  const double kappa = 0.5 / rho;
+  p.setCoefficient(6, 1.0);
+  for (int k = 1; k <= 5; ++k) p.setCoefficient(5 - k, -k * L.e[k] * kappa);
+  return p;
+}
+
+bool validInput(const KinoState& from, const KinoState& to, const SteerOptions& o) {
+  return from.isFinite() && to.isFinite() && std::isfinite(o.rho) && o.rho > 0.0 && std::isfinite(o.max_duration_s) &&
+         o.max_duration_s > 0.0;
+}
+
+// τ* and J(τ*): the global minimiser of J over the stationary points in (0, T_max] and T_max.
+SteerResult solveDuration(const KinoState& from, const KinoState& to, const SteerOptions& o) {
+  SteerResult r;
+  if (!validInput(from, to, o)) {
+    r.status = SteerStatus::kInvalidInput;
+    return r;
+  }
+  const EnergyLaurent L = energyLaurent(from, to, o.variant);
+  if (L.isZero()) {
+    r.status = SteerStatus::kIdenticalStates;
+    return r;
+  }
+  const double Tmax = o.max_duration_s;
+  const core::RootSet roots = core::realRootsInInterval(stationarity(L, o.rho), 0.0, Tmax);
+  double bestT = 0.0, bestE = 0.0, bestJ = std::numeric_limits<double>::infinity();
+  for (const double T : roots) {
+    const double E = L.at(T);
+    const double J = o.rho * T + 0.5 * E;
+    if (J < bestJ) {
+      bestJ = J;
+      bestT = T;
+      bestE = E;
+    }
+  }
+  const double Emax = L.at(Tmax);
+  const double Jmax = o.rho * Tmax + 0.5 * Emax;
+  if (roots.count == 0 || Jmax < bestJ) {
+    // J still decreases at T_max: the unconstrained optimum lies beyond it.
+    r.status = SteerStatus::kNoRootInRange;
+    r.duration = Tmax;
+    r.cost = Jmax;
+    r.jerk_energy = Emax;
+    return r;
+  }
+  r.status = SteerStatus::kOk;
+  r.duration = bestT;
+  r.cost = bestJ;
+  r.jerk_energy = bestE;
+  return r;
+}
+
+}  // namespace
+
+const char* toString(SteerStatus s) {
+  switch (s) {
+    case SteerStatus::kOk: return "ok";
+    case SteerStatus::kIdenticalStates: return "identical states";
+    case SteerStatus::kNoRootInRange: return "no optimal duration in (0, T_max]";
+    case SteerStatus::kInvalidInput: return "invalid input (non-finite state, rho <= 0 or T_max <= 0)";
+  }
+  return "unknown";
+}
+
+core::PolySegment minimumJerkSegment(const KinoState& x0, const KinoState& x1, double T, BoundaryVariant variant) {
+  core::PolySegment s;
+  s.duration = T;
+  const Eigen::Vector3d d = x0.p - x1.p;
+  const Eigen::Vector3d &v0 = x0.v, &v1 = x1.v, &a0 = x0.a, &a1 = x1.a;
+  const double T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
+  s.coeffs.col(0) = x0.p;
+  s.coeffs.col(1) = v0;
+  switch (variant) {
+    case BoundaryVariant::kFullyConstrained:  // notes §1.2
+      s.coeffs.col(2) = 0.5 * a0;
+      s.coeffs.col(3) = -(20.0 * d + T * (12.0 * v0 + 8.0 * v1) + T2 * (3.0 * a0 - a1)) / (2.0 * T3);
+      s.coeffs.col(4) = (30.0 * d + T * (16.0 * v0 + 14.0 * v1) + T2 * (3.0 * a0 - 2.0 * a1)) / (2.0 * T4);
+      s.coeffs.col(5) = -(12.0 * d + 6.0 * T * (v0 + v1) + T2 * (a0 - a1)) / (2.0 * T5);
+      break;
+    case BoundaryVariant::kEndAccelerationFree:  // notes §1.3, j(T) = 0
+      s.coeffs.col(2) = 0.5 * a0;
+      s.coeffs.col(3) = -(20.0 * d + T * (14.0 * v0 + 6.0 * v1) + 4.0 * T2 * a0) / (3.0 * T3);
+      s.coeffs.col(4) = (50.0 * d + T * (32.0 * v0 + 18.0 * v1) + 7.0 * T2 * a0) / (6.0 * T4);
+      s.coeffs.col(5) = -(8.0 * d + T * (5.0 * v0 + 3.0 * v1) + T2 * a0) / (3.0 * T5);
+      break;
+    case BoundaryVariant::kStartAccelerationFree:  // notes §1.4, j(0) = 0
+      s.coeffs.col(2) = -(20.0 * d + T * (12.0 * v0 + 8.0 * v1) - T2 * a1) / (6.0 * T2);
+      s.coeffs.col(3).setZero();
+      s.coeffs.col(4) = (10.0 * d + T * (4.0 * v0 + 6.0 * v1) - T2 * a1) / (2.0 * T4);
+      s.coeffs.col(5) = -(8.0 * d + T * (3.0 * v0 + 5.0 * v1) - T2 * a1) / (3.0 * T5);
+      break;
+  }
+  return s;
+}
+
+double costForDuration(const KinoState& from, const KinoState& to, double T, double rho, BoundaryVariant variant) {
+  return rho * T + 0.5 * energyLaurent(from, to, variant).at(T);
+}
+
+core::Polynomial stationarityPolynomial(const KinoState& from, const KinoState& to, double rho,
+                                        BoundaryVariant variant) {
+  return stationarity(energyLaurent(from, to, variant), rho);
+}
+
+SteerResult steerCost(const KinoState& from, const KinoState& to, const SteerOptions& options) {
+  return solveDuration(from, to, options);
+}
+
+SteerResult steer(const KinoState& from, const KinoState& to, const SteerOptions& options) {
+  SteerResult r = solveDuration(from, to, options);
+  if (r.status == SteerStatus::kOk || r.status == SteerStatus::kNoRootInRange)
+    r.segment = minimumJerkSegment(from, to, r.duration, options.variant);
+  return r;
+}
+
+}  // namespace ompl_kino_ro::dynamics

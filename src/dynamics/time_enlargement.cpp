@@ -1,0 +1,34 @@
+#include "ompl_kino_ro/dynamics/time_enlargement.h"
+
+#include <cmath>
+
+namespace ompl_kino_ro::dynamics {
+
+bool enlargeUntilFeasible(const KinoState& from, const KinoState& to, const SteerOptions& steer_options,
+                          const DynamicLimits& limits, const TimeEnlargementOptions& options, SteerResult& result) {
+  if (!(result.ok() || result.status == SteerStatus::kNoRootInRange)) return false;
+  if (withinLimits(result.segment, limits)) return true;
+  if (!(options.factor > 1.0) || options.max_steps < 1) return false;
+  double T = result.duration;
+  for (int k = 0; k < options.max_steps; ++k) {
+    T *= options.factor;
+    core::PolySegment s = minimumJerkSegment(from, to, T, steer_options.variant);
+    if (withinLimits(s, limits)) {
+      result.segment = s;
+      result.duration = T;
+      result.jerk_energy = s.jerkIntegral();
+      result.cost = steer_options.rho * T + 0.5 * result.jerk_energy;
+      return true;
+    }
+  }
+  return false;
+}
+
+SteerResult steerWithinLimits(const KinoState& from, const KinoState& to, const SteerOptions& steer_options,
+                              const DynamicLimits& limits, const TimeEnlargementOptions& options, bool& feasible) {
+  SteerResult r = steer(from, to, steer_options);
+  feasible = r.ok() && enlargeUntilFeasible(from, to, steer_options, limits, options, r);
+  return r;
+}
+
+}  // namespace ompl_kino_ro::dynamics

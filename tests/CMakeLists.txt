@@ -1,0 +1,42 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per layer: tests/<layer>/*.cpp, linked with that layer and those below it.
+foreach(_layer core dynamics sim world optimization ompl planners)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_layer}/*.cpp)
+  if(_srcs)
+    add_executable(test_${_layer} ${_srcs})
+    okr_link_layers(test_${_layer} ${_layer})
+    target_link_libraries(test_${_layer} PRIVATE GTest::gtest GTest::gtest_main)
+    target_compile_definitions(test_${_layer} PRIVATE
+      OKR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OKR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    okr_apply_warnings(test_${_layer})
+    gtest_discover_tests(test_${_layer} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${_layer})
+  endif()
+endforeach()
+
+# Integration tests: the full library, the command-line tool and the demos.
+file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
+if(_srcs)
+  add_executable(test_integration ${_srcs})
+  target_link_libraries(test_integration PRIVATE ompl_kino_ro nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_integration PRIVATE
+    OKR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OKR_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    OKR_CLI="$<TARGET_FILE:ompl_kino_ro_cli>")
+  add_dependencies(test_integration ompl_kino_ro_cli ${OKR_DEMOS})
+  okr_apply_warnings(test_integration)
+  gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
+endif()
+
+# Every demo runs and exits 0.
+foreach(_demo ${OKR_DEMOS})
+  add_test(NAME ${_demo} COMMAND ${_demo} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties(${_demo} PROPERTIES LABELS demo TIMEOUT 300)
+endforeach()
+
+# The installed package works for a separate project: install into a temporary prefix, then
+# configure, build and run tests/package/consumer against it.
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 600)

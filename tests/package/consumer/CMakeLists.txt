@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.22)
+project(ompl_kino_ro_consumer LANGUAGES CXX)
+find_package(ompl_kino_ro 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE ompl_kino_ro::ompl_kino_ro)
