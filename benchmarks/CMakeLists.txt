@@ -21,3 +21,16 @@ foreach(_src ${_srcs})
   target_link_libraries(ompl_${_name} PRIVATE ompl_kino_ro nlohmann_json::nlohmann_json)
   okr_apply_warnings(ompl_${_name})
 endforeach()
+
+# Evaluation programs (success rates, iterations, paper-style comparisons; not unit tests):
+# benchmarks/eval/<layer>_<what>.cpp links <layer> and below.
+file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp)
+foreach(_src ${_srcs})
+  get_filename_component(_name ${_src} NAME_WE)
+  string(REGEX MATCH "^[a-z]+" _layer ${_name})
+  add_executable(eval_${_name} ${_src})
+  set_target_properties(eval_${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  okr_link_layers(eval_${_name} ${_layer})
+  target_link_libraries(eval_${_name} PRIVATE nlohmann_json::nlohmann_json)
+  okr_apply_warnings(eval_${_name})
+endforeach()
