@@ -1,0 +1,96 @@
+// The command-line tool as a user runs it: exit statuses, messages, output files (CONTRACT.md).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int status;
+  std::string output;  // stdout + stderr
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(OKR_CLI) + " " + args + " 2>&1";
+  CliRun r{-1, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  return r;
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::path(OKR_BINARY_DIR) / "integration_tmp" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(Cli, NoArgumentsIsAUsageError) {
+  const CliRun r = run("");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("usage"), std::string::npos);
+}
+
+TEST(Cli, UnknownCommandIsAUsageError) {
+  const CliRun r = run("frobnicate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("unknown command"), std::string::npos);
+}
+
+TEST(Cli, SteerPrintsOptimalDuration) {
+  const CliRun r = run("steer --from 0,0,1 --to 10,0,1");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("tau* ="), std::string::npos) << r.output;
+}
+
+TEST(Cli, SteerRejectsNonFiniteAndMalformedNumbers) {
+  for (const char* bad : {"--from nan,0,0", "--to 1,2", "--to 1,x,3", "--rho -1", "--bogus 3"}) {
+    const CliRun r = run(std::string("steer ") + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("ompl_kino_ro steer:"), std::string::npos) << r.output;
+  }
+}
+
+TEST(Cli, ViewWritesSelfContainedPage) {
+  const fs::path d = tempDir("view");
+  std::ofstream(d / "result.json") << R"({"status":"exact","planner":"x","trajectory":{"segments":[
+      {"duration":1.0,"coefficients":[[0,1,0,0,0,0],[0,0,0,0,0,0],[1,0,0,0,0,0]]}]},"metrics":{"cost":1}})";
+  std::ofstream(d / "scene.json") << R"({"name":"t","seed":1,"bounds":{"min":[-1,-1,0],"max":[2,2,2]},
+      "obstacles":[{"type":"sphere","center":[0.5,0.5,1],"radius":0.2}]})";
+  const CliRun r = run("view " + d.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(d / "view.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  // No external resources: every URL in the page is the SVG namespace name.
+  std::size_t urls = 0, namespaces = 0;
+  for (std::size_t i = html.find("http"); i != std::string::npos; i = html.find("http", i + 1)) ++urls;
+  for (std::size_t i = html.find("http://www.w3.org/2000/svg"); i != std::string::npos;
+       i = html.find("http://www.w3.org/2000/svg", i + 1))
+    ++namespaces;
+  EXPECT_EQ(urls, namespaces);
+  EXPECT_EQ(html.find("<script src"), std::string::npos);
+}
+
+TEST(Cli, ViewOfMissingOrMalformedResultFails) {
+  const fs::path d = tempDir("view_bad");
+  EXPECT_EQ(run("view " + d.string()).status, 2);
+  std::ofstream(d / "result.json") << "{ not json";
+  const CliRun r = run("view " + d.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("not valid JSON"), std::string::npos) << r.output;
+}
+
+}  // namespace
