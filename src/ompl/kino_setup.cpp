@@ -1,0 +1,118 @@
+#include "ompl_kino_ro/ompl/kino_setup.h"
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "ompl_kino_ro/ompl/time_jerk_objective.h"
+#include "ompl_kino_ro/ompl/trajectory_path.h"
+#include "ompl_kino_ro/ompl/triple_integrator_propagator.h"
+#include "ompl_kino_ro/ompl/world_validity_checker.h"
+
+namespace ompl_kino_ro::adapters {
+
+namespace ob = ::ompl::base;
+namespace oc = ::ompl::control;
+
+namespace {
+
+std::shared_ptr<TripleIntegratorStateSpace> makeSpace(const std::shared_ptr<const world::World>& world,
+                                                      const SetupOptions& o) {
+  if (!world) throw std::invalid_argument("KinoSetup: null world");
+  auto space = std::make_shared<TripleIntegratorStateSpace>(o.weights);
+  space->setBounds(world->bounds(), o.limits);
+  return space;
+}
+
+oc::ControlSpacePtr makeControlSpace(const std::shared_ptr<TripleIntegratorStateSpace>& space, const SetupOptions& o) {
+  auto cs = std::make_shared<oc::RealVectorControlSpace>(space, 3);
+  // Per-axis box of half-width j_max/√3: every control a native planner samples has |j| <= j_max.
+  const double h = o.limits.j_max / std::sqrt(3.0);
+  ob::RealVectorBounds b(3);
+  b.setLow(-h);
+  b.setHigh(h);
+  cs->setBounds(b);
+  return cs;
+}
+
+std::string describe(const Eigen::Vector3d& p) {
+  std::ostringstream s;
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
+}  // namespace
+
+KinoSetup::KinoSetup(std::shared_ptr<const world::World> world, const SetupOptions& options)
+    : oc::SimpleSetup(makeControlSpace(makeSpace(world, options), options)),
+      world_(std::move(world)),
+      options_(options) {
+  if (!(options.rho > 0 && std::isfinite(options.rho))) throw std::invalid_argument("KinoSetup: rho must be > 0");
+  if (!(options.propagation_step_s > 0 && std::isfinite(options.propagation_step_s)))
+    throw std::invalid_argument("KinoSetup: the propagation step must be > 0");
+  if (options.min_control_steps < 1 || options.max_control_steps < options.min_control_steps)
+    throw std::invalid_argument("KinoSetup: need 1 <= min_control_steps <= max_control_steps");
+  if (!(options.goal_threshold > 0 && std::isfinite(options.goal_threshold)))
+    throw std::invalid_argument("KinoSetup: the goal threshold must be > 0");
+  const oc::SpaceInformationPtr& si = getSpaceInformation();
+  si->setPropagationStepSize(options.propagation_step_s);
+  si->setMinMaxControlDuration(options.min_control_steps, options.max_control_steps);
+  si->setStatePropagator(std::make_shared<TripleIntegratorPropagator>(si.get(), options.rho));
+  si->setStateValidityChecker(std::make_shared<WorldValidityChecker>(si, world_, options.limits));
+  objective_ = std::make_shared<TimeJerkObjective>(si, options.rho);
+  setOptimizationObjective(objective_);
+}
+
+void KinoSetup::setStartAndGoal(const dynamics::KinoState& start, const dynamics::KinoState& goal) {
+  start_ = start;
+  goal_ = goal;
+  ob::ScopedState<> s(getStateSpace()), g(getStateSpace());
+  fromKinoState(start, s.get());
+  fromKinoState(goal, g.get());
+  setStartAndGoalStates(s, g, options_.goal_threshold);
+}
+
+std::shared_ptr<TripleIntegratorStateSpace> KinoSetup::tripleIntegratorSpace() const {
+  return std::static_pointer_cast<TripleIntegratorStateSpace>(getStateSpace());
+}
+
+std::string KinoSetup::stateError(const dynamics::KinoState& x) const {
+  if (!x.isFinite()) return "has a non-finite value";
+  if (!world_->bounds().contains(x.p)) return "position " + describe(x.p) + " is outside the scene bounds";
+  if (x.v.norm() > options_.limits.v_max) return "speed exceeds v_max";
+  if (x.a.norm() > options_.limits.a_max) return "acceleration exceeds a_max";
+  if (!world_->isFreeExact(x.p)) return "position " + describe(x.p) + " is in collision";
+  return "";
+}
+
+std::string KinoSetup::problemError() const {
+  const std::string s = stateError(start_);
+  if (!s.empty()) return "start " + s;
+  const std::string g = stateError(goal_);
+  if (!g.empty()) return "goal " + g;
+  return "";
+}
+
+bool KinoSetup::startValid() const { return stateError(start_).empty(); }
+bool KinoSetup::goalValid() const { return stateError(goal_).empty(); }
+
+std::shared_ptr<TrajectoryPath> KinoSetup::trajectoryPath() const {
+  if (!getProblemDefinition()->hasSolution()) return nullptr;
+  return std::dynamic_pointer_cast<TrajectoryPath>(getProblemDefinition()->getSolutionPath());
+}
+
+std::shared_ptr<KinoSetup> makeSetup(std::shared_ptr<const world::World> world, const dynamics::KinoState& start,
+                                     const dynamics::KinoState& goal, const SetupOptions& options) {
+  auto ss = std::make_shared<KinoSetup>(std::move(world), options);
+  ss->setStartAndGoal(start, goal);
+  return ss;
+}
+
+std::shared_ptr<KinoSetup> makeSetup(const world::Scene& scene, const SetupOptions& options) {
+  return makeSetup(world::buildWorld(scene), dynamics::KinoState::atRest(scene.start),
+                   dynamics::KinoState::atRest(scene.goal), options);
+}
+
+}  // namespace ompl_kino_ro::adapters
