@@ -28,13 +28,22 @@ Eigen::Matrix<double, 6, 1> scaling(double T) {
   return d;
 }
 
-// Ascending coefficients in t (3x6, row = axis) of the piece with scaled boundary ŷ: c_i = (B ŷ)_i / T^i.
-core::PolySegment segmentFromScaled(const Mat63& y_hat, double T) {
+// Ascending coefficients in t (3x6, row = axis) of the piece with scaled boundary ŷ:
+// c_i = (B ŷ)_i / T^i, with B's rows (quintic_hermite.h kBasis) written out.
+core::PolySegment segmentFromScaled(const Mat63& y, double T) {
   core::PolySegment s;
   s.duration = T;
-  const Mat63 c_hat = hermite::asMatrix(hermite::kBasis) * y_hat;
-  double inv = 1.0;
-  for (int i = 0; i < 6; ++i, inv /= T) s.coeffs.col(i) = c_hat.row(i).transpose() * inv;
+  const Eigen::RowVector3d dp = y.row(3) - y.row(0);
+  const double inv_T = 1.0 / T, inv_T2 = inv_T * inv_T, inv_T3 = inv_T2 * inv_T;
+  s.coeffs.col(0) = y.row(0).transpose();
+  s.coeffs.col(1) = y.row(1).transpose() * inv_T;
+  s.coeffs.col(2) = y.row(2).transpose() * (0.5 * inv_T2);
+  s.coeffs.col(3) =
+      (10.0 * dp - 6.0 * y.row(1) - 1.5 * y.row(2) - 4.0 * y.row(4) + 0.5 * y.row(5)).transpose() * inv_T3;
+  s.coeffs.col(4) =
+      (-15.0 * dp + 8.0 * y.row(1) + 1.5 * y.row(2) + 7.0 * y.row(4) - y.row(5)).transpose() * (inv_T3 * inv_T);
+  s.coeffs.col(5) =
+      (6.0 * dp - 3.0 * y.row(1) - 0.5 * y.row(2) - 3.0 * y.row(4) + 0.5 * y.row(5)).transpose() * (inv_T3 * inv_T2);
   return s;
 }
 
@@ -66,6 +75,7 @@ void SplineQP::reset(const std::vector<core::PolySegment>& reference) {
     t.row(3) = s.position(T).transpose();
     t.row(4) = T * s.velocity(T).transpose();
     t.row(5) = T * T * s.acceleration(T).transpose();
+    data_[k].target_rhs.noalias() = hermite::asMatrix(hermite::kPositionGram) * t;
   }
   // Initial junction states: the reference's (piece k's start; the last piece's end).
   for (std::size_t k = 0; k < m; ++k) junctions_[k] = toJunction(dynamics::stateAt(reference[k], 0.0));
@@ -129,11 +139,18 @@ void SplineQP::addAttractingPoint(const AttractingPoint& ap_in) {
   ap.t_begin = std::max(0.0, ap.t_begin);
   ap.t_end = std::min(T, ap.t_end);
   if (!(ap.t_end > ap.t_begin)) throw std::invalid_argument("SplineQP::addAttractingPoint: empty window");
-  PieceData& d = data_[static_cast<std::size_t>(ap.piece)];
+  // J_ap = T [ŷᵀ Bᵀ H(σ) B ŷ - 2 ŷᵀ Bᵀ μ qᵀ + |q|² μ_0] on σ = window / T (quintic_hermite.h).
   const std::array<double, 11> mu = hermite::windowMoments(ap.t_begin / T, ap.t_end / T);
-  for (std::size_t n = 0; n < mu.size(); ++n) d.mu[n] += mu[n];
-  for (int i = 0; i < 6; ++i) d.lin.row(i) += mu[static_cast<std::size_t>(i)] * ap.position.transpose();
-  d.q2 += mu[0] * ap.position.squaredNorm();
+  Mat66 hankel;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) hankel(i, j) = mu[static_cast<std::size_t>(i + j)];
+  Eigen::Matrix<double, 6, 1> moments;
+  for (int i = 0; i < 6; ++i) moments(i) = mu[static_cast<std::size_t>(i)];
+  const auto B = hermite::asMatrix(hermite::kBasis);
+  PieceData& d = data_[static_cast<std::size_t>(ap.piece)];
+  d.ap_gram.noalias() += B.transpose() * (hankel * B);
+  d.ap_rhs.noalias() += (B.transpose() * moments) * ap.position.transpose();
+  d.ap_constant += mu[0] * ap.position.squaredNorm();
   ++d.point_count;
   points_.push_back(ap);
 }
@@ -141,9 +158,9 @@ void SplineQP::addAttractingPoint(const AttractingPoint& ap_in) {
 void SplineQP::clearAttractingPoints() {
   points_.clear();
   for (PieceData& d : data_) {
-    d.mu.fill(0.0);
-    d.lin.setZero();
-    d.q2 = 0.0;
+    d.ap_gram.setZero();
+    d.ap_rhs.setZero();
+    d.ap_constant = 0.0;
     d.point_count = 0;
   }
 }
@@ -165,17 +182,12 @@ void SplineQP::pieceSystem(int k, Mat66& H, Mat63& g) const {
   const double T = durations_[static_cast<std::size_t>(k)];
   const double T2 = T * T;
   const double ws = weights_.smooth / (T2 * T2 * T), wr = weights_.resemblance * T;
-  const auto R = hermite::asMatrix(hermite::kPositionGram);
-  H = ws * hermite::asMatrix(hermite::kJerkGram) + wr * R;
-  g.noalias() = wr * (R * d.target);
-  if (d.point_count > 0 && weights_.collision > 0.0) {
+  H = ws * hermite::asMatrix(hermite::kJerkGram) + wr * hermite::asMatrix(hermite::kPositionGram);
+  g = wr * d.target_rhs;
+  if (d.point_count > 0) {
     const double wc = weights_.collision * T;
-    Mat66 hankel;
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) hankel(i, j) = d.mu[static_cast<std::size_t>(i + j)];
-    const auto B = hermite::asMatrix(hermite::kBasis);
-    H.noalias() += wc * (B.transpose() * (hankel * B));
-    g.noalias() += wc * (B.transpose() * d.lin);
+    H += wc * d.ap_gram;
+    g += wc * d.ap_rhs;
   }
 }
 
@@ -278,9 +290,8 @@ double SplineQP::objective() const {
     pieceSystem(k, H, g);
     const Mat63 y = scaledBoundary(k);
     J += (y.transpose() * H * y).trace() - 2.0 * (y.transpose() * g).trace();
-    J += weights_.resemblance * T *
-         (d.target.transpose() * hermite::asMatrix(hermite::kPositionGram) * d.target).trace();
-    if (d.point_count > 0) J += weights_.collision * T * d.q2;
+    J += weights_.resemblance * T * (d.target.transpose() * d.target_rhs).trace();
+    if (d.point_count > 0) J += weights_.collision * T * d.ap_constant;
   }
   return J;
 }

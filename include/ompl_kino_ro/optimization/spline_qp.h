@@ -103,13 +103,16 @@ class SplineQP {
   using Mat63 = Eigen::Matrix<double, 6, 3>;
   using Mat66 = Eigen::Matrix<double, 6, 6>;
 
-  // Per piece: the target in scaled boundary form ŷ* and the attracting-point accumulators in
-  // normalized time (so they survive scaleDurations): μ = Σ moments, lin = Σ μ[0..5] qᵀ, q2 = Σ |q|² μ0.
+  // Per piece, all in normalized time (so that scaleDurations leaves them unchanged): the target in
+  // scaled boundary form ŷ* and its right-hand side R ŷ*; the attracting points' accumulated Gram
+  // matrix Σ Bᵀ H(σ) B, right-hand side Σ Bᵀ μ qᵀ and constant Σ |q|² μ_0 (quintic_hermite.h).
+  // They are accumulated when a point is added, so a solve only combines them with the weights.
   struct PieceData {
     Mat63 target = Mat63::Zero();
-    std::array<double, 11> mu{};
-    Mat63 lin = Mat63::Zero();
-    double q2 = 0.0;
+    Mat63 target_rhs = Mat63::Zero();
+    Mat66 ap_gram = Mat66::Zero();
+    Mat63 ap_rhs = Mat63::Zero();
+    double ap_constant = 0.0;
     int point_count = 0;
   };
 
