@@ -8,6 +8,7 @@
 // FCL stays behind this interface (pimpl): no FCL header is included here.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,6 +42,23 @@ struct Obstacle {
 struct WorldOptions {
   double robot_radius = 0.3;  ///< m
   double resolution = 0.1;    ///< m, of the fast grid / distance field
+  /// Cell budget of the fast grid (2 bytes per cell, plus 2 more while building). If the
+  /// padded bounds at `resolution` need more cells, the grid is built at the coarsest-needed
+  /// larger resolution instead (resolution() reports it). Answers stay exact; only the share
+  /// of queries that need the exact fallback grows. A request above 1000 x this budget is
+  /// rejected as absurd (std::invalid_argument).
+  std::size_t max_grid_cells = 30'000'000;
+  /// Range (m) of the per-block candidate lists: clearance() is analytic when the nearest
+  /// obstacle is closer than this, and falls back to FCL's distance beyond it.
+  double candidate_range = 1.0;
+};
+
+/// Geometry of the fast grid: cell (i, j, k) covers origin + h [i, i+1) x [j, j+1) x [k, k+1).
+struct GridInfo {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< m, = bounds.min - padding
+  double resolution = 0.0;                           ///< m
+  int nx = 0, ny = 0, nz = 0;                        ///< cells per axis
+  double padding = 0.0;                              ///< m the grid extends beyond each bounds face
 };
 
 class World {
@@ -55,7 +73,12 @@ class World {
   const Bounds& bounds() const;
   const std::vector<Obstacle>& obstacles() const;
   double robotRadius() const;
+  /// Resolution (m) of the grid actually built (= options.resolution unless the cell budget
+  /// forced a coarser grid).
   double resolution() const;
+  const GridInfo& grid() const;
+  /// Bytes held by the fast path (grid + candidate lists), not counting FCL's objects.
+  std::size_t fastPathBytes() const;
 
   /// Fast and exact: same answer as isFreeExact() on every input.
   bool isFree(const Eigen::Vector3d& p) const;
@@ -71,6 +94,10 @@ class World {
   /// A lower bound on clearance(p) that costs one grid lookup (may be conservative by up to
   /// one cell diagonal). Used to certify step lengths along trajectories.
   double clearanceLowerBound(const Eigen::Vector3d& p) const;
+
+  /// clearance(p) and its gradient with respect to p (unit vector from the nearest obstacle
+  /// point towards p; zero where p is inside an obstacle or there are no obstacles).
+  double clearance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const;
 
  private:
   struct Impl;
