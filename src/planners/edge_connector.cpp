@@ -1,0 +1,106 @@
+#include "ompl_kino_ro/planners/edge_connector.h"
+
+#include <limits>
+
+#include "ompl_kino_ro/dynamics/derivative_limits.h"
+#include "ompl_kino_ro/dynamics/time_enlargement.h"
+
+#if __has_include("ompl_kino_ro/optimization/regional_optimizer.h")
+#include "ompl_kino_ro/optimization/regional_optimizer.h"
+#define OKR_HAVE_REGIONAL_OPTIMIZER 1
+#else
+#define OKR_HAVE_REGIONAL_OPTIMIZER 0
+namespace ompl_kino_ro::optimization {
+class RegionalOptimizer {};
+}  // namespace ompl_kino_ro::optimization
+#endif
+
+namespace ompl_kino_ro::planners {
+
+EdgeConnector::EdgeConnector(std::shared_ptr<const world::World> world, const EdgeOptions& options, bool regional)
+    : world_(std::move(world)), options_(options), checker_(world_) {
+#if OKR_HAVE_REGIONAL_OPTIMIZER
+  if (regional) {
+    optimization::RegionalOptimizerOptions ro;
+    ro.pieces = options.ro_pieces;
+    ro.max_iterations = options.ro_max_iterations;
+    optimizer_ = std::make_unique<optimization::RegionalOptimizer>(world_, options.limits, options.rho, ro);
+  }
+#else
+  (void)regional;
+#endif
+}
+
+EdgeConnector::~EdgeConnector() = default;
+
+bool EdgeConnector::regionalAvailable() const { return optimizer_ != nullptr; }
+
+double EdgeConnector::steerCost(const dynamics::KinoState& a, const dynamics::KinoState& b) {
+  ++counters_.steer_cost_calls;
+  dynamics::SteerOptions so;
+  so.rho = options_.rho;
+  so.max_duration_s = options_.max_duration_s;
+  const dynamics::SteerResult r = dynamics::steerCost(a, b, so);
+  if (r.status == dynamics::SteerStatus::kOk) return r.cost;
+  if (r.status == dynamics::SteerStatus::kIdenticalStates) return 0.0;
+  return std::numeric_limits<double>::infinity();
+}
+
+ConnectOutcome EdgeConnector::connect(const dynamics::KinoState& a, const dynamics::KinoState& b, Edge& out,
+                                      core::PolySegment* colliding) {
+  ++counters_.steer_calls;
+  dynamics::SteerOptions so;
+  so.rho = options_.rho;
+  so.max_duration_s = options_.max_duration_s;
+  dynamics::SteerResult r = dynamics::steer(a, b, so);
+  if (!r.ok()) return ConnectOutcome::kNoSteer;
+  if (!dynamics::withinLimits(r.segment, options_.limits)) {
+    if (!options_.time_enlargement) return ConnectOutcome::kLimits;
+    if (!dynamics::enlargeUntilFeasible(a, b, so, options_.limits, dynamics::TimeEnlargementOptions{}, r))
+      return ConnectOutcome::kLimits;
+  }
+  ++counters_.collision_checks;
+  if (!checker_.isFree(r.segment)) {
+    if (colliding) *colliding = r.segment;
+    return ConnectOutcome::kCollision;
+  }
+  out.trajectory = core::PiecewiseTrajectory({r.segment});
+  out.cost = r.cost;
+  out.regional = false;
+  return ConnectOutcome::kFeasible;
+}
+
+bool EdgeConnector::regionalConnect(const core::PolySegment& colliding, Edge& out) {
+#if OKR_HAVE_REGIONAL_OPTIMIZER
+  if (!optimizer_) return false;
+  ++counters_.collision_checks;
+  const std::vector<world::CollisionInterval> collisions = checker_.collisionIntervals(colliding);
+  if (collisions.empty() || !optimization::worthOptimizing(colliding, collisions)) return false;
+  ++counters_.ro_calls;
+  const optimization::RegionalResult res = optimizer_->optimize(colliding, collisions);
+  if (!res.success || res.trajectory.empty()) return false;
+  // The optimizer's own checks are not trusted blindly: same ends, then the tests of a direct edge.
+  const auto same = [](const dynamics::KinoState& x, const dynamics::KinoState& y) {
+    return (x.p - y.p).norm() < 1e-6 && (x.v - y.v).norm() < 1e-6 && (x.a - y.a).norm() < 1e-6;
+  };
+  const auto& first = res.trajectory.segments().front();
+  const auto& last = res.trajectory.segments().back();
+  if (!same(dynamics::stateAt(first, 0.0), dynamics::stateAt(colliding, 0.0)) ||
+      !same(dynamics::stateAt(last, last.duration), dynamics::stateAt(colliding, colliding.duration)))
+    return false;
+  if (!dynamics::withinLimits(res.trajectory, options_.limits)) return false;
+  ++counters_.collision_checks;
+  if (!checker_.isFree(res.trajectory)) return false;
+  out.trajectory = res.trajectory;
+  out.cost = options_.rho * res.trajectory.duration() + 0.5 * res.trajectory.jerkIntegral();
+  out.regional = true;
+  ++counters_.ro_successes;
+  return true;
+#else
+  (void)colliding;
+  (void)out;
+  return false;
+#endif
+}
+
+}  // namespace ompl_kino_ro::planners

@@ -1,0 +1,152 @@
+#include "ompl_kino_ro/planners/guide_path.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+
+namespace ompl_kino_ro::planners {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The coarse grid and its lazily evaluated passability (0 unknown, 1 passable, 2 blocked).
+class GuideGrid {
+ public:
+  GuideGrid(const world::World& world, double h) : world_(world), h_(h), origin_(world.bounds().min) {
+    const Eigen::Vector3d extent = world.bounds().size();
+    std::size_t total = 1;
+    for (int k = 0; k < 3; ++k) {
+      dims_[k] = std::max(1, static_cast<int>(std::ceil(extent[k] / h)));
+      total *= static_cast<std::size_t>(dims_[k]);
+    }
+    if (total > 50'000'000) throw std::invalid_argument("findGuidePath: grid too large; use a larger cell size");
+    state_.assign(total, 0);
+    margin_ = h * std::sqrt(3.0) / 2.0;
+  }
+  std::size_t size() const { return state_.size(); }
+  const Eigen::Vector3i& dims() const { return dims_; }
+  Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const {
+    Eigen::Vector3i c;
+    for (int k = 0; k < 3; ++k)
+      c[k] = std::clamp(static_cast<int>(std::floor((p[k] - origin_[k]) / h_)), 0, dims_[k] - 1);
+    return c;
+  }
+  std::size_t index(const Eigen::Vector3i& c) const {
+    return (static_cast<std::size_t>(c.z()) * dims_.y() + c.y()) * dims_.x() + c.x();
+  }
+  Eigen::Vector3i cell(std::size_t i) const {
+    const int x = static_cast<int>(i % dims_.x());
+    const int y = static_cast<int>((i / dims_.x()) % dims_.y());
+    const int z = static_cast<int>(i / (static_cast<std::size_t>(dims_.x()) * dims_.y()));
+    return {x, y, z};
+  }
+  Eigen::Vector3d center(const Eigen::Vector3i& c) const {
+    return origin_ + (c.cast<double>().array() + 0.5).matrix() * h_;
+  }
+  void forcePassable(std::size_t i) { state_[i] = 1; }
+  bool passable(std::size_t i) {
+    if (state_[i] == 0) state_[i] = world_.clearance(center(cell(i))) > -margin_ ? 1 : 2;
+    return state_[i] == 1;
+  }
+  // Every cell the segment a-b crosses (sampled at h/2) is passable.
+  bool lineOfSight(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const double len = (b - a).norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(len / (0.5 * h_))));
+    for (int k = 0; k <= n; ++k)
+      if (!passable(index(cellOf(a + (b - a) * (static_cast<double>(k) / n))))) return false;
+    return true;
+  }
+
+ private:
+  const world::World& world_;
+  double h_, margin_ = 0;
+  Eigen::Vector3d origin_;
+  Eigen::Vector3i dims_;
+  std::vector<std::uint8_t> state_;
+};
+
+}  // namespace
+
+GuideResult findGuidePath(const world::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                          const GuideOptions& options) {
+  const auto t0 = Clock::now();
+  GuideResult result;
+  if (!(options.cell_size_m > 0) || !(options.heuristic_weight >= 1.0))
+    throw std::invalid_argument("findGuidePath: need cell_size_m > 0 and heuristic_weight >= 1");
+  GuideGrid grid(world, options.cell_size_m);
+  const std::size_t s = grid.index(grid.cellOf(start)), g = grid.index(grid.cellOf(goal));
+  grid.forcePassable(s);
+  grid.forcePassable(g);
+  const double h = options.cell_size_m;
+  const Eigen::Vector3d goal_center = grid.center(grid.cell(g));
+
+  std::vector<float> cost(grid.size(), std::numeric_limits<float>::infinity());
+  std::vector<std::int32_t> parent(grid.size(), -1);
+  std::vector<std::uint8_t> closed(grid.size(), 0);
+  using Entry = std::pair<float, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const auto heuristic = [&](std::size_t i) {
+    return static_cast<float>(options.heuristic_weight * (grid.center(grid.cell(i)) - goal_center).norm());
+  };
+  cost[s] = 0.0f;
+  open.push({heuristic(s), s});
+  const Eigen::Vector3i& dims = grid.dims();
+  bool found = false;
+  while (!open.empty()) {
+    const std::size_t i = open.top().second;
+    open.pop();
+    if (closed[i]) continue;
+    closed[i] = 1;
+    ++result.expansions;
+    if (i == g) {
+      found = true;
+      break;
+    }
+    if ((result.expansions & 1023u) == 0 &&
+        std::chrono::duration<double>(Clock::now() - t0).count() > options.max_time_s)
+      break;
+    const Eigen::Vector3i c = grid.cell(i);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          const Eigen::Vector3i n(c.x() + dx, c.y() + dy, c.z() + dz);
+          if ((n.array() < 0).any() || (n.array() >= dims.array()).any()) continue;
+          const std::size_t j = grid.index(n);
+          if (closed[j] || !grid.passable(j)) continue;
+          const float step = static_cast<float>(h * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz)));
+          if (cost[i] + step < cost[j]) {
+            cost[j] = cost[i] + step;
+            parent[j] = static_cast<std::int32_t>(i);
+            open.push({cost[j] + heuristic(j), j});
+          }
+        }
+  }
+  if (found) {
+    std::vector<Eigen::Vector3d> cells;
+    for (std::int64_t i = static_cast<std::int64_t>(g); i >= 0; i = parent[static_cast<std::size_t>(i)])
+      cells.push_back(grid.center(grid.cell(static_cast<std::size_t>(i))));
+    std::reverse(cells.begin(), cells.end());
+    cells.front() = start;
+    cells.back() = goal;
+    // Line-of-sight shortcutting: from each anchor, extend while the straight segment stays passable.
+    result.waypoints.push_back(start);
+    std::size_t anchor = 0;
+    while (anchor + 1 < cells.size()) {
+      std::size_t j = anchor + 1;
+      while (j + 1 < cells.size() && grid.lineOfSight(cells[anchor], cells[j + 1])) ++j;
+      result.waypoints.push_back(cells[j]);
+      anchor = j;
+    }
+    result.found = true;
+  }
+  result.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace ompl_kino_ro::planners

@@ -1,0 +1,277 @@
+// KinoRRTstar: the search (paper Alg. 1-2): sample, backward near set, choose parent (with RO),
+// try connect goal (with RO), forward near set, rewire with cost propagation.
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <algorithm>
+#include <cmath>
+
+#include "ompl_kino_ro/ompl/triple_integrator_state_space.h"
+#include "ompl_kino_ro/planners/kino_rrt_star.h"
+
+namespace ompl_kino_ro::planners {
+
+namespace ob = ::ompl::base;
+
+namespace {
+// Goal states drawn from a sampleable goal region at initialization (a GoalState gives one).
+constexpr unsigned kMaxGoalSamples = 8;
+}  // namespace
+
+ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  solve_start_ = Clock::now();
+  ob::PlannerStatus status;
+  if (!initialize(ptc, status)) return status;
+
+  const double bound = rho_ * near_cost_bound_s_;
+  (void)bound;
+  while (!ptc && tree_.size() < static_cast<std::size_t>(max_tree_size_)) {
+    ++stats_.iterations;
+    iterations_ = stats_.iterations;
+    dynamics::KinoState x;
+    if (!sampler_->sample(rng_, x)) continue;
+    // Informed rejection (notes §3.5): a sample that cannot lie on a better solution.
+    double upper = std::numeric_limits<double>::infinity();
+    if (const TreeNode* g = bestGoal()) {
+      const double h = costToGoBound(x);
+      if (costFromStartBound(x) + h >= g->cost) continue;
+      upper = g->cost - h;
+    }
+    TreeNode* node = chooseParent(x, upper);
+    if (!node) continue;
+    tryConnectGoal(node);
+    if (rewire_) rewire(node);
+    publishIfImproved();
+    const EdgeCounters& c = connector_->counters();
+    ro_calls_ = c.ro_calls;
+    ro_successes_ = c.ro_successes;
+  }
+  const EdgeCounters& c = connector_->counters();
+  stats_.steer_cost_calls = c.steer_cost_calls;
+  stats_.steer_calls = c.steer_calls;
+  stats_.ro_calls = c.ro_calls;
+  stats_.ro_successes = c.ro_successes;
+  ro_calls_ = c.ro_calls;
+  ro_successes_ = c.ro_successes;
+  return finish();
+}
+
+bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::PlannerStatus& status) {
+  if (initialized_) return true;
+  resolveProblemSettings();
+  connector_->resetCounters();
+  stats_ = Statistics{};
+  index_ =
+      std::make_unique<PositionIndex>(world_->bounds(), std::max(0.5, edge_limits_.v_max * near_cost_bound_s_ / 4));
+  while (const ob::State* st = pis_.nextStart()) {
+    TreeNode* r = tree_.addRoot(adapters::toKinoState(st));
+    r->state = si_->cloneState(st);
+    index_->insert(r->x.p, r->id);
+    roots_.push_back(r);
+  }
+  if (roots_.empty()) {
+    OMPL_ERROR("%s: no valid start state", getName().c_str());
+    status = ob::PlannerStatus::INVALID_START;
+    return false;
+  }
+  if (!dynamic_cast<const ob::GoalSampleableRegion*>(pdef_->getGoal().get())) {
+    OMPL_ERROR("%s: the goal must be a GoalState or a GoalSampleableRegion (full goal states)", getName().c_str());
+    status = ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+    return false;
+  }
+  while (goals_.size() < kMaxGoalSamples && pis_.haveMoreGoalStates()) {
+    const ob::State* g = goals_.empty() ? pis_.nextGoal(ptc) : pis_.nextGoal();
+    if (!g) break;
+    goals_.push_back({adapters::toKinoState(g), nullptr});
+  }
+  if (goals_.empty()) {
+    OMPL_ERROR("%s: no valid goal state", getName().c_str());
+    status = ob::PlannerStatus::INVALID_GOAL;
+    return false;
+  }
+  tree_size_ = tree_.size();
+  for (TreeNode* r : roots_) {
+    noteClosest(r);
+    tryConnectGoal(r);  // the direct shot
+  }
+  publishIfImproved();
+
+  // The guide (its time is planning time), then the sampler.
+  const Eigen::Vector3d start = roots_.front()->x.p, goal = goals_.front().x.p;
+  guide_path_ = {start, goal};
+  if (guide_ && !bestGoal()) {
+    const GuideResult gr = findGuidePath(*world_, start, goal, guide_options_);
+    stats_.guide_time_s = gr.time_s;
+    if (gr.found) guide_path_ = gr.waypoints;
+  }
+  sampler_ = std::make_unique<GuideSampler>(world_, edge_limits_, guide_path_, sampler_options_);
+  initialized_ = true;
+  return true;
+}
+
+double KinoRRTstar::lowerBound(const dynamics::KinoState& a, const dynamics::KinoState& b) const {
+  // A feasible edge lasts at least T_lb: |Δp| <= v_max T and |Δv| <= a_max T; and J >= ρT.
+  const double t = std::max((b.p - a.p).norm() / edge_limits_.v_max, (b.v - a.v).norm() / edge_limits_.a_max);
+  return rho_ * t;
+}
+
+double KinoRRTstar::costToGoBound(const dynamics::KinoState& x) {
+  double h = std::numeric_limits<double>::infinity();
+  for (const GoalTarget& g : goals_) h = std::min(h, connector_->steerCost(x, g.x));
+  return h;
+}
+
+double KinoRRTstar::costFromStartBound(const dynamics::KinoState& x) {
+  double c = std::numeric_limits<double>::infinity();
+  for (const TreeNode* r : roots_) c = std::min(c, connector_->steerCost(r->x, x));
+  return c;
+}
+
+TreeNode* KinoRRTstar::insert(const dynamics::KinoState& x, TreeNode* parent, Edge edge) {
+  TreeNode* n = tree_.add(x, parent, std::move(edge));
+  n->state = si_->allocState();
+  adapters::fromKinoState(x, n->state);
+  index_->insert(x.p, n->id);
+  tree_size_ = tree_.size();
+  noteClosest(n);
+  return n;
+}
+
+void KinoRRTstar::noteClosest(TreeNode* node) {
+  double d = std::numeric_limits<double>::infinity();
+  ob::State* s = node->state;
+  if (!s) return;
+  pdef_->getGoal()->isSatisfied(s, &d);
+  if (d < closest_distance_) {
+    closest_distance_ = d;
+    closest_ = node;
+  }
+}
+
+// BackwardNear + ChooseParent (Alg. 2). Candidates: nodes within v_max·R whose lower bound is <= ρR,
+// the max_near_candidates with the smallest cost + lower bound get J*, then full connects in
+// ascending cost + J* until nothing cheaper can remain; RO on colliding ones if no direct parent.
+TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) {
+  const double R = rho_ * near_cost_bound_s_;
+  candidates_.clear();
+  index_->forEachNear(x.p, edge_limits_.v_max * near_cost_bound_s_, [&](std::uint32_t id) {
+    TreeNode& n = tree_.node(id);
+    const double lb = lowerBound(n.x, x);
+    if (lb <= R && n.cost + lb < upper) candidates_.push_back({&n, n.cost + lb, lb});
+  });
+  if (candidates_.empty()) return nullptr;
+  const auto by_bound = [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; };
+  const auto K = static_cast<std::size_t>(max_near_candidates_);
+  if (candidates_.size() > K) {
+    std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),
+                     by_bound);
+    candidates_.resize(K);
+  }
+  for (Candidate& c : candidates_) {
+    c.steer = connector_->steerCost(c.node->x, x);
+    c.bound = c.node->cost + c.steer;
+  }
+  std::sort(candidates_.begin(), candidates_.end(), by_bound);
+
+  TreeNode* parent = nullptr;
+  Edge best;
+  double best_total = upper;
+  const bool ro = ro_ && connector_->regionalAvailable();
+  struct RoCandidate {
+    TreeNode* node;
+    core::PolySegment segment;
+  };
+  std::vector<RoCandidate> ro_list;
+  for (const Candidate& c : candidates_) {
+    if (!(c.bound < best_total) || c.steer > R) {
+      if (!(c.bound < best_total)) break;
+      continue;
+    }
+    Edge e;
+    core::PolySegment seg;
+    const ConnectOutcome o = connector_->connect(c.node->x, x, e, ro ? &seg : nullptr);
+    if (o == ConnectOutcome::kFeasible) {
+      const double total = c.node->cost + e.cost;
+      if (total < best_total) {
+        best_total = total;
+        parent = c.node;
+        best = std::move(e);
+      }
+    } else if (o == ConnectOutcome::kCollision && ro && static_cast<int>(ro_list.size()) < ro_max_attempts_) {
+      ro_list.push_back({c.node, seg});
+    }
+  }
+  if (!parent) {
+    // Regional optimization (reference code: only when no direct parent; first success wins, the
+    // candidates being in ascending cost order).
+    for (const RoCandidate& rc : ro_list) {
+      Edge e;
+      if (connector_->regionalConnect(rc.segment, e) && rc.node->cost + e.cost < best_total) {
+        best_total = rc.node->cost + e.cost;
+        parent = rc.node;
+        best = std::move(e);
+        break;
+      }
+    }
+  }
+  if (!parent) return nullptr;
+  return insert(x, parent, std::move(best));
+}
+
+void KinoRRTstar::attachGoal(GoalTarget& g, TreeNode* parent, Edge edge) {
+  if (!g.node) {
+    g.node = tree_.add(g.x, parent, std::move(edge), true);
+    g.node->state = si_->allocState();
+    adapters::fromKinoState(g.x, g.node->state);
+    noteClosest(g.node);
+  } else {
+    tree_.reparent(g.node, parent, std::move(edge));
+  }
+}
+
+void KinoRRTstar::tryConnectGoal(TreeNode* node) {
+  const bool ro = ro_ && connector_->regionalAvailable();
+  for (GoalTarget& g : goals_) {
+    const double current = g.node ? g.node->cost : std::numeric_limits<double>::infinity();
+    const double J = connector_->steerCost(node->x, g.x);
+    if (!(node->cost + J < current)) continue;
+    Edge e;
+    core::PolySegment seg;
+    const ConnectOutcome o = connector_->connect(node->x, g.x, e, ro ? &seg : nullptr);
+    if (o == ConnectOutcome::kFeasible) {
+      if (node->cost + e.cost < current) attachGoal(g, node, std::move(e));
+    } else if (o == ConnectOutcome::kCollision && ro) {
+      if (connector_->regionalConnect(seg, e) && node->cost + e.cost < current) attachGoal(g, node, std::move(e));
+    }
+  }
+}
+
+// ForwardNear + Rewire: nodes x2 that node reaches within the cost bound and more cheaply than
+// their current cost get node as their new parent; the cost change reaches their subtrees.
+void KinoRRTstar::rewire(TreeNode* node) {
+  const double R = rho_ * near_cost_bound_s_;
+  candidates_.clear();
+  index_->forEachNear(node->x.p, edge_limits_.v_max * near_cost_bound_s_, [&](std::uint32_t id) {
+    TreeNode& n = tree_.node(id);
+    if (&n == node || !n.parent) return;
+    const double lb = lowerBound(node->x, n.x);
+    if (lb <= R && node->cost + lb < n.cost) candidates_.push_back({&n, lb, lb});
+  });
+  const auto by_bound = [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; };
+  const auto K = static_cast<std::size_t>(max_near_candidates_);
+  if (candidates_.size() > K) {
+    std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),
+                     by_bound);
+    candidates_.resize(K);
+  }
+  for (const Candidate& c : candidates_) {
+    TreeNode* n = c.node;
+    const double J = connector_->steerCost(node->x, n->x);
+    if (!(J <= R) || !(node->cost + J < n->cost)) continue;
+    Edge e;
+    if (connector_->connect(node->x, n->x, e) == ConnectOutcome::kFeasible && node->cost + e.cost < n->cost)
+      tree_.reparent(n, node, std::move(e));
+  }
+}
+
+}  // namespace ompl_kino_ro::planners
