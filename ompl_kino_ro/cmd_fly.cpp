@@ -1,0 +1,134 @@
+// `ompl_kino_ro fly`: flies a planned trajectory in the quadrotor simulator (docs/simulator.md) and
+// writes DIR/summary.json (CONTRACT.md keys) and the flight log DIR/flight_log.csv.
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+
+#include "command.h"
+#include "fly_trajectory_io.h"
+#include "ompl_kino_ro/sim/simulator.h"
+
+namespace ompl_kino_ro::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+Eigen::Vector3d triple(const Args& a, const std::string& key) {
+  if (!a.has(key)) return Eigen::Vector3d::Zero();
+  const auto t = a.getTriple(key);
+  return {t[0], t[1], t[2]};
+}
+
+json toJson(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+/// JSON cannot hold inf/NaN: such a value is written as null.
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+sim::SimOptions simOptions(const Args& a) {
+  sim::SimOptions o;
+  o.environment.wind_velocity_mps = triple(a, "wind");
+  o.environment.external_force_N = triple(a, "wind-force");
+  const long seed = a.getInt("seed", 1);
+  if (seed < 0) throw UsageError("--seed must be >= 0");
+  o.seed = static_cast<std::uint64_t>(seed);
+  o.position_noise_std_m = a.getDouble("position-noise", 0.0);
+  o.velocity_noise_std_mps = a.getDouble("velocity-noise", 0.0);
+  if (o.position_noise_std_m < 0 || o.velocity_noise_std_mps < 0) throw UsageError("noise levels must be >= 0");
+  o.log_rate_hz = a.getDouble("log-rate", o.log_rate_hz);
+  if (!(o.log_rate_hz > 0.0) || o.log_rate_hz > o.control_rate_hz)
+    throw UsageError("--log-rate must be in (0, 200] Hz");
+  o.settle_time_s = a.getDouble("settle", o.settle_time_s);
+  if (!(o.settle_time_s >= 0.0) || o.settle_time_s > 60.0) throw UsageError("--settle must be in [0, 60] s");
+  if (a.has("drag-compensation")) o.gains.drag_feedforward = o.params.drag_coefficient;
+  if (a.has("no-rate-feedforward")) o.gains.body_rate_feedforward = false;
+  return o;
+}
+
+int runFly(const Args& a) {
+  a.rejectUnknown({"scene", "seed", "wind", "wind-force", "trajectory", "out", "position-noise", "velocity-noise",
+                   "log-rate", "settle", "drag-compensation", "no-rate-feedforward"});
+  const fs::path out = a.require("out");
+  const sim::SimOptions options = simOptions(a);
+
+  // TODO(lead): without --trajectory, plan first: load --scene (with --seed), plan with the default
+  // planner as `ompl_kino_ro plan` does, and fly its trajectory. Connect here once the planner's
+  // setup/plan API (ompl/kino_setup.h + planners/) and the scene loading (world/) are in.
+  if (!a.has("trajectory"))
+    throw UsageError(
+        "--trajectory RESULT.json is required until fly is connected to the planner: run `ompl_kino_ro plan "
+        "--scene ... --out DIR` and pass --trajectory DIR/result.json");
+  const std::string traj_path = a.get("trajectory", "");
+  const core::PiecewiseTrajectory ref = readTrajectoryFile(traj_path);
+
+  const sim::FlightResult flight = sim::fly(ref, options);
+  const sim::FlightMetrics& m = flight.metrics;
+
+  // min_clearance_m needs the world: the flown positions are in flight.log (at log_rate_hz).
+  // TODO(lead): once world/ can load a scene (NAME or FILE), build its World and take
+  // min over flight.log of World::clearanceExact(sample.position).
+  json min_clearance = nullptr;
+  const std::string clearance_note = a.has("scene")
+                                         ? "not computed yet: scene loading is not connected to fly (docs/simulator.md)"
+                                         : "not computed: no --scene given";
+
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw UsageError("cannot create " + out.string() + ": " + ec.message());
+  const fs::path log_path = out / "flight_log.csv";
+  sim::writeFlightLogCsv(flight.log, log_path.string());
+
+  json summary;
+  summary["rms_tracking_error_m"] = number(m.rms_tracking_error_m);
+  summary["max_tracking_error_m"] = number(m.max_tracking_error_m);
+  summary["min_clearance_m"] = min_clearance;
+  summary["min_clearance_note"] = clearance_note;
+  summary["max_tilt_deg"] = number(m.max_tilt_deg);
+  summary["motor_saturation_s"] = number(m.motor_saturation_s);
+  summary["sim_time_s"] = number(m.sim_time_s);
+  summary["wall_time_s"] = number(m.wall_time_s);
+  summary["final_position_error_m"] = number(m.final_position_error_m);
+  summary["max_speed_mps"] = number(m.max_speed_mps);
+  summary["reference_duration_s"] = number(m.reference_duration_s);
+  summary["trajectory"] = traj_path;
+  summary["scene"] = a.get("scene", "");
+  summary["seed"] = options.seed;
+  summary["wind_mps"] = toJson(options.environment.wind_velocity_mps);
+  summary["wind_force_N"] = toJson(options.environment.external_force_N);
+  summary["position_noise_std_m"] = options.position_noise_std_m;
+  summary["velocity_noise_std_mps"] = options.velocity_noise_std_mps;
+  summary["drag_compensation"] = options.gains.drag_feedforward > 0.0;
+  summary["rate_feedforward"] = options.gains.body_rate_feedforward;
+  summary["settle_time_s"] = options.settle_time_s;
+  summary["flight_log"] = log_path.filename().string();
+  summary["log_rate_hz"] = options.log_rate_hz;
+  summary["log_samples"] = flight.log.size();
+
+  const fs::path summary_path = out / "summary.json";
+  std::ofstream f(summary_path);
+  if (!f) throw UsageError("cannot write " + summary_path.string());
+  f << summary.dump(2) << "\n";
+  if (!f) throw UsageError("error while writing " + summary_path.string());
+
+  std::printf("fly: %.2f s reference, %.2f s simulated in %.3f s\n", m.reference_duration_s, m.sim_time_s,
+              m.wall_time_s);
+  std::printf("  tracking error rms %.4f m, max %.4f m; final %.4f m\n", m.rms_tracking_error_m, m.max_tracking_error_m,
+              m.final_position_error_m);
+  std::printf("  max tilt %.1f deg, max speed %.2f m/s, motor saturation %.3f s\n", m.max_tilt_deg, m.max_speed_mps,
+              m.motor_saturation_s);
+  std::printf("  wrote %s and %s\n", summary_path.string().c_str(), log_path.string().c_str());
+  return 0;
+}
+
+const Registrar kRegistrar{{"fly",
+                            "fly a planned trajectory in the quadrotor simulator: summary.json + flight_log.csv",
+                            {"drag-compensation", "no-rate-feedforward"},
+                            runFly}};
+
+}  // namespace
+}  // namespace ompl_kino_ro::cli
