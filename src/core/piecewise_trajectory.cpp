@@ -30,8 +30,7 @@ double speedQuadrature(const PolySegment& s, double a, double b) {
 double adaptiveLength(const PolySegment& s, double a, double b, double whole, int depth) {
   const double m = 0.5 * (a + b);
   const double left = speedQuadrature(s, a, m), right = speedQuadrature(s, m, b);
-  if (depth >= 18 || std::abs(left + right - whole) <= 1e-11 * std::max(1e-12, std::abs(whole)))
-    return left + right;
+  if (depth >= 18 || std::abs(left + right - whole) <= 1e-11 * std::max(1e-12, std::abs(whole))) return left + right;
   return adaptiveLength(s, a, m, left, depth + 1) + adaptiveLength(s, m, b, right, depth + 1);
 }
 
@@ -104,8 +103,7 @@ std::pair<std::size_t, double> PiecewiseTrajectory::locate(double t) const {
   if (segments_.empty()) throw std::logic_error("PiecewiseTrajectory::locate on an empty trajectory");
   if (!(t > 0.0)) return {0, 0.0};
   for (std::size_t i = 0; i < segments_.size(); ++i) {
-    if (t <= segments_[i].duration || i + 1 == segments_.size())
-      return {i, std::min(t, segments_[i].duration)};
+    if (t <= segments_[i].duration || i + 1 == segments_.size()) return {i, std::min(t, segments_[i].duration)};
     t -= segments_[i].duration;
   }
   return {segments_.size() - 1, segments_.back().duration};

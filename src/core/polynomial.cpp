@@ -78,10 +78,23 @@ Polynomial Polynomial::shifted(double shift) const {
   for (int i = d; i >= 0; --i) {
     // r <- r * (t + s) + c_i
     for (int k = d; k >= 1; --k)
-      r.c_[static_cast<std::size_t>(k)] = r.c_[static_cast<std::size_t>(k)] * shift + r.c_[static_cast<std::size_t>(k - 1)];
+      r.c_[static_cast<std::size_t>(k)] =
+          r.c_[static_cast<std::size_t>(k)] * shift + r.c_[static_cast<std::size_t>(k - 1)];
     r.c_[0] = r.c_[0] * shift + c_[static_cast<std::size_t>(i)];
   }
   return r;
+}
+
+Polynomial Polynomial::deflated(double root) const {
+  // p(t) = (t - root) q(t) + p(root): q_{d-1} = c_d, q_{k-1} = c_k + root q_k.
+  Polynomial q;
+  const int d = degree();
+  double acc = 0.0;
+  for (int k = d; k >= 1; --k) {
+    acc = c_[static_cast<std::size_t>(k)] + root * acc;
+    q.c_[static_cast<std::size_t>(k - 1)] = acc;
+  }
+  return q;
 }
 
 }  // namespace ompl_kino_ro::core

@@ -1,5 +1,6 @@
 #include "ompl_kino_ro/dynamics/bvp_steer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -70,6 +71,35 @@ bool validInput(const KinoState& from, const KinoState& to, const SteerOptions& 
          o.max_duration_s > 0.0;
 }
 
+// Start and goal coincide in every value the variant fixes: the zero-duration edge is optimal
+// (J = 0), even when a loop back to a moving state would be a stationary point of J(T) > 0.
+bool identicalStates(const KinoState& from, const KinoState& to, BoundaryVariant variant) {
+  if (from.p != to.p || from.v != to.v) return false;
+  return variant != BoundaryVariant::kFullyConstrained || from.a == to.a;
+}
+
+// Fast path for τ* (the common case): find a root r of the stationarity polynomial p by
+// safeguarded Newton inside its positive-root bounds, then prove it is the global minimiser of J
+// on (0, T_max]. Because E >= 0, J(T) >= ρT, so no T > J(r)/ρ can beat r; on (0, J(r)/ρ] a
+// Bernstein certificate (core::isOnlyRootIn) shows r is p's only root, and as p(0) < 0 < p(∞)
+// J falls before r and rises after it. Returns false (undecided) to fall back on full isolation.
+bool certifiedSingleMinimum(const core::Polynomial& p, const EnergyLaurent& L, double rho, double Tmax, double& T,
+                            double& E) {
+  if (!(L.e[5] > 0.0)) return false;  // p(0) = -5 e5 / (2ρ) < 0 is needed below
+  const core::RootBounds bounds = core::positiveRootBounds(p);
+  const double hi = std::min(Tmax, bounds.upper);
+  if (!(p(hi) > 0.0)) return false;
+  double lo = (1.0 - 1e-9) * bounds.lower;
+  if (!(lo < hi && p(lo) < 0.0)) lo = 0.0;
+  const double r = core::rootInBracket(p, lo, hi);
+  const double Er = L.at(r);
+  const double horizon = std::min(Tmax, (r + 0.5 * Er / rho) * (1.0 + 1e-9));
+  if (!(r < horizon) || !core::isOnlyRootIn(p, r, 0.0, horizon)) return false;
+  T = r;
+  E = Er;
+  return true;
+}
+
 // τ* and J(τ*): the global minimiser of J over the stationary points in (0, T_max] and T_max.
 SteerResult solveDuration(const KinoState& from, const KinoState& to, const SteerOptions& o) {
   SteerResult r;
@@ -78,20 +108,29 @@ SteerResult solveDuration(const KinoState& from, const KinoState& to, const Stee
     return r;
   }
   const EnergyLaurent L = energyLaurent(from, to, o.variant);
-  if (L.isZero()) {
+  if (identicalStates(from, to, o.variant) || L.isZero()) {
     r.status = SteerStatus::kIdenticalStates;
     return r;
   }
   const double Tmax = o.max_duration_s;
-  const core::RootSet roots = core::realRootsInInterval(stationarity(L, o.rho), 0.0, Tmax);
+  const core::Polynomial p = stationarity(L, o.rho);
+  double T = 0.0, E = 0.0;
+  if (certifiedSingleMinimum(p, L, o.rho, Tmax, T, E)) {
+    r.status = SteerStatus::kOk;
+    r.duration = T;
+    r.jerk_energy = E;
+    r.cost = o.rho * T + 0.5 * E;
+    return r;
+  }
+  const core::RootSet roots = core::realRootsInInterval(p, 0.0, Tmax);
   double bestT = 0.0, bestE = 0.0, bestJ = std::numeric_limits<double>::infinity();
-  for (const double T : roots) {
-    const double E = L.at(T);
-    const double J = o.rho * T + 0.5 * E;
+  for (const double t : roots) {
+    const double e = L.at(t);
+    const double J = o.rho * t + 0.5 * e;
     if (J < bestJ) {
       bestJ = J;
-      bestT = T;
-      bestE = E;
+      bestT = t;
+      bestE = e;
     }
   }
   const double Emax = L.at(Tmax);
@@ -115,10 +154,14 @@ SteerResult solveDuration(const KinoState& from, const KinoState& to, const Stee
 
 const char* toString(SteerStatus s) {
   switch (s) {
-    case SteerStatus::kOk: return "ok";
-    case SteerStatus::kIdenticalStates: return "identical states";
-    case SteerStatus::kNoRootInRange: return "no optimal duration in (0, T_max]";
-    case SteerStatus::kInvalidInput: return "invalid input (non-finite state, rho <= 0 or T_max <= 0)";
+    case SteerStatus::kOk:
+      return "ok";
+    case SteerStatus::kIdenticalStates:
+      return "identical states";
+    case SteerStatus::kNoRootInRange:
+      return "no optimal duration in (0, T_max]";
+    case SteerStatus::kInvalidInput:
+      return "invalid input (non-finite state, rho <= 0 or T_max <= 0)";
   }
   return "unknown";
 }
@@ -169,8 +212,15 @@ SteerResult steerCost(const KinoState& from, const KinoState& to, const SteerOpt
 
 SteerResult steer(const KinoState& from, const KinoState& to, const SteerOptions& options) {
   SteerResult r = solveDuration(from, to, options);
-  if (r.status == SteerStatus::kOk || r.status == SteerStatus::kNoRootInRange)
+  if (r.status == SteerStatus::kOk || r.status == SteerStatus::kNoRootInRange) {
     r.segment = minimumJerkSegment(from, to, r.duration, options.variant);
+  } else if (r.status == SteerStatus::kIdenticalStates) {
+    // The zero-duration edge: the state itself (the free acceleration is the other end's).
+    r.segment.duration = 0.0;
+    r.segment.coeffs.col(0) = from.p;
+    r.segment.coeffs.col(1) = from.v;
+    r.segment.coeffs.col(2) = 0.5 * (options.variant == BoundaryVariant::kStartAccelerationFree ? to.a : from.a);
+  }
   return r;
 }
 

@@ -2,21 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "ompl_kino_ro/core/real_roots.h"
 
 namespace ompl_kino_ro::dynamics {
 namespace {
 
-constexpr double binomial(int n, int k) {
-  double r = 1.0;
-  for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
-  return r;
-}
+// Power coefficients (ascending, local time) of derivative `order` of each axis: degree 5 - order.
+using Coeffs = Eigen::Matrix<double, 3, 6>;
 
-// Coefficients (ascending, in local time) of derivative `order` of each axis: degree 5 - order.
-Eigen::Matrix<double, 3, 6> derivativeCoefficients(const core::PolySegment& s, int order) {
-  Eigen::Matrix<double, 3, 6> d = Eigen::Matrix<double, 3, 6>::Zero();
+Coeffs derivativeCoefficients(const core::PolySegment& s, int order) {
+  Coeffs d = Coeffs::Zero();
   for (int i = order; i <= 5; ++i) {
     double f = 1.0;
     for (int k = 0; k < order; ++k) f *= (i - k);
@@ -25,29 +23,14 @@ Eigen::Matrix<double, 3, 6> derivativeCoefficients(const core::PolySegment& s, i
   return d;
 }
 
-// Upper bound on max |q(t)| over [0, T] for the 3-D polynomial q of degree n: the curve lies in
-// the convex hull of its Bernstein control points, so max_j |β_j| bounds it.
-double bernsteinBound(const Eigen::Matrix<double, 3, 6>& q, int n, double T) {
-  Eigen::Matrix<double, 3, 6> b;
-  double Ti = 1.0;
-  for (int i = 0; i <= n; ++i, Ti *= T) b.col(i) = q.col(i) * Ti;  // power basis on u = t/T
-  double best = 0.0;
-  for (int j = 0; j <= n; ++j) {
-    Eigen::Vector3d beta = Eigen::Vector3d::Zero();
-    for (int i = 0; i <= j; ++i) beta += b.col(i) * (binomial(j, i) / binomial(n, i));
-    best = std::max(best, beta.squaredNorm());
-  }
-  return std::sqrt(best);
-}
-
-Eigen::Vector3d evaluate(const Eigen::Matrix<double, 3, 6>& q, int n, double t) {
+Eigen::Vector3d evaluate(const Coeffs& q, int n, double t) {
   Eigen::Vector3d r = q.col(n);
   for (int i = n - 1; i >= 0; --i) r = r * t + q.col(i);
   return r;
 }
 
-// Exact max |q(t)| on [0, T]: endpoints and the roots of d/dt |q|² / 2 = q·q'.
-double exactMaxNorm(const Eigen::Matrix<double, 3, 6>& q, int n, double T) {
+// Exact max |q(t)| on [0, T]: endpoints and the roots of d/dt |q|² / 2 = q·q' (degree 2n - 1).
+double exactMaxNorm(const Coeffs& q, int n, double T) {
   core::Polynomial dot;
   for (int k = 0; k < 3; ++k) {
     core::Polynomial qk, dk;
@@ -60,14 +43,72 @@ double exactMaxNorm(const Eigen::Matrix<double, 3, 6>& q, int n, double T) {
   return std::sqrt(best);
 }
 
+// Power-to-Bernstein weights C(j, i) / C(n, i), n <= 4.
+struct BernsteinWeights {
+  double w[5][5][5] = {};
+  constexpr BernsteinWeights() {
+    double binom[5][5] = {};
+    for (int m = 0; m < 5; ++m) {
+      binom[m][0] = 1.0;
+      for (int i = 1; i <= m; ++i) binom[m][i] = binom[m - 1][i - 1] + (i < m ? binom[m - 1][i] : 0.0);
+    }
+    for (int n = 0; n < 5; ++n)
+      for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= j; ++i) w[n][j][i] = binom[j][i] / binom[n][i];
+  }
+};
+constexpr BernsteinWeights kBernstein{};
+
+// Bernstein control points (columns 0..n) of q on [0, T].
+Coeffs bernsteinPoints(const Coeffs& q, int n, double T) {
+  Coeffs a, b = Coeffs::Zero();
+  double Ti = 1.0;
+  for (int i = 0; i <= n; ++i, Ti *= T) a.col(i) = q.col(i) * Ti;  // power basis in u = t / T
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= j; ++i) b.col(j) += kBernstein.w[n][j][i] * a.col(i);
+  return b;
+}
+
+enum class Decision { kWithin, kViolated, kUndecided };
+
+// Is |q| <= limit on the piece with control points b? The curve lies in the convex hull of its
+// control points (all within the ball: yes), and the end control points are curve points (one
+// outside: no). Otherwise halve the piece (de Casteljau) and decide both halves; after `depth`
+// halvings the piece is left undecided (its maximum is within rounding of the limit, or the curve
+// grazes it) for the exact check.
+Decision decide(const Coeffs& b, int n, double l2, int depth) {
+  double hull = 0.0;
+  for (int j = 0; j <= n; ++j) hull = std::max(hull, b.col(j).squaredNorm());
+  if (hull <= l2) return Decision::kWithin;
+  if (b.col(0).squaredNorm() > l2 || b.col(n).squaredNorm() > l2) return Decision::kViolated;
+  if (depth == 0) return Decision::kUndecided;
+  Coeffs left, right, w = b;
+  for (int r = 0; r <= n; ++r) {
+    left.col(r) = w.col(0);
+    right.col(n - r) = w.col(n - r);
+    for (int j = 0; j < n - r; ++j) w.col(j) = 0.5 * (w.col(j) + w.col(j + 1));
+  }
+  const Decision l = decide(left, n, l2, depth - 1);
+  if (l == Decision::kViolated) return l;
+  const Decision r = decide(right, n, l2, depth - 1);
+  if (r != Decision::kWithin) return r;
+  return l;
+}
+
+void checkSegment(const core::PolySegment& s) {
+  if (!(s.duration >= 0.0)) throw std::invalid_argument("derivative limits: segment duration must be >= 0");
+}
+
+void checkLimit(double limit) {
+  if (!(limit >= 0.0)) throw std::invalid_argument("derivative limits: a limit must be >= 0 (or +inf)");
+}
+
 bool derivativeWithin(const core::PolySegment& s, int order, double limit) {
+  if (limit == std::numeric_limits<double>::infinity()) return true;
   const int n = 5 - order;
-  const auto q = derivativeCoefficients(s, order);
-  if (bernsteinBound(q, n, s.duration) <= limit) return true;
-  const double l2 = limit * limit;
-  if (evaluate(q, n, 0.0).squaredNorm() > l2 || evaluate(q, n, s.duration).squaredNorm() > l2 ||
-      evaluate(q, n, 0.5 * s.duration).squaredNorm() > l2)
-    return false;
+  const Coeffs q = derivativeCoefficients(s, order);
+  const Decision d = decide(bernsteinPoints(q, n, s.duration), n, limit * limit, 6);
+  if (d != Decision::kUndecided) return d == Decision::kWithin;
   return exactMaxNorm(q, n, s.duration) <= limit;
 }
 
@@ -75,6 +116,8 @@ bool derivativeWithin(const core::PolySegment& s, int order, double limit) {
 
 double maxDerivativeNorm(const core::PolySegment& s, int order) {
   if (order < 1 || order > 3) throw std::invalid_argument("maxDerivativeNorm: order must be 1, 2 or 3");
+  checkSegment(s);
+  if (!s.coeffs.allFinite()) return std::numeric_limits<double>::quiet_NaN();
   return exactMaxNorm(derivativeCoefficients(s, order), 5 - order, s.duration);
 }
 
@@ -94,8 +137,14 @@ SegmentMaxima trajectoryMaxima(const core::PiecewiseTrajectory& t) {
 }
 
 bool withinLimits(const core::PolySegment& s, const DynamicLimits& limits) {
-  // Jerk first: cheapest (degree 3) and the most often violated by short steer edges.
-  return derivativeWithin(s, 3, limits.j_max) && derivativeWithin(s, 2, limits.a_max) &&
+  checkSegment(s);
+  checkLimit(limits.v_max);
+  checkLimit(limits.a_max);
+  checkLimit(limits.j_max);
+  if (!s.coeffs.allFinite()) return false;
+  // Acceleration first: on random steer edges (30 m box, |v| <= 7, |a| <= 5) it is the limit
+  // violated most often; then jerk, then velocity.
+  return derivativeWithin(s, 2, limits.a_max) && derivativeWithin(s, 3, limits.j_max) &&
          derivativeWithin(s, 1, limits.v_max);
 }
 

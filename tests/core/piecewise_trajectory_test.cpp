@@ -197,8 +197,7 @@ TEST(PiecewiseTrajectory, LengthOfStraightLines) {
   PolySegment still;
   still.duration = 1.0;
   still.coeffs.col(0) = Eigen::Vector3d(5, 5, 5);
-  EXPECT_NEAR(PiecewiseTrajectory({mono, still, rev, wig}).length(), 14.0 + 4.5 + expected,
-              1e-9 * (18.5 + expected));
+  EXPECT_NEAR(PiecewiseTrajectory({mono, still, rev, wig}).length(), 14.0 + 4.5 + expected, 1e-9 * (18.5 + expected));
   EXPECT_EQ(PiecewiseTrajectory().length(), 0.0);
 }
 

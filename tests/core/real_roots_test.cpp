@@ -118,8 +118,8 @@ TEST(RealRoots, KnownExactCases) {
 }
 
 TEST(RealRoots, DegenerateArguments) {
-  EXPECT_EQ(realRootsInInterval(Polynomial(), 0.0, 1.0).count, 0);        // zero polynomial
-  EXPECT_EQ(realRootsInInterval(Polynomial({2.0}), 0.0, 1.0).count, 0);   // nonzero constant
+  EXPECT_EQ(realRootsInInterval(Polynomial(), 0.0, 1.0).count, 0);         // zero polynomial
+  EXPECT_EQ(realRootsInInterval(Polynomial({2.0}), 0.0, 1.0).count, 0);    // nonzero constant
   EXPECT_EQ(realRootsInInterval(Polynomial({-1, 1}), 2.0, 0.0).count, 0);  // lo > hi
   EXPECT_EQ(realRootsInInterval(Polynomial({-1, 1}), 1.0, 1.0).count, 0);  // empty interval
   // Leading zeros are trimmed: 0 t^7 + ... + (t - 2) has the single root 2.

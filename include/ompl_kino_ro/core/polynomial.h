@@ -35,6 +35,9 @@ class Polynomial {
   Polynomial operator*(const Polynomial& o) const;
   /// q(t) = p(t + shift) (Taylor shift), used to re-expand a piece around a split point.
   Polynomial shifted(double shift) const;
+  /// Quotient of p(t) / (t - root) by synthetic division (the remainder p(root) is dropped):
+  /// removes a known root. Degree one less (the zero polynomial for a constant).
+  Polynomial deflated(double root) const;
 
  private:
   Coefficients c_;

@@ -28,4 +28,27 @@ RootSet realRootsInInterval(const Polynomial& p, double lo, double hi);
 /// Upper bound on the absolute value of every real root (Cauchy bound); +inf for p == 0.
 double cauchyRootBound(const Polynomial& p);
 
+/// Bounds on the positive real roots of p: every positive root r has lower <= r <= upper.
+/// Lagrange-type bounds on p and on its reversal t^d p(1/t), each within a small factor (<= ~6)
+/// of the extreme positive root. upper == 0: p has no positive root (Descartes' rule of signs);
+/// lower == 0 when p(0) == 0. For p of degree 0 both are 0.
+struct RootBounds {
+  double lower = 0.0;
+  double upper = 0.0;
+};
+RootBounds positiveRootBounds(const Polynomial& p);
+
+/// A root of p in (a, b), given that p(a) and p(b) are nonzero and of opposite signs: Newton's
+/// method safeguarded by the bracket, to ~2 eps relative. Throws std::invalid_argument if there is
+/// no such sign change (or a >= b).
+double rootInBracket(const Polynomial& p, double a, double b);
+
+/// Certificate that `root` (a root of p, e.g. from rootInBracket) is the only real root of p in
+/// [lo, hi]: true if p provably has no root in [lo, hi] farther than 1e-12 |root| from `root`.
+/// Method: p(t) = (t - root) q(t) + p(root); q's Bernstein coefficients on [lo, hi] all of one
+/// sign bound |q| from below there, with margins for every rounding error, so p can vanish only
+/// where |t - root| <= |p(root)| / min |q|. False means undecided (another root, a near-multiple
+/// root, or q too close to zero on the interval), not that another root exists.
+bool isOnlyRootIn(const Polynomial& p, double root, double lo, double hi);
+
 }  // namespace ompl_kino_ro::core

@@ -15,22 +15,22 @@ namespace ompl_kino_ro::dynamics {
 
 /// Which boundary values are fixed.
 enum class BoundaryVariant {
-  kFullyConstrained,   ///< p, v, a fixed at both ends (ACC_KNOWN)
+  kFullyConstrained,       ///< p, v, a fixed at both ends (ACC_KNOWN)
   kEndAccelerationFree,    ///< end acceleration free; natural condition j(T) = 0 (ACC_UNKNOWN)
   kStartAccelerationFree,  ///< start acceleration free; natural condition j(0) = 0
 };
 
 enum class SteerStatus {
   kOk,
-  kIdenticalStates,        ///< start == goal: zero duration, zero cost (no motion needed)
-  kNoRootInRange,          ///< J(T) has no stationary point in (0, T_max]: the optimum lies beyond T_max
-  kInvalidInput,           ///< a non-finite entry, ρ <= 0 or T_max <= 0
+  kIdenticalStates,  ///< start == goal: zero duration, zero cost (no motion needed)
+  kNoRootInRange,    ///< J(T) has no stationary point in (0, T_max]: the optimum lies beyond T_max
+  kInvalidInput,     ///< a non-finite entry, ρ <= 0 or T_max <= 0
 };
 
 const char* toString(SteerStatus s);
 
 struct SteerOptions {
-  double rho = 50.0;             ///< time weight ρ of J = ∫(ρ + ½|j|²)dt (1/s^?: cost units per s)
+  double rho = 50.0;              ///< time weight ρ of J = ∫(ρ + ½|j|²)dt (1/s^?: cost units per s)
   double max_duration_s = 100.0;  ///< T_max: τ* is searched in (0, T_max]
   BoundaryVariant variant = BoundaryVariant::kFullyConstrained;
 };
@@ -51,7 +51,8 @@ core::PolySegment minimumJerkSegment(const KinoState& from, const KinoState& to,
 double costForDuration(const KinoState& from, const KinoState& to, double T, double rho, BoundaryVariant variant);
 
 /// The stationarity polynomial T⁶ J'(T)/ρ (degree 6); its positive roots are τ* candidates.
-core::Polynomial stationarityPolynomial(const KinoState& from, const KinoState& to, double rho, BoundaryVariant variant);
+core::Polynomial stationarityPolynomial(const KinoState& from, const KinoState& to, double rho,
+                                        BoundaryVariant variant);
 
 /// Optimal duration and trajectory: τ* = global minimiser of J over (0, T_max].
 SteerResult steer(const KinoState& from, const KinoState& to, const SteerOptions& options = {});

@@ -3,9 +3,16 @@
 //
 // max |v| over [0,T]: candidates are 0, T and the roots of d/dt |v|² = 2 v·a (degree 7),
 // likewise a·j (degree 5) for |a| and j·s (degree 3) for |j|. No sampling.
-// The limit test first tries a conservative bound (the convex hull of the Bernstein control
-// points of each derivative contains the curve, so max |b_i| bounds max |v|); only when the
-// bound does not decide it computes the exact maximum.
+// The limit test decides by Bernstein subdivision: a derivative curve lies in the convex hull of
+// its Bernstein control points (all inside the ball |x| <= limit: within), and its end control
+// points are curve points (one outside: violated); otherwise the piece is halved (de Casteljau),
+// at most 6 times, and only a piece still undecided then (its maximum within ~1e-3 of the limit)
+// gets the exact maximum. The answer is therefore the exact one: withinLimits(s, l) ==
+// (maxDerivativeNorm(s, k) <= limit_k for k = 1, 2, 3), up to rounding at exact ties.
+//
+// Input: a segment duration must be >= 0 and a limit >= 0 (+inf disables that limit); otherwise
+// std::invalid_argument. A segment with a non-finite coefficient is never within limits, and
+// its maxima are NaN.
 
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
