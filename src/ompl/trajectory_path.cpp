@@ -2,6 +2,7 @@
 
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <Eigen/LU>
 #include <cmath>
 #include <ostream>
 #include <stdexcept>
@@ -25,10 +26,21 @@ dynamics::KinoState referenceState(const core::PiecewiseTrajectory& traj, double
   return {p + v * d + 0.5 * a * d * d, v + a * d, a};
 }
 
-// Feedback gains of u = ū + λ³ e_p + 3λ² e_v + 3λ e_a (triple pole at -λ): the re-propagated
-// states track the exact ones instead of drifting. λ dt = 0.1 at dt = 0.02 s, well inside the
-// discrete stability region; the corrections are ~1e-6 m/s³ because the errors are tiny.
-constexpr double kLambdaDt = 0.1;
+// State feedback u = ū + K (x_ref - x) per axis, K by Ackermann's formula for the discrete triple
+// integrator x+ = A x + B u (A = [1 dt dt²/2; 0 1 dt; 0 0 1], B = [dt³/6; dt²/2; dt]) with all
+// three closed-loop poles at z = kPole: the re-propagated states track the exact trajectory
+// instead of drifting (open-loop step averaging drifts by ~4e-4 m over 5 s, notes §1.7).
+constexpr double kPole = 0.3;
+
+Eigen::RowVector3d feedbackGain(double dt) {
+  Eigen::Matrix3d A;
+  A << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, 1;
+  const Eigen::Vector3d B(dt * dt * dt / 6, dt * dt / 2, dt);
+  Eigen::Matrix3d C;
+  C << B, A * B, A * A * B;
+  const Eigen::Matrix3d M = A - kPole * Eigen::Matrix3d::Identity();
+  return Eigen::RowVector3d(0, 0, 1) * C.inverse() * (M * M * M);
+}
 
 }  // namespace
 
@@ -41,8 +53,7 @@ TrajectoryPath::TrajectoryPath(const oc::SpaceInformationPtr& si, core::Piecewis
   if (!(dt > 0)) throw std::invalid_argument("TrajectoryPath: the propagation step size must be > 0 (call setup())");
   const double T = trajectory_.duration();
   const auto steps = static_cast<std::size_t>(std::max(1.0, std::ceil(T / dt - 1e-9)));
-  const double lambda = kLambdaDt / dt;
-  const double kp = lambda * lambda * lambda, kv = 3 * lambda * lambda, ka = 3 * lambda;
+  const Eigen::RowVector3d K = feedbackGain(dt);
 
   ob::State* x = si->allocState();
   fromKinoState(referenceState(trajectory_, 0.0), x);
@@ -52,7 +63,7 @@ TrajectoryPath::TrajectoryPath(const oc::SpaceInformationPtr& si, core::Piecewis
     const dynamics::KinoState next_ref = referenceState(trajectory_, static_cast<double>(k + 1) * dt);
     const dynamics::KinoState cur = toKinoState(x);
     const Eigen::Vector3d u =
-        (next_ref.a - ref.a) / dt + kp * (ref.p - cur.p) + kv * (ref.v - cur.v) + ka * (ref.a - cur.a);
+        (next_ref.a - ref.a) / dt + K(0) * (ref.p - cur.p) + K(1) * (ref.v - cur.v) + K(2) * (ref.a - cur.a);
     oc::Control* c = si->allocControl();
     double* cv = c->as<oc::RealVectorControlSpace::ControlType>()->values;
     for (int i = 0; i < 3; ++i) cv[i] = u[i];

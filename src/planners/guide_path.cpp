@@ -50,7 +50,11 @@ class GuideGrid {
   }
   void forcePassable(std::size_t i) { state_[i] = 1; }
   bool passable(std::size_t i) {
-    if (state_[i] == 0) state_[i] = world_.clearance(center(cell(i))) > -margin_ ? 1 : 2;
+    if (state_[i] == 0) {
+      // One grid lookup decides most cells; only near obstacles is the (analytic) clearance needed.
+      const Eigen::Vector3d c = center(cell(i));
+      state_[i] = (world_.clearanceLowerBound(c) > -margin_ || world_.clearance(c) > -margin_) ? 1 : 2;
+    }
     return state_[i] == 1;
   }
   // Every cell the segment a-b crosses (sampled at h/2) is passable.

@@ -30,7 +30,7 @@ namespace oc = ::ompl::control;
 namespace {
 
 // Planned edges keep this relative distance from the limits, so that the PathControl states
-// (re-propagated, ~1e-7 off the exact trajectory) still pass the validity checker.
+// (re-propagated, a few 1e-5 off the exact trajectory) still pass the validity checker.
 constexpr double kLimitMargin = 1e-3;
 
 void requireRange(double v, double lo, double hi, const char* what) {

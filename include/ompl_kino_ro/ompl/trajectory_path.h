@@ -4,8 +4,8 @@
 //
 // The PathControl part is one jerk control per propagation step dt (the SpaceInformation's
 // propagation step size): u_k = (a(t_{k+1}) - a(t_k))/dt, the step average of the exact jerk, plus
-// a tiny state feedback toward the exact trajectory that keeps the re-propagated states within
-// ~1e-7 of it (open-loop averaging drifts by ~4e-4 m over 5 s). The states are produced by the
+// a state feedback toward the exact trajectory that keeps the re-propagated states within a few 1e-5 m
+// of it (open-loop averaging drifts by ~4e-4 m over 5 s). The states are produced by the
 // SpaceInformation's own propagation, so PathControl::check() passes. The last step ends at
 // ceil(T/dt)·dt >= T; past T the reference continues with zero jerk (for a goal at rest it stays
 // put). The exact segments are authoritative: use trajectory() for anything quantitative.
