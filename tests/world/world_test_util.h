@@ -52,3 +52,36 @@ inline Eigen::Vector3d nearSurfacePoint(std::mt19937_64& rng, const World& w, do
 }
 
 }  // namespace okr_test
+
+#include "ompl_kino_ro/core/piecewise_trajectory.h"
+
+namespace okr_test {
+
+/// The quintic with p, v, a given at t = 0 and t = T (closed-form Hermite solution).
+inline ompl_kino_ro::core::PolySegment quinticSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0,
+                                                      const Eigen::Vector3d& a0, const Eigen::Vector3d& p1,
+                                                      const Eigen::Vector3d& v1, const Eigen::Vector3d& a1, double T) {
+  ompl_kino_ro::core::PolySegment s;
+  s.duration = T;
+  const Eigen::Vector3d d = p1 - (p0 + v0 * T + 0.5 * a0 * T * T);
+  const Eigen::Vector3d dv = (v1 - (v0 + a0 * T)) * T;
+  const Eigen::Vector3d da = (a1 - a0) * T * T;
+  s.coeffs.col(0) = p0;
+  s.coeffs.col(1) = v0;
+  s.coeffs.col(2) = 0.5 * a0;
+  s.coeffs.col(3) = (10 * d - 4 * dv + 0.5 * da) / std::pow(T, 3);
+  s.coeffs.col(4) = (-15 * d + 7 * dv - da) / std::pow(T, 4);
+  s.coeffs.col(5) = (6 * d - 3 * dv + 0.5 * da) / std::pow(T, 5);
+  return s;
+}
+
+/// The straight line p0 + v t, t in [0, T].
+inline ompl_kino_ro::core::PolySegment lineSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& v, double T) {
+  ompl_kino_ro::core::PolySegment s;
+  s.duration = T;
+  s.coeffs.col(0) = p0;
+  s.coeffs.col(1) = v;
+  return s;
+}
+
+}  // namespace okr_test

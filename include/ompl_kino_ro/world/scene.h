@@ -11,10 +11,10 @@
 namespace ompl_kino_ro::world {
 
 struct Scene {
-  std::string name;                          ///< "forest", "cave", "corridor", "walls", or the file name
+  std::string name;  ///< "forest", "cave", "corridor", "walls", or the file name
   Bounds bounds;
-  double resolution = 0.1;                   ///< m
-  double robot_radius = 0.3;                 ///< m
+  double resolution = 0.1;    ///< m
+  double robot_radius = 0.3;  ///< m
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();
   unsigned long seed = 1;
