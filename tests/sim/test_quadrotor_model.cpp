@@ -50,7 +50,8 @@ TEST(QuadrotorModel, FreeFallMatchesGravity) {
 TEST(QuadrotorModel, DragGivesTheTerminalVelocity) {
   QuadrotorParams p;
   p.motor_time_constant_s = 0.0;
-  const QuadrotorState x = integrate(QuadrotorState::hover({0, 0, 0}, 0.0, p), Eigen::Vector4d::Zero(), 30.0, p, {});
+  const QuadrotorState x =
+      integrate(QuadrotorState::hover({0, 0, 0}, 0.0, p), Eigen::Vector4d::Zero(), 30.0, p, {}, 1e-2);
   // m g = c v_t²  ->  v_t = sqrt(m g / c) ≈ 21.3 m/s.
   EXPECT_NEAR(-x.velocity.z(), std::sqrt(p.mass_kg * p.gravity_mps2 / p.drag_coefficient), 1e-3);
 }

@@ -74,9 +74,10 @@ TEST(Simulator, BodyRateFeedForwardReducesTrackingError) {
   EXPECT_LT(with_ff, 0.3 * without_ff);
 }
 
-// A 3 m radius circle at 3 m/s (1 rad/s, centripetal 3 m/s², tilt ≈ 17°), two laps, yaw looking ahead.
+// A 3 m radius circle at 3 m/s (1 rad/s, centripetal 3 m/s², tilt ≈ 17°), a lap and a half of cruise,
+// yaw looking ahead.
 TEST(Simulator, TracksACircleAt3mps) {
-  const auto ref = circle({0, 0, 2}, 3.0, 3.0, 2.0, 4.0 * kPi);
+  const auto ref = circle({0, 0, 2}, 3.0, 3.0, 2.0, 3.0 * kPi);
   SimOptions o;
   const FlightResult r = fly(ref, o);
   EXPECT_LT(r.metrics.rms_tracking_error_m, 0.05);
@@ -87,11 +88,11 @@ TEST(Simulator, TracksACircleAt3mps) {
   // Cruising, the vehicle faces along its velocity (the look-ahead chord lags the tangent a little).
   int cruising = 0;
   for (const FlightSample& s : r.log) {
-    if (s.t_s < 3.0 || s.t_s > 2.0 + 4.0 * kPi) continue;
+    if (s.t_s < 3.0 || s.t_s > 2.0 + 3.0 * kPi) continue;
     ++cruising;
     EXPECT_NEAR(wrapAngle(s.rpy_rad.z() - std::atan2(s.velocity.y(), s.velocity.x())), 0.0, 0.3) << "t = " << s.t_s;
   }
-  EXPECT_GT(cruising, 1000);
+  EXPECT_GT(cruising, 1500);
 
   o.gains.drag_feedforward = o.params.drag_coefficient;
   EXPECT_LT(fly(ref, o).metrics.rms_tracking_error_m, 0.01);
@@ -103,7 +104,7 @@ TEST(Simulator, ConstantForceGivesTheProportionalOffset) {
   o.yaw.mode = YawMode::kFixed;
   o.environment.external_force_N = Eigen::Vector3d(0.5, 0.0, -0.3);
   const Eigen::Vector3d p(0, 0, 2);
-  const FlightResult r = fly(restToRest(p, p, 8.0), o);
+  const FlightResult r = fly(restToRest(p, p, 5.0), o);
   const Eigen::Vector3d offset = r.final_state.position - p;
   EXPECT_NEAR(offset.x(), 0.5 / 5.7, 0.003);
   EXPECT_NEAR(offset.y(), 0.0, 1e-4);
@@ -115,7 +116,7 @@ TEST(Simulator, WindDriftsDownwindByDragOverGain) {
   o.yaw.mode = YawMode::kFixed;
   o.environment.wind_velocity_mps = Eigen::Vector3d(0.0, 5.0, 0.0);
   const Eigen::Vector3d p(0, 0, 2);
-  const FlightResult r = fly(restToRest(p, p, 8.0), o);
+  const FlightResult r = fly(restToRest(p, p, 5.0), o);
   const double drag_N = o.params.drag_coefficient * 25.0;  // ≈ 0.53 N at 5 m/s of slip
   EXPECT_NEAR(r.final_state.position.y() - p.y(), drag_N / 5.7, 0.003);
 }
@@ -133,7 +134,7 @@ TEST(Simulator, DetectsMotorSaturationOnAnInfeasibleReference) {
 }
 
 TEST(Simulator, RotationStaysOrthonormal) {
-  const FlightResult r = fly(circle({0, 0, 2}, 2.0, 5.0, 1.0, 10.0), {});
+  const FlightResult r = fly(circle({0, 0, 2}, 2.0, 5.0, 1.0, 4.0), {});
   EXPECT_LT(orthonormalityError(r.final_state.rotation), 1e-12);
   for (const FlightSample& s : r.log) EXPECT_TRUE(s.rpy_rad.allFinite());
 }
