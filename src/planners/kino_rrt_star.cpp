@@ -7,6 +7,7 @@
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl/util/String.h>
+#include <algorithm>
 #include <cmath>
 
 #include "ompl_kino_ro/ompl/time_jerk_objective.h"
@@ -276,6 +277,26 @@ void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
   data.properties["validation time REAL"] = ::ompl::toString(stats_.validation_time_s);
   data.properties["steer calls per sample REAL"] = ::ompl::toString(stats_.steerCallsPerSample());
   data.properties["improvements INTEGER"] = std::to_string(stats_.improvements);
+}
+
+bool KinoRRTstar::treeIsConsistent() const {
+  const auto same = [](const dynamics::KinoState& x, const dynamics::KinoState& y) {
+    return (x.p - y.p).norm() < 1e-6 && (x.v - y.v).norm() < 1e-6 && (x.a - y.a).norm() < 1e-6;
+  };
+  for (const TreeNode& n : tree_.nodes()) {
+    if (!n.parent) {
+      if (n.cost != 0.0) return false;
+      continue;
+    }
+    if (std::abs(n.cost - (n.parent->cost + n.edge.cost)) > 1e-9 * std::max(1.0, n.cost)) return false;
+    const auto& segs = n.edge.trajectory.segments();
+    if (segs.empty() || !same(dynamics::stateAt(segs.front(), 0.0), n.parent->x) ||
+        !same(dynamics::stateAt(segs.back(), segs.back().duration), n.x))
+      return false;
+    const auto& c = n.parent->children;
+    if (std::find(c.begin(), c.end(), &n) == c.end()) return false;
+  }
+  return true;
 }
 
 // --- solutions --------------------------------------------------------------------------------

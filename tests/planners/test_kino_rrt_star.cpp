@@ -1,0 +1,188 @@
+// KinoRRTstar: solutions that pass the independent check, honest statuses, OMPL conventions
+// (params, progress properties, planner data, clear), goal regions, and a consistent tree.
+#include <gtest/gtest.h>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
+
+#include "../ompl/test_util.h"
+#include "ompl_kino_ro/dynamics/derivative_limits.h"
+#include "ompl_kino_ro/ompl/kino_setup.h"
+#include "ompl_kino_ro/ompl/time_jerk_objective.h"
+#include "ompl_kino_ro/ompl/trajectory_path.h"
+#include "ompl_kino_ro/ompl/trajectory_validator.h"
+#include "ompl_kino_ro/planners/kino_rrt_star.h"
+
+namespace ob = ompl::base;
+using namespace ompl_kino_ro;
+
+namespace {
+
+std::shared_ptr<planners::KinoRRTstar> plannerFor(adapters::KinoSetup& ss, bool ro, unsigned long seed) {
+  auto p = std::make_shared<planners::KinoRRTstar>(ss.getSpaceInformation());
+  p->setRegionalOptimization(ro);
+  p->setSeed(seed);
+  ss.setPlanner(p);
+  return p;
+}
+
+// A 20 m wide slab wall at x = 10 with a narrow window (1.2 m x 1.2 m) off the straight line.
+std::shared_ptr<world::World> windowWorld() {
+  world::Bounds b;
+  b.min = {0, -5, 0};
+  b.max = {20, 5, 3};
+  std::vector<world::Obstacle> o = {
+      world::Obstacle::box({10, -2.2, 1.5}, {0.4, 5.6, 3}),    // y in [-5, 0.6]
+      world::Obstacle::box({10, 3.9, 1.5}, {0.4, 2.2, 3}),     // y in [2.8, 5]
+      world::Obstacle::box({10, 1.7, 0.45}, {0.4, 2.2, 0.9}),  // below the window
+      world::Obstacle::box({10, 1.7, 2.55}, {0.4, 2.2, 0.9}),  // above the window
+  };
+  return std::make_shared<world::World>(b, o);
+}
+
+}  // namespace
+
+TEST(KinoRRTstar, DirectShotInAnEmptyWorld) {
+  auto ss = adapters::makeSetup(okr_test::emptyWorld(), dynamics::KinoState::atRest({2, 0, 1}),
+                                dynamics::KinoState::atRest({12, 1, 2}));
+  auto p = plannerFor(*ss, true, 1);
+  ASSERT_EQ(ss->solve(0.2), ob::PlannerStatus::EXACT_SOLUTION);
+  auto path = ss->trajectoryPath();
+  ASSERT_TRUE(path);
+  EXPECT_TRUE(path->check());
+  EXPECT_EQ(path->segments().size(), 1u);
+  EXPECT_TRUE(p->statistics().validated);
+  EXPECT_GE(p->statistics().first_solution_time_s, 0.0);
+  // The direct steer is the global optimum: J equals J* of start -> goal.
+  const double J = adapters::trajectoryCost(path->trajectory(), 50.0);
+  EXPECT_NEAR(J,
+              ss->timeJerkObjective()
+                  ->motionCost(ss->getProblemDefinition()->getStartState(0),
+                               ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState())
+                  .value(),
+              1e-6 * J);
+}
+
+class ThroughAWindow : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ThroughAWindow, ExactSolutionsPassTheIndependentCheck) {
+  const bool ro = GetParam();
+  auto world = windowWorld();
+  int solved = 0;
+  for (unsigned long seed = 1; seed <= 3; ++seed) {
+    auto ss = adapters::makeSetup(world, dynamics::KinoState::atRest({2, -2, 1.5}),
+                                  dynamics::KinoState::atRest({18, -2, 1.5}));
+    auto p = plannerFor(*ss, ro, seed);
+    const ob::PlannerStatus st = ss->solve(0.5);
+    if (st != ob::PlannerStatus::EXACT_SOLUTION) {
+      EXPECT_EQ(st, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+      continue;
+    }
+    ++solved;
+    auto path = ss->trajectoryPath();
+    ASSERT_TRUE(path);
+    EXPECT_TRUE(path->check());
+    const adapters::TrajectoryValidator v(world, ss->limits());
+    const auto report = v.validate(path->trajectory(), ss->startState(), ss->goalState());
+    EXPECT_TRUE(report.valid) << report.message;
+    EXPECT_TRUE(p->statistics().validated);
+    // Anytime: the returned cost is no worse than the first solution's.
+    EXPECT_LE(adapters::trajectoryCost(path->trajectory(), 50.0), p->statistics().first_solution_cost * (1 + 1e-9));
+    EXPECT_GT(p->statistics().steerCallsPerSample(), 0.0);
+  }
+  EXPECT_GE(solved, 2) << (ro ? "RO on" : "RO off");
+}
+
+INSTANTIATE_TEST_SUITE_P(RoOnOff, ThroughAWindow, ::testing::Values(true, false));
+
+TEST(KinoRRTstar, TreeCostsStayConsistentAfterRewiring) {
+  auto ss = adapters::makeSetup(windowWorld(), dynamics::KinoState::atRest({2, -2, 1.5}),
+                                dynamics::KinoState::atRest({18, -2, 1.5}));
+  auto p = plannerFor(*ss, true, 7);
+  ss->solve(0.3);
+  ob::PlannerData data(ss->getSpaceInformation());
+  p->getPlannerData(data);
+  ASSERT_GT(data.numVertices(), 10u);
+  EXPECT_EQ(data.numEdges(), data.numVertices() - data.numStartVertices());
+  // Every node's cost = its parent's cost + the edge's J, and each edge joins the two states.
+  EXPECT_TRUE(p->treeIsConsistent()) << "costs or edges out of sync";
+}
+
+TEST(KinoRRTstar, ParamsAndProgressPropertiesFollowOmplConventions) {
+  auto ss = adapters::makeSetup(okr_test::emptyWorld(), dynamics::KinoState::atRest({2, 0, 1}),
+                                dynamics::KinoState::atRest({12, 1, 2}));
+  auto p = plannerFor(*ss, true, 1);
+  for (const char* name : {"rho", "v_max", "a_max", "j_max", "regional_optimization", "ro_pieces", "near_cost_bound",
+                           "max_near_candidates", "refine", "seed", "uniform_fraction", "guide_cell_size"})
+    EXPECT_TRUE(p->params().hasParam(name)) << name;
+  EXPECT_TRUE(p->params().setParam("regional_optimization", "0"));
+  EXPECT_FALSE(p->getRegionalOptimization());
+  EXPECT_TRUE(p->params().setParam("near_cost_bound", "1.5"));
+  EXPECT_DOUBLE_EQ(p->getNearCostBound(), 1.5);
+  const auto& props = p->getPlannerProgressProperties();
+  for (const char* name :
+       {"best cost REAL", "iterations INTEGER", "tree size INTEGER", "ro calls INTEGER", "ro successes INTEGER"})
+    ASSERT_TRUE(props.count(name)) << name;
+  for (const auto& [name, fn] : props) {
+    for (char c : name)
+      EXPECT_TRUE((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == ' ' || (c >= 'A' && c <= 'Z'));
+  }
+  const auto spec = p->getSpecs();
+  EXPECT_TRUE(spec.approximateSolutions && spec.optimizingPaths && spec.directed);
+  ss->solve(0.1);
+  EXPECT_NE(props.at("best cost REAL")(), "inf");
+  p->clear();
+  EXPECT_EQ(props.at("tree size INTEGER")(), "0");
+  EXPECT_EQ(props.at("iterations INTEGER")(), "0");
+  ob::PlannerData data(ss->getSpaceInformation());
+  p->getPlannerData(data);
+  EXPECT_EQ(data.numVertices(), 0u);
+}
+
+TEST(KinoRRTstar, HonestStatusesForInvalidProblems) {
+  auto world = windowWorld();
+  {
+    auto ss = adapters::makeSetup(world, dynamics::KinoState::atRest({10, -3, 1.5}),  // inside the wall
+                                  dynamics::KinoState::atRest({18, -2, 1.5}));
+    plannerFor(*ss, true, 1);
+    EXPECT_EQ(ss->solve(0.1), ob::PlannerStatus::INVALID_START);
+  }
+  {
+    auto ss = adapters::makeSetup(world, dynamics::KinoState::atRest({2, -2, 1.5}),
+                                  dynamics::KinoState::atRest({10, -3, 1.5}));
+    plannerFor(*ss, true, 1);
+    EXPECT_EQ(ss->solve(0.1), ob::PlannerStatus::INVALID_GOAL);
+  }
+  {
+    // A goal region that cannot be sampled: not a full goal state.
+    struct XGoal : ob::GoalRegion {
+      using ob::GoalRegion::GoalRegion;
+      double distanceGoal(const ob::State* s) const override {
+        return std::abs(s->as<ob::RealVectorStateSpace::StateType>()->values[0] - 18.0);
+      }
+    };
+    auto ss = adapters::makeSetup(world, dynamics::KinoState::atRest({2, -2, 1.5}),
+                                  dynamics::KinoState::atRest({18, -2, 1.5}));
+    ss->setGoal(std::make_shared<XGoal>(ss->getSpaceInformation()));
+    plannerFor(*ss, true, 1);
+    EXPECT_EQ(ss->solve(0.1), ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+  }
+}
+
+TEST(KinoRRTstar, SampleableGoalRegionsAreAccepted) {
+  auto ss = adapters::makeSetup(okr_test::emptyWorld(), dynamics::KinoState::atRest({2, 0, 1}),
+                                dynamics::KinoState::atRest({12, 1, 2}));
+  auto goals = std::make_shared<ob::GoalStates>(ss->getSpaceInformation());
+  ob::ScopedState<> g1(ss->getStateSpace()), g2(ss->getStateSpace());
+  adapters::fromKinoState(dynamics::KinoState::atRest({15, 3, 2}), g1.get());
+  adapters::fromKinoState(dynamics::KinoState::atRest({6, -1, 1}), g2.get());  // the nearer one
+  goals->addState(g1);
+  goals->addState(g2);
+  ss->setGoal(goals);
+  auto p = plannerFor(*ss, false, 3);
+  ASSERT_EQ(ss->solve(0.2), ob::PlannerStatus::EXACT_SOLUTION);
+  const auto& t = ss->trajectoryPath()->trajectory();
+  EXPECT_LT((t.position(t.duration()) - Eigen::Vector3d(6, -1, 1)).norm(), 1e-6);
+}
