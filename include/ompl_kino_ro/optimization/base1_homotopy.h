@@ -1,0 +1,43 @@
+#pragma once
+// Back-end baseline "Base 1" (paper §IV-D, Table II): TGK-Planner's "homotopy cost" refinement —
+// the same free-junction QP with smoothness and resemblance only, no obstacle information
+// (notes §8.4). Weights (λs, λr) = (100 - w, w) for w = w_first, w_first + w_step, ... < 100: the
+// first (smoothest) collision-free iterate is taken, durations enlarged with fixed boundary states
+// if it is over the limits. w = 100 would reproduce the input exactly (λs = 0), which is the
+// failure fallback, not a refinement, so the sweep stops before it.
+//
+// @par External documentation
+// H. Ye, W. Xu, et al., "TGK-Planner: An Efficient Topology Guided Kinodynamic Planner for
+// Autonomous Quadrotors", RA-L 2021; and the paper of this project, §IV-D.
+
+#include <memory>
+
+#include "ompl_kino_ro/dynamics/triple_integrator.h"
+#include "ompl_kino_ro/optimization/refine_result.h"
+#include "ompl_kino_ro/world/trajectory_checker.h"
+#include "ompl_kino_ro/world/world.h"
+
+namespace ompl_kino_ro::optimization {
+
+struct Base1Options {
+  double w_first = 90.0;  ///< first resemblance weight of the sweep (notes §8.4: 90)
+  double w_step = 1.0;    ///< sweep step (notes §8.4: 1): 10 QPs before enlargements
+  double enlarge_factor = 1.0 / 0.9;
+  int max_enlargements = 8;
+};
+
+class Base1Refiner {
+ public:
+  Base1Refiner(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits, double rho,
+               const Base1Options& options = {});
+  RefineResult refine(const core::PiecewiseTrajectory& front_end) const;
+  const Base1Options& options() const { return options_; }
+
+ private:
+  std::shared_ptr<const world::World> world_;
+  world::TrajectoryChecker checker_;
+  dynamics::DynamicLimits limits_;
+  Base1Options options_;
+};
+
+}  // namespace ompl_kino_ro::optimization

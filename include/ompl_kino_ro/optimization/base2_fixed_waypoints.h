@@ -1,0 +1,43 @@
+#pragma once
+// Back-end baseline "Base 2" (paper §IV-D, Table II): Liu / Bry et al. — minimum-jerk spline
+// through the front-end's waypoints with its time allocation (notes §8.4). Every internal junction
+// position is fixed to the front-end's, v and a are free, λs = 1, no resemblance, no attracting
+// points. If the result collides, every colliding piece is split in half and the new waypoint is
+// the front-end's position at the split time; repeated within `max_iterations` solves. A
+// collision-free result over the limits gets its durations enlarged with fixed boundary states.
+//
+// @par External documentation
+// C. Richter, A. Bry, N. Roy, "Polynomial Trajectory Planning for Aggressive Quadrotor Flight in
+// Dense Indoor Environments", ISRR 2013; S. Liu et al., "Search-based motion planning for quadrotors
+// using linear quadratic minimum time control", IROS 2017.
+
+#include <memory>
+
+#include "ompl_kino_ro/dynamics/triple_integrator.h"
+#include "ompl_kino_ro/optimization/refine_result.h"
+#include "ompl_kino_ro/world/trajectory_checker.h"
+#include "ompl_kino_ro/world/world.h"
+
+namespace ompl_kino_ro::optimization {
+
+struct Base2Options {
+  int max_iterations = 30;  ///< QP solves at most (splits and enlargements included; notes §8.4)
+  double enlarge_factor = 1.0 / 0.9;
+  int max_enlargements = 8;
+};
+
+class Base2Refiner {
+ public:
+  Base2Refiner(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits, double rho,
+               const Base2Options& options = {});
+  RefineResult refine(const core::PiecewiseTrajectory& front_end) const;
+  const Base2Options& options() const { return options_; }
+
+ private:
+  std::shared_ptr<const world::World> world_;
+  world::TrajectoryChecker checker_;
+  dynamics::DynamicLimits limits_;
+  Base2Options options_;
+};
+
+}  // namespace ompl_kino_ro::optimization

@@ -1,0 +1,110 @@
+#pragma once
+// The regional optimizer (RO): repairs one colliding tree edge in closed form (paper §III-B to
+// §III-D, Alg. 3 "RegionalOptimize"; notes §7).
+//
+// The edge (a quintic from the parent state to the sample state) is split uniformly in time into
+// `pieces` quintics (the original split edge is the resemblance target p* and the first guess:
+// notes §7.1). For every collision interval, a local grid A* between the last free point before and
+// the first free point after the collision gives a free path; with P_m its middle point and P_c the
+// trajectory's point at the middle of the collision, the attracting point is
+// P_a = P_m + max(|P_m - P_c|, min_push_m) · unit(P_m - P_c), acting on [t_entry - window_s,
+// t_exit + window_s] (notes §7.5). Then: solve (SplineQP, weights 0.5/50/300: notes §7.4) -> check
+// -> add attracting points for the new collisions (old ones persist: notes §7.3) ..., at most
+// `max_iterations` solves; the first iterate that is collision-free and within the limits is
+// returned (notes §7.6). On a limit violation the durations are enlarged and the QP re-solved with
+// the same boundary states, so the result still starts at the parent state and ends at the sample
+// state exactly (never plain time scaling: notes §7.8).
+//
+// @par External documentation
+// H. Ye, X. Liu, C. Xu, F. Gao, "Integrating Fast Regional Optimization into Sampling-based
+// Kinodynamic Planning for Multirotor Flight", §III-C, §III-D, Alg. 3, Fig. 2a.
+
+#include <memory>
+#include <vector>
+
+#include "ompl_kino_ro/core/piecewise_trajectory.h"
+#include "ompl_kino_ro/dynamics/triple_integrator.h"
+#include "ompl_kino_ro/optimization/grid_astar.h"
+#include "ompl_kino_ro/optimization/need_optimize.h"
+#include "ompl_kino_ro/optimization/solve_loop.h"
+#include "ompl_kino_ro/world/trajectory_checker.h"
+#include "ompl_kino_ro/world/world.h"
+
+namespace ompl_kino_ro::optimization {
+
+struct RegionalOptimizerOptions {
+  /// j: pieces the edge is split into (notes §7.1 / §13.3: 2). More pieces add freedom and cost.
+  int pieces = 2;
+  /// QP solves at most (enlargement re-solves included). Reference: 15 (HEAD) / 30 (INIT).
+  int max_iterations = 15;
+  /// QP weights λs, λr, λc (notes §7.4).
+  double lambda_smooth = 0.5, lambda_resemblance = 50, lambda_collision = 300;
+  /// Padding (s) of an attracting window around its collision interval (notes §7.5: 0.2).
+  double window_s = 0.2;
+  /// Smallest push (m) of an attracting point beyond the A* middle point (notes §7.5: 0.6).
+  double min_push_m = 0.6;
+  /// Local A* limits (notes §7.5: 1 ms). See GridAstarOptions.
+  double astar_max_time_s = 1e-3;
+  double astar_window_margin_m = 1.0;
+  int astar_max_expansions = 20000;
+  double astar_resolution_m = 0.0;  ///< <= 0: the world's resolution
+  /// HEAD: an A* failure on any interval fails the call; INIT (default): that interval is skipped.
+  bool fail_on_astar_failure = false;
+  /// Time enlargement on a limit violation: durations × factor, at most max_enlargements times.
+  double enlarge_factor = 1.0 / 0.9;
+  int max_enlargements = 8;
+  bool enlarge_while_colliding = false;
+};
+
+enum class RegionalStatus {
+  kSuccess,
+  kInvalidInput,       ///< non-finite edge, duration <= 0
+  kEndsInCollision,    ///< a collision never exits (the fixed end state is inside an obstacle)
+  kNoAttractingPoint,  ///< no attracting point could be made for a colliding iterate (A* failed)
+  kMaxIterations,
+  kSolveFailed,
+  kLimitsNotMet,
+};
+
+const char* toString(RegionalStatus s);
+
+struct RegionalResult {
+  bool success = false;
+  /// `pieces` segments, from the edge's start state to its end state exactly (the last iterate on
+  /// failure; do not use it then).
+  core::PiecewiseTrajectory trajectory;
+  int iterations = 0;  ///< QP solves
+  RegionalStatus status = RegionalStatus::kInvalidInput;
+  int enlargements = 0;       ///< time enlargements applied
+  int attracting_points = 0;  ///< (piece, point, window) tuples in the final QP
+  int astar_failures = 0;
+};
+
+class RegionalOptimizer {
+ public:
+  /// `rho` is the planner's time weight (J = ∫(ρ + ½|j|²)dt); it is kept for the cost of the
+  /// result (see cost()) and does not enter the QP. Throws std::invalid_argument on a null world,
+  /// invalid limits or options.
+  RegionalOptimizer(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits, double rho,
+                    const RegionalOptimizerOptions& options = {});
+
+  /// Repairs `edge`; `collisions` in edge-local time, as given by TrajectoryChecker::collisionIntervals(edge).
+  /// Thread-safe (const, no shared scratch).
+  RegionalResult optimize(const core::PolySegment& edge, const std::vector<world::CollisionInterval>& collisions) const;
+
+  /// J = Σ (ρ T_k + ½ ∫|j|²) of a result, the planner's edge cost.
+  double cost(const core::PiecewiseTrajectory& t) const;
+
+  const RegionalOptimizerOptions& options() const { return options_; }
+  const dynamics::DynamicLimits& limits() const { return limits_; }
+  double rho() const { return rho_; }
+
+ private:
+  std::shared_ptr<const world::World> world_;
+  world::TrajectoryChecker checker_;
+  dynamics::DynamicLimits limits_;
+  double rho_;
+  RegionalOptimizerOptions options_;
+};
+
+}  // namespace ompl_kino_ro::optimization

@@ -1,0 +1,61 @@
+#include "ompl_kino_ro/optimization/base1_homotopy.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "ompl_kino_ro/optimization/solve_loop.h"
+#include "ompl_kino_ro/optimization/spline_qp.h"
+
+namespace ompl_kino_ro::optimization {
+
+Base1Refiner::Base1Refiner(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits, double rho,
+                           const Base1Options& options)
+    : world_(std::move(world)),
+      checker_((checkRefinerArguments("Base1Refiner", world_, limits, rho, 1, options.enlarge_factor,
+                                      options.max_enlargements),
+                world_)),
+      limits_(limits),
+      options_(options) {
+  if (!(options.w_first > 0.0 && options.w_first < 100.0) || !(options.w_step > 0.0))
+    throw std::invalid_argument("Base1Refiner: need 0 < w_first < 100 and w_step > 0");
+}
+
+RefineResult Base1Refiner::refine(const core::PiecewiseTrajectory& front_end) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  RefineResult result;
+  result.trajectory = front_end;
+  result.status = checkRefineInput(front_end);
+  if (result.status == RefineStatus::kSuccess) {
+    result.status = RefineStatus::kNoImprovement;
+    SolveLoopOptions loop;
+    loop.max_iterations = 1 + options_.max_enlargements;  // one solve, then enlargements only
+    loop.enlarge_factor = options_.enlarge_factor;
+    loop.max_enlargements = options_.max_enlargements;
+    SplineQP qp;
+    core::PiecewiseTrajectory candidate;
+    for (double w = options_.w_first; w < 100.0 - 1e-9; w += options_.w_step) {
+      qp.reset(front_end);
+      qp.setWeights({100.0 - w, w, 0.0});
+      const SolveLoopResult r =
+          solveUntilFeasible(qp, checker_, limits_, loop, candidate,
+                             [](const core::PiecewiseTrajectory&, const std::vector<world::CollisionInterval>&,
+                                SplineQP&) { return false; });  // no obstacle information
+      result.iterations += r.iterations;
+      if (r.status == SolveLoopStatus::kFeasible) {
+        result.success = true;
+        result.status = RefineStatus::kSuccess;
+        result.enlargements = r.enlargements;
+        result.trajectory = std::move(candidate);
+        break;
+      }
+      if (r.status == SolveLoopStatus::kSolveFailed) {
+        result.status = RefineStatus::kSolveFailed;
+        break;
+      }
+    }
+  }
+  result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace ompl_kino_ro::optimization

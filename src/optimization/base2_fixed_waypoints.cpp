@@ -1,0 +1,94 @@
+#include "ompl_kino_ro/optimization/base2_fixed_waypoints.h"
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "ompl_kino_ro/optimization/solve_loop.h"
+#include "ompl_kino_ro/optimization/spline_qp.h"
+
+namespace ompl_kino_ro::optimization {
+namespace {
+
+// A piece of the QP as a part of a front-end segment: segment index and local time span.
+struct Span {
+  std::size_t segment;
+  double t0, t1;
+};
+
+}  // namespace
+
+Base2Refiner::Base2Refiner(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits, double rho,
+                           const Base2Options& options)
+    : world_(std::move(world)),
+      checker_((checkRefinerArguments("Base2Refiner", world_, limits, rho, options.max_iterations,
+                                      options.enlarge_factor, options.max_enlargements),
+                world_)),
+      limits_(limits),
+      options_(options) {}
+
+RefineResult Base2Refiner::refine(const core::PiecewiseTrajectory& front_end) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  RefineResult result;
+  result.trajectory = front_end;
+  result.status = checkRefineInput(front_end);
+  if (result.status == RefineStatus::kSuccess) {
+    const auto& front = front_end.segments();
+    std::vector<Span> spans;
+    for (std::size_t i = 0; i < front.size(); ++i) spans.push_back({i, 0.0, front[i].duration});
+    std::vector<core::PolySegment> reference;
+    std::vector<char> split;
+    SplineQP qp;
+    core::PiecewiseTrajectory candidate;
+    result.status = RefineStatus::kMaxIterations;
+    while (result.iterations < options_.max_iterations) {
+      reference.clear();
+      for (const Span& s : spans) reference.push_back(front[s.segment].subSegment(s.t0, s.t1));
+      qp.reset(reference);
+      qp.setWeights({1.0, 0.0, 0.0});
+      for (int i = 1; i < qp.pieces(); ++i) qp.fixJunctionPosition(i, qp.junctionState(i).p);
+      SolveLoopOptions loop;
+      loop.max_iterations = options_.max_iterations - result.iterations;
+      loop.enlarge_factor = options_.enlarge_factor;
+      loop.max_enlargements = options_.max_enlargements;
+      split.assign(spans.size(), 0);
+      const SolveLoopResult r =
+          solveUntilFeasible(qp, checker_, limits_, loop, candidate,
+                             [&](const core::PiecewiseTrajectory& traj,
+                                 const std::vector<world::CollisionInterval>& intervals, SplineQP&) {
+                               for (const world::CollisionInterval& c : intervals) {
+                                 const std::size_t a = traj.locate(c.t_entry).first, b = traj.locate(c.t_exit).first;
+                                 for (std::size_t k = a; k <= b; ++k) split[k] = 1;
+                               }
+                               return false;  // re-plan the waypoints outside the loop
+                             });
+      result.iterations += r.iterations;
+      if (r.status != SolveLoopStatus::kStopped) {
+        result.status = toRefineStatus(r.status);
+        if (r.status == SolveLoopStatus::kFeasible) {
+          result.success = true;
+          result.enlargements = r.enlargements;
+          result.trajectory = std::move(candidate);
+        }
+        break;
+      }
+      // Split every colliding piece at its middle; the new waypoint lies on the front-end.
+      std::vector<Span> next;
+      for (std::size_t k = 0; k < spans.size(); ++k) {
+        const Span& s = spans[k];
+        if (!split[k]) {
+          next.push_back(s);
+          continue;
+        }
+        const double mid = 0.5 * (s.t0 + s.t1);
+        next.push_back({s.segment, s.t0, mid});
+        next.push_back({s.segment, mid, s.t1});
+      }
+      spans.swap(next);
+    }
+  }
+  result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace ompl_kino_ro::optimization
