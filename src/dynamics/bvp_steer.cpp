@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "ompl_kino_ro/core/real_roots.h"
 
@@ -15,6 +17,10 @@ namespace {
 struct EnergyLaurent {
   double e[6] = {0, 0, 0, 0, 0, 0};
   bool isZero() const { return e[1] == 0 && e[2] == 0 && e[3] == 0 && e[4] == 0 && e[5] == 0; }
+  bool isFinite() const {
+    return std::isfinite(e[1]) && std::isfinite(e[2]) && std::isfinite(e[3]) && std::isfinite(e[4]) &&
+           std::isfinite(e[5]);
+  }
   double at(double T) const {
     const double u = 1.0 / T;
     return ((((e[5] * u + e[4]) * u + e[3]) * u + e[2]) * u + e[1]) * u;
@@ -107,13 +113,23 @@ SteerResult solveDuration(const KinoState& from, const KinoState& to, const Stee
     r.status = SteerStatus::kInvalidInput;
     return r;
   }
+  if (identicalStates(from, to, o.variant)) {
+    r.status = SteerStatus::kIdenticalStates;
+    return r;
+  }
   const EnergyLaurent L = energyLaurent(from, to, o.variant);
-  if (identicalStates(from, to, o.variant) || L.isZero()) {
+  if (L.isZero()) {  // differences so small that every energy term underflows
     r.status = SteerStatus::kIdenticalStates;
     return r;
   }
   const double Tmax = o.max_duration_s;
   const core::Polynomial p = stationarity(L, o.rho);
+  bool finite = L.isFinite();
+  for (int i = 0; i <= 6; ++i) finite = finite && std::isfinite(p.coefficient(i));
+  if (!finite) {  // |Δ|² or 1/ρ overflows: no meaningful optimum in double precision
+    r.status = SteerStatus::kInvalidInput;
+    return r;
+  }
   double T = 0.0, E = 0.0;
   if (certifiedSingleMinimum(p, L, o.rho, Tmax, T, E)) {
     r.status = SteerStatus::kOk;
@@ -150,6 +166,11 @@ SteerResult solveDuration(const KinoState& from, const KinoState& to, const Stee
   return r;
 }
 
+void checkDuration(double T, const char* who) {
+  if (!(T > 0.0) || !std::isfinite(T))
+    throw std::invalid_argument(std::string(who) + ": the duration T must be finite and > 0");
+}
+
 }  // namespace
 
 const char* toString(SteerStatus s) {
@@ -161,12 +182,13 @@ const char* toString(SteerStatus s) {
     case SteerStatus::kNoRootInRange:
       return "no optimal duration in (0, T_max]";
     case SteerStatus::kInvalidInput:
-      return "invalid input (non-finite state, rho <= 0 or T_max <= 0)";
+      return "invalid input (non-finite state, rho <= 0 or T_max <= 0, or values so large the cost overflows)";
   }
   return "unknown";
 }
 
 core::PolySegment minimumJerkSegment(const KinoState& x0, const KinoState& x1, double T, BoundaryVariant variant) {
+  checkDuration(T, "minimumJerkSegment");
   core::PolySegment s;
   s.duration = T;
   const Eigen::Vector3d d = x0.p - x1.p;
@@ -198,11 +220,14 @@ core::PolySegment minimumJerkSegment(const KinoState& x0, const KinoState& x1, d
 }
 
 double costForDuration(const KinoState& from, const KinoState& to, double T, double rho, BoundaryVariant variant) {
+  checkDuration(T, "costForDuration");
   return rho * T + 0.5 * energyLaurent(from, to, variant).at(T);
 }
 
 core::Polynomial stationarityPolynomial(const KinoState& from, const KinoState& to, double rho,
                                         BoundaryVariant variant) {
+  if (!(rho > 0.0) || !std::isfinite(rho))
+    throw std::invalid_argument("stationarityPolynomial: rho must be finite and > 0");
   return stationarity(energyLaurent(from, to, variant), rho);
 }
 

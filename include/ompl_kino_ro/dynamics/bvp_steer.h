@@ -6,6 +6,12 @@
 // optimal duration τ* is a root of  T⁶ J'(T)/ρ = 0, a degree-6 polynomial with no T⁵ term
 // (algorithm-notes §1.2-§1.4; coefficient 2880, not the reference code's 2800).
 // The paper's "cost/100" column equals J/ρ with ρ = 50 (= T + 0.01 E).
+//
+// Solving for τ*: J(T) >= ρT (E >= 0), so only T <= J(r)/ρ can beat a stationary point r. The
+// common case is one Newton/Halley solve for a root r of the stationarity polynomial plus a
+// Bernstein certificate that r is its only root on (0, min(T_max, J(r)/ρ)]
+// (core::isOnlyRootIn); when the certificate is undecided, every real root in (0, T_max] is
+// isolated and J is compared at each and at T_max. Either way τ* is the global minimiser.
 
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/core/polynomial.h"
@@ -22,9 +28,16 @@ enum class BoundaryVariant {
 
 enum class SteerStatus {
   kOk,
-  kIdenticalStates,  ///< start == goal: zero duration, zero cost (no motion needed)
-  kNoRootInRange,    ///< J(T) has no stationary point in (0, T_max]: the optimum lies beyond T_max
-  kInvalidInput,     ///< a non-finite entry, ρ <= 0 or T_max <= 0
+  /// start == goal in every value the variant fixes (p, v, and a unless it is free): zero
+  /// duration, zero cost, no motion needed. steer() returns the zero-duration segment at the
+  /// state. (A loop back to a moving state would be a stationary point of J but costs more.)
+  kIdenticalStates,
+  /// The minimum of J over (0, T_max] is at T_max (J still decreases there): the unconstrained
+  /// optimum lies beyond T_max. duration = T_max, cost = J(T_max); steer() returns that segment.
+  kNoRootInRange,
+  /// A non-finite entry, ρ <= 0 or not finite, T_max <= 0 or not finite, or values so large that
+  /// the cost overflows (e.g. |Δp| > 1e150 m). duration = cost = 0, no segment.
+  kInvalidInput,
 };
 
 const char* toString(SteerStatus s);
@@ -44,13 +57,17 @@ struct SteerResult {
   bool ok() const { return status == SteerStatus::kOk; }
 };
 
-/// The quintic that joins `from` and `to` in exactly T seconds with minimum jerk energy.
+/// The quintic that joins `from` and `to` in exactly T seconds with minimum jerk energy (for a
+/// free-acceleration variant the free end gets the natural condition j = 0). Throws
+/// std::invalid_argument unless T is finite and > 0. Non-finite states give a non-finite segment.
 core::PolySegment minimumJerkSegment(const KinoState& from, const KinoState& to, double T, BoundaryVariant variant);
 
-/// J(T) = ρT + ½E(T) for the minimum-jerk quintic of duration T (closed form).
+/// J(T) = ρT + ½E(T) for the minimum-jerk quintic of duration T (closed form). Throws
+/// std::invalid_argument unless T is finite and > 0.
 double costForDuration(const KinoState& from, const KinoState& to, double T, double rho, BoundaryVariant variant);
 
 /// The stationarity polynomial T⁶ J'(T)/ρ (degree 6); its positive roots are τ* candidates.
+/// Throws std::invalid_argument unless ρ is finite and > 0.
 core::Polynomial stationarityPolynomial(const KinoState& from, const KinoState& to, double rho,
                                         BoundaryVariant variant);
 
