@@ -2,23 +2,27 @@
 //
 // Definitions. d(x) = distance from x to the union of obstacles (0 inside). h = resolution,
 // delta = h sqrt(3) / 2 (half cell diagonal), cap = robot radius + 2 h (the band cap), and the grid
-// box G = bounds padded by cap on every side.
+// box G = bounds padded by cap on every side (rounded up to whole cells).
 //
 // 1. Band. Every primitive writes min(floor(d_O(x_c) / q)) into the cells whose centre lies in its
 //    AABB grown by cap, where d_O(x_c) < cap. A cell is a band cell iff some write happened; then
 //    its value is floor(D / q) with D = d(x_c) exactly (every primitive within cap of x_c wrote).
-// 2. Far field. For a non-band cell c (D >= cap), let y be the obstacle point nearest to x_c.
-//    If y lies in G: the point z on [y, x_c] at distance cap - delta - eps from y has
-//    d(z) <= cap - delta - eps, so the cell s holding z (z in G, G convex) has
-//    D(x_s) <= d(z) + delta < cap: s is a band cell. Then
-//    D = |x_c - z| + |z - y| >= |x_c - x_s| - delta + cap - delta >= e_c + cap - 2 delta,
-//    where e_c is the distance from x_c to the nearest band-cell centre (the EDT of the band).
-//    If y lies outside G, the segment [x_c, y] leaves G, so D >= b_c := distance from x_c to the
-//    boundary of G. Hence D >= L_c := min(e_c + cap - 2 delta, b_c) (b_c only matters when some
-//    obstacle reaches outside G). For a cell centre inside the bounds b_c >= cap - h/2.
-// 3. Consequences used by World (for p in the bounds, |p - x_c| <= delta): a far cell always has
-//    L_c - delta > r + 0.3 h, so it decides "free" at once and never claims a collision; a band
-//    cell decides whenever |D - r| exceeds |p - x_c| plus a quantum.
+// 2. Far field, on the inner box I (the cells meeting the bounds, grown by one cell; it holds
+//    every point of the bounds). For a non-band cell c in I (D >= cap), let y be the obstacle
+//    point nearest to x_c. If y lies in G: the point z on [y, x_c] at distance cap - delta - eps
+//    from y has d(z) <= cap - delta - eps, so the cell s holding z (z in G, G convex) has
+//    D(x_s) <= d(z) + delta < cap: s is a band cell. If s is in I, |x_c - x_s| >= h e_c, where
+//    e_c is the EDT distance (cells) from c to the band cells of I; if not, x_s lies outside I
+//    while x_c is inside, so |x_c - x_s| >= b_c := distance from x_c to the boundary of I. Then
+//    D = |x_c - z| + |z - y| >= |x_c - x_s| - delta + cap - delta >= min(h e_c, b_c) + cap - 2 delta.
+//    If y lies outside G, the segment [x_c, y] leaves G, so D >= g_c := distance from x_c to the
+//    boundary of G (needed only when some obstacle reaches outside G). Hence
+//    D >= L_c := min(h e_c + cap - 2 delta, b_c + cap - 2 delta, g_c). Cells outside I store the
+//    trivial bound 0 unless they are band cells (no point of the bounds lies in them).
+// 3. Consequences used by World (for p in the bounds, |p - x_c| <= delta, and c in I with
+//    b_c >= 1.5 h, g_c >= cap - h / 2): a far cell has L_c - delta >= r + 0.4 h, so it decides
+//    "free" at once and never claims a collision; a band cell decides whenever |D - r| exceeds
+//    |p - x_c| plus a quantum.
 #include "distance_grid.h"
 
 #include <algorithm>
@@ -77,70 +81,63 @@ void DistanceGrid::chooseGeometry(const Bounds& bounds, double robot_radius, dou
   half_diag_ = 0.5 * std::sqrt(3.0) * h;
 }
 
-void DistanceGrid::rasterizeBand(const std::vector<Primitive>& prims) {
+void DistanceGrid::fillFarField(const Bounds& bounds, bool obstacles_leave_grid) {
+  // The EDT runs in place, on the inner box only: the band values move aside (in cell order) and
+  // the band cells become the seeds (0); after the transform, a cell is a band cell iff it is 0.
+  static_assert(kUnset == kEdtInfinity, "non-band cells are the EDT's unreached cells");
   const double h = info_.resolution;
-  const double cap2 = cap_ * cap_;
-  const double inv_q = 1.0 / kQuantum;
   const int n[3] = {info_.nx, info_.ny, info_.nz};
-  for (const Primitive& prim : prims) {
-    int lo[3], hi[3];
-    bool empty = false;
-    for (int k = 0; k < 3; ++k) {
-      // Cells whose centre lies in [aabb.lo - cap, aabb.hi + cap].
-      const double a = (prim.aabb.lo[k] - cap_ - info_.origin[k]) * inv_h_ - 0.5;
-      const double b = (prim.aabb.hi[k] + cap_ - info_.origin[k]) * inv_h_ - 0.5;
-      lo[k] = static_cast<int>(std::max(0.0, std::ceil(a)));
-      hi[k] = static_cast<int>(std::min(static_cast<double>(n[k] - 1), std::floor(b)));
-      if (lo[k] > hi[k] || b < 0.0) empty = true;
-    }
-    if (empty) continue;
-    Eigen::Vector3d x;
-    for (int iz = lo[2]; iz <= hi[2]; ++iz) {
-      x.z() = info_.origin.z() + (iz + 0.5) * h;
-      for (int iy = lo[1]; iy <= hi[1]; ++iy) {
-        x.y() = info_.origin.y() + (iy + 0.5) * h;
-        std::uint16_t* row = v_.data() + index(0, iy, iz);
-        for (int ix = lo[0]; ix <= hi[0]; ++ix) {
-          x.x() = info_.origin.x() + (ix + 0.5) * h;
-          const double d2 = prim.squaredDistance(x);
-          if (d2 >= cap2) continue;
-          const auto val = static_cast<std::uint16_t>(std::sqrt(d2) * inv_q);  // floor, < cap / q
-          if (val < row[ix]) row[ix] = val;
-        }
-      }
-    }
+  int lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::max(0, static_cast<int>(std::floor((bounds.min[k] - info_.origin[k]) / h)) - 1);
+    hi[k] = std::min(n[k] - 1, static_cast<int>(std::floor((bounds.max[k] - info_.origin[k]) / h)) + 1);
   }
-}
+  std::vector<std::uint16_t> band;
+  band.reserve(v_.size() / 4);
+  for (std::uint16_t& c : v_)
+    if (c != kUnset) {
+      band.push_back(c);
+      c = 0;
+    }
+  squaredEdt3dBox(v_.data(), info_.nx, info_.ny, lo[0], lo[1], lo[2], hi[0] - lo[0] + 1, hi[1] - lo[1] + 1,
+                  hi[2] - lo[2] + 1);
 
-void DistanceGrid::fillFarField(bool obstacles_leave_grid) {
-  std::vector<std::uint16_t> e(v_.size());
-  for (std::size_t i = 0; i < v_.size(); ++i) e[i] = v_[i] == kUnset ? kEdtInfinity : 0;
-  squaredEdt3d(e, info_.nx, info_.ny, info_.nz);
-  const double h = info_.resolution;
+  // Quantised lower bounds, rounded down and kept below kUnset (step 2 of the file comment):
+  // L(e) = h sqrt(e) + cap - 2 delta (a saturated e is itself a lower bound, so the same formula
+  // holds), b_in + cap - 2 delta per axis, and b_grid per axis when obstacles leave the grid.
   const double inv_q = 1.0 / kQuantum;
+  auto quantise = [&](double m) {
+    return static_cast<std::uint16_t>(std::min(65534.0, std::floor(std::max(0.0, m) * inv_q)));
+  };
   const double offset = cap_ - 2.0 * half_diag_;
-  const double gx = info_.nx * h, gy = info_.ny * h, gz = info_.nz * h;
-  for (int iz = 0; iz < info_.nz; ++iz) {
-    const double cz = (iz + 0.5) * h;
-    const double bz = std::min(cz, gz - cz);
-    for (int iy = 0; iy < info_.ny; ++iy) {
-      const double cy = (iy + 0.5) * h;
-      const double byz = std::min(bz, std::min(cy, gy - cy));
-      const std::size_t base = index(0, iy, iz);
-      for (int ix = 0; ix < info_.nx; ++ix) {
-        const std::size_t i = base + static_cast<std::size_t>(ix);
-        if (v_[i] != kUnset) continue;  // band cell: exact
-        // A saturated e[i] is itself a lower bound, so the same formula holds.
-        double lb = h * std::sqrt(static_cast<double>(e[i])) + offset;
-        if (obstacles_leave_grid) {
-          const double cx = (ix + 0.5) * h;
-          lb = std::min(lb, std::min(byz, std::min(cx, gx - cx)));
-        }
-        // Rounded down, and below kUnset so a stored value never reads as "unset".
-        v_[i] = static_cast<std::uint16_t>(std::min(65534.0, std::floor(std::max(0.0, lb) * inv_q)));
-      }
+  std::vector<std::uint16_t> lut(65536);
+  for (std::size_t k = 0; k < lut.size(); ++k) lut[k] = quantise(h * std::sqrt(static_cast<double>(k)) + offset);
+  std::vector<std::uint16_t> axis_bound[3];
+  for (int k = 0; k < 3; ++k) {
+    axis_bound[k].assign(static_cast<std::size_t>(n[k]), 0);
+    for (int i = lo[k]; i <= hi[k]; ++i) {
+      double b = std::min(i - lo[k] + 0.5, hi[k] - i + 0.5) * h + offset;
+      if (obstacles_leave_grid) b = std::min(b, std::min(i + 0.5, n[k] - i - 0.5) * h);
+      axis_bound[k][static_cast<std::size_t>(i)] = quantise(b);
     }
   }
+  std::size_t next = 0;
+  for (int iz = 0; iz < info_.nz; ++iz)
+    for (int iy = 0; iy < info_.ny; ++iy) {
+      const bool inner = iz >= lo[2] && iz <= hi[2] && iy >= lo[1] && iy <= hi[1];
+      const std::uint16_t byz =
+          std::min(axis_bound[1][static_cast<std::size_t>(iy)], axis_bound[2][static_cast<std::size_t>(iz)]);
+      std::uint16_t* row = v_.data() + index(0, iy, iz);
+      for (int ix = 0; ix < info_.nx; ++ix) {
+        std::uint16_t& c = row[ix];
+        if (c == 0)
+          c = band[next++];
+        else if (inner && ix >= lo[0] && ix <= hi[0])
+          c = std::min({lut[c], byz, axis_bound[0][static_cast<std::size_t>(ix)]});
+        else
+          c = 0;  // outer padding (never holds a point of the bounds): the trivial bound
+      }
+    }
 }
 
 void DistanceGrid::build(const Bounds& bounds, const std::vector<Primitive>& prims, double robot_radius,
@@ -155,7 +152,7 @@ void DistanceGrid::build(const Bounds& bounds, const std::vector<Primitive>& pri
   bool leave = false;
   for (const Primitive& p : prims)
     leave = leave || (p.aabb.lo.array() < glo.array()).any() || (p.aabb.hi.array() > ghi.array()).any();
-  fillFarField(leave);
+  fillFarField(bounds, leave);
 }
 
 }  // namespace ompl_kino_ro::world::detail

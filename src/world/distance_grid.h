@@ -57,7 +57,7 @@ class DistanceGrid {
  private:
   void chooseGeometry(const Bounds& bounds, double robot_radius, double resolution, std::size_t max_cells);
   void rasterizeBand(const std::vector<Primitive>& prims);
-  void fillFarField(bool obstacles_leave_grid);
+  void fillFarField(const Bounds& bounds, bool obstacles_leave_grid);
 
   GridInfo info_;
   double inv_h_ = 0.0;

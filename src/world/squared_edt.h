@@ -18,4 +18,8 @@ constexpr std::uint16_t kEdtInfinity = 65535;
 /// value is a lower bound: the true value is >= kEdtInfinity). Index = x + nx (y + ny z).
 void squaredEdt3d(std::vector<std::uint16_t>& grid, int nx, int ny, int nz);
 
+/// The same on the sub-box of cells [x0, x0 + mx) x [y0, y0 + my) x [z0, z0 + mz) of an
+/// nx x ny x nz array; cells outside the sub-box are neither read nor written.
+void squaredEdt3dBox(std::uint16_t* grid, int nx, int ny, int x0, int y0, int z0, int mx, int my, int mz);
+
 }  // namespace ompl_kino_ro::world::detail
