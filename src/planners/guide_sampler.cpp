@@ -1,6 +1,8 @@
 #include "ompl_kino_ro/planners/guide_sampler.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace ompl_kino_ro::planners {
@@ -14,7 +16,30 @@ GuideSampler::GuideSampler(std::shared_ptr<const world::World> world, const dyna
   if (!(options.speed_mean > 0 && options.speed_sigma >= 0 && options.lateral_sigma >= 0 &&
         options.vertical_sigma >= 0 && options.heading_sigma >= 0))
     throw std::invalid_argument("GuideSampler: speed_mean must be > 0 and every sigma >= 0");
+  if (!(options.frontier_fraction >= 0 && options.frontier_fraction <= 1 && options.frontier_window_m > 0))
+    throw std::invalid_argument("GuideSampler: frontier_fraction in [0, 1] and frontier_window_m > 0 required");
   if (guide_.size() < 2) guide_.clear();
+  double acc = 0.0;
+  for (std::size_t i = 0; i < guide_.size(); ++i) {
+    if (i > 0) acc += (guide_[i] - guide_[i - 1]).norm();
+    cumulative_.push_back(acc);
+  }
+  if (!guide_.empty() && !(acc > 0)) guide_.clear();
+}
+
+double GuideSampler::progressOf(const Eigen::Vector3d& p) const {
+  double best = std::numeric_limits<double>::infinity(), s_best = 0.0;
+  for (std::size_t k = 0; k + 1 < guide_.size(); ++k) {
+    const Eigen::Vector3d d = guide_[k + 1] - guide_[k];
+    const double len2 = d.squaredNorm();
+    const double u = len2 > 0 ? std::clamp((p - guide_[k]).dot(d) / len2, 0.0, 1.0) : 0.0;
+    const double dist = (guide_[k] + u * d - p).squaredNorm();
+    if (dist < best) {
+      best = dist;
+      s_best = cumulative_[k] + u * std::sqrt(len2);
+    }
+  }
+  return s_best;
 }
 
 bool GuideSampler::sample(std::mt19937_64& rng, dynamics::KinoState& x) {
@@ -30,14 +55,24 @@ bool GuideSampler::sample(std::mt19937_64& rng, dynamics::KinoState& x) {
 }
 
 bool GuideSampler::sampleGuided(std::mt19937_64& rng, dynamics::KinoState& x) {
-  // Round-robin over the tracks (notes §5.1).
-  const std::size_t k = next_track_++ % (guide_.size() - 1);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const double L = cumulative_.back();
+  double lo = 0.0, hi = L;
+  if (!solved_ && u01(rng) < options_.frontier_fraction) {
+    lo = std::max(0.0, progress_ - options_.frontier_window_m);
+    hi = std::min(L, progress_ + options_.frontier_window_m);
+  }
+  const double s_along = lo + (hi - lo) * u01(rng);
+  const std::size_t k =
+      std::min<std::size_t>(static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), s_along) -
+                                                     cumulative_.begin()),
+                            guide_.size() - 1) -
+      1;
   const Eigen::Vector3d head = guide_[k], track = guide_[k + 1] - guide_[k];
   const double len = track.norm();
   const Eigen::Vector3d u = len > 1e-9 ? Eigen::Vector3d(track / len) : Eigen::Vector3d::UnitX();
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
   std::normal_distribution<double> n01(0.0, 1.0);
-  const Eigen::Vector3d pm = head + track * u01(rng);
+  const Eigen::Vector3d pm = head + u * std::clamp(s_along - cumulative_[k], 0.0, len);
   // Sideways: the horizontal perpendicular of the track (notes §5.1 rotates u by -90° about z).
   Eigen::Vector3d side(u.y(), -u.x(), 0.0);
   if (side.norm() < 1e-6) side = Eigen::Vector3d::UnitX();

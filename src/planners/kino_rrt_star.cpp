@@ -82,6 +82,10 @@ KinoRRTstar::KinoRRTstar(const oc::SpaceInformationPtr& si) : ob::Planner(si, "k
                        &KinoRRTstar::getSampleVerticalSigma, "0.:0.1:5.");
   declareParam<double>("sample_heading_sigma", this, &KinoRRTstar::setSampleHeadingSigma,
                        &KinoRRTstar::getSampleHeadingSigma, "0.:0.05:3.");
+  declareParam<double>("sample_frontier_fraction", this, &KinoRRTstar::setSampleFrontierFraction,
+                       &KinoRRTstar::getSampleFrontierFraction, "0.:0.1:1.");
+  declareParam<double>("sample_frontier_window", this, &KinoRRTstar::setSampleFrontierWindow,
+                       &KinoRRTstar::getSampleFrontierWindow, "1.:1.:50.");
   declareParam<int>("max_tree_size", this, &KinoRRTstar::setMaxTreeSize, &KinoRRTstar::getMaxTreeSize,
                     "1000:1000:1000000");
 
@@ -173,6 +177,14 @@ void KinoRRTstar::setSampleVerticalSigma(double s) {
 void KinoRRTstar::setSampleHeadingSigma(double s) {
   requireRange(s, 0.0, 10.0, "sample_heading_sigma");
   sampler_options_.heading_sigma = s;
+}
+void KinoRRTstar::setSampleFrontierFraction(double f) {
+  requireRange(f, 0.0, 1.0, "sample_frontier_fraction");
+  sampler_options_.frontier_fraction = f;
+}
+void KinoRRTstar::setSampleFrontierWindow(double m) {
+  requireRange(m, 0.1, 1e3, "sample_frontier_window");
+  sampler_options_.frontier_window_m = m;
 }
 void KinoRRTstar::setMaxTreeSize(int n) {
   requireRange(n, 2, 50'000'000, "max_tree_size");

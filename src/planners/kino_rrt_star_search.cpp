@@ -42,6 +42,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
     tryConnectGoal(node);
     if (rewire_) rewire(node);
     publishIfImproved();
+    if (bestGoal()) sampler_->setSolved(true);
     const EdgeCounters& c = connector_->counters();
     ro_calls_ = c.ro_calls;
     ro_successes_ = c.ro_successes;
@@ -105,6 +106,7 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
     if (gr.found) guide_path_ = gr.waypoints;
   }
   sampler_ = std::make_unique<GuideSampler>(world_, edge_limits_, guide_path_, sampler_options_);
+  for (const TreeNode& n : tree_.nodes()) sampler_->setProgress(sampler_->progressOf(n.x.p));
   initialized_ = true;
   return true;
 }
@@ -132,6 +134,7 @@ TreeNode* KinoRRTstar::insert(const dynamics::KinoState& x, TreeNode* parent, Ed
   n->state = si_->allocState();
   adapters::fromKinoState(x, n->state);
   index_->insert(x.p, n->id);
+  if (sampler_) sampler_->setProgress(sampler_->progressOf(x.p));
   tree_size_ = tree_.size();
   noteClosest(n);
   return n;
@@ -148,19 +151,23 @@ void KinoRRTstar::noteClosest(TreeNode* node) {
   }
 }
 
-// BackwardNear + ChooseParent (Alg. 2). Candidates: nodes within v_max·R whose lower bound is <= ρR,
-// the max_near_candidates with the smallest cost + lower bound get J*, then full connects in
-// ascending cost + J* until nothing cheaper can remain; RO on colliding ones if no direct parent.
+// BackwardNear + ChooseParent (Alg. 2). Candidates: nodes within v_max·R whose lower bound is <= ρR;
+// the max_near_candidates with the smallest lower bound get J* (kept if J* <= ρR), then full
+// connects in ascending cost + J* until nothing cheaper can remain; RO on colliding ones if no
+// direct parent was found.
 TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) {
   const double R = rho_ * near_cost_bound_s_;
   candidates_.clear();
   index_->forEachNear(x.p, edge_limits_.v_max * near_cost_bound_s_, [&](std::uint32_t id) {
     TreeNode& n = tree_.node(id);
     const double lb = lowerBound(n.x, x);
-    if (lb <= R && n.cost + lb < upper) candidates_.push_back({&n, n.cost + lb, lb});
+    if (lb <= R && n.cost + lb < upper) candidates_.push_back({&n, lb, lb});
   });
   if (candidates_.empty()) return nullptr;
   const auto by_bound = [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; };
+  // The K nearest in the lower bound (like RRT*'s k-nearest), not the K cheapest in cost + bound:
+  // the bound is loose for long edges, so the latter would keep far, cheap nodes near the root
+  // whose J* then exceeds the bound, and starve the frontier.
   const auto K = static_cast<std::size_t>(max_near_candidates_);
   if (candidates_.size() > K) {
     std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),

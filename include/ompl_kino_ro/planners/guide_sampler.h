@@ -2,12 +2,17 @@
 // The guide-biased state sampler of kRRT* (algorithm-notes §5.1), plus a uniform component so the
 // planner stays probabilistically complete.
 //
-// With probability 1 - uniform_fraction: pick the next guide track (round-robin over the polyline
-// segments), a point uniformly along it, offset sideways by N(0, σ_h) (horizontal, perpendicular to
-// the track) and vertically by N(0, σ_v); speed s ~ N(μ, σ_s) folded so 0 < s <= μ; direction = the
-// track's unit direction rotated about +z by N(0, σ_ψ). Otherwise: position uniform in the bounds,
-// velocity uniform in the ball |v| <= v_max. Acceleration is always 0 (fully constrained steer).
-// A sample whose position is not free is redrawn (up to max_tries).
+// With probability 1 - uniform_fraction: a point of the guide polyline, offset sideways by N(0, σ_h)
+// (horizontal, perpendicular to the track) and vertically by N(0, σ_v); speed s ~ N(μ, σ_s) folded
+// so 0 < s <= μ; direction = the track's unit direction rotated about +z by N(0, σ_ψ). Otherwise:
+// position uniform in the bounds, velocity uniform in the ball |v| <= v_max. Acceleration is always
+// 0 (fully constrained steer). A sample whose position is not free is redrawn (up to max_tries).
+//
+// Where along the guide: the reference code goes round-robin over the tracks (notes §5.1). Here the
+// arc length s is drawn uniformly, and, until the planner reports a solution, with probability
+// frontier_fraction only from a window of ±frontier_window_m around the tree's progress along the
+// guide (setProgress): a sample far beyond the tree's reach has no near-set candidate and would be
+// wasted, so this focuses the search where the tree can grow (a change from the reference).
 
 #include <Eigen/Core>
 #include <memory>
@@ -20,12 +25,14 @@
 namespace ompl_kino_ro::planners {
 
 struct GuideSamplerOptions {
-  double uniform_fraction = 0.1;  ///< probability of a uniform sample, in [0, 1]
-  double speed_mean = 4.0;        ///< μ (m/s)
-  double speed_sigma = 1.5;       ///< σ_s (m/s)
-  double lateral_sigma = 1.0;     ///< σ_h (m)
-  double vertical_sigma = 0.5;    ///< σ_v (m)
-  double heading_sigma = 0.3;     ///< σ_ψ (rad)
+  double uniform_fraction = 0.1;   ///< probability of a uniform sample, in [0, 1]
+  double speed_mean = 4.0;         ///< μ (m/s)
+  double speed_sigma = 1.5;        ///< σ_s (m/s)
+  double lateral_sigma = 1.0;      ///< σ_h (m)
+  double vertical_sigma = 0.5;     ///< σ_v (m)
+  double heading_sigma = 0.3;      ///< σ_ψ (rad)
+  double frontier_fraction = 0.7;  ///< share of guided samples near the tree's progress, in [0, 1]
+  double frontier_window_m = 7.0;  ///< half-width of that window along the guide (m)
   int max_tries = 50;
 };
 
@@ -38,6 +45,14 @@ class GuideSampler {
   /// A state with a free position; false if max_tries draws all collided.
   bool sample(std::mt19937_64& rng, dynamics::KinoState& x);
 
+  /// Arc length (m) along the guide of the point of the guide nearest to p.
+  double progressOf(const Eigen::Vector3d& p) const;
+  /// The tree's progress along the guide (m); the frontier window follows it.
+  void setProgress(double s) { progress_ = std::max(progress_, s); }
+  /// Once a solution exists the whole guide is sampled uniformly (anytime improvement).
+  void setSolved(bool solved) { solved_ = solved; }
+  double guideLength() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); }
+
  private:
   bool sampleGuided(std::mt19937_64& rng, dynamics::KinoState& x);
   void sampleUniform(std::mt19937_64& rng, dynamics::KinoState& x) const;
@@ -46,7 +61,9 @@ class GuideSampler {
   dynamics::DynamicLimits limits_;
   std::vector<Eigen::Vector3d> guide_;
   GuideSamplerOptions options_;
-  std::size_t next_track_ = 0;
+  std::vector<double> cumulative_;  // arc length at each guide vertex
+  double progress_ = 0.0;
+  bool solved_ = false;
 };
 
 }  // namespace ompl_kino_ro::planners

@@ -145,6 +145,12 @@ class KinoRRTstar : public ::ompl::base::Planner {
   double getSampleVerticalSigma() const { return sampler_options_.vertical_sigma; }
   void setSampleHeadingSigma(double s);
   double getSampleHeadingSigma() const { return sampler_options_.heading_sigma; }
+  /// Before the first solution, this share of guided samples comes from ±window m around the
+  /// tree's progress along the guide (guide_sampler.h). Fraction in [0, 1], window 1-50 m.
+  void setSampleFrontierFraction(double f);
+  double getSampleFrontierFraction() const { return sampler_options_.frontier_fraction; }
+  void setSampleFrontierWindow(double m);
+  double getSampleFrontierWindow() const { return sampler_options_.frontier_window_m; }
   /// Stop growing the tree at this many nodes (memory bound). Range 1e3-1e6.
   void setMaxTreeSize(int n);
   int getMaxTreeSize() const { return max_tree_size_; }

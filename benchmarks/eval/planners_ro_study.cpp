@@ -1,0 +1,188 @@
+// The RO on/off study of kRRT* (issue 5): seeded trials per scene, regional optimization on and
+// off on the same worlds, one run. Prints per scene: success (exact and independently validated),
+// median / mean first-solution time, cost/ρ (first and final), steer calls per sample, RO calls
+// and successes; optionally writes every trial to JSON. A program, not a unit test.
+//
+//   eval_planners_ro_study [--trials 50] [--time 1.0] [--scenes forest,corridor,walls]
+//                          [--refine] [--json FILE] [--first-seed 1]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ompl_kino_ro/ompl/kino_setup.h"
+#include "ompl_kino_ro/ompl/time_jerk_objective.h"
+#include "ompl_kino_ro/ompl/trajectory_path.h"
+#include "ompl_kino_ro/ompl/trajectory_validator.h"
+#include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "ompl_kino_ro/world/scene_generators.h"
+
+using namespace ompl_kino_ro;
+namespace ob = ompl::base;
+
+namespace {
+
+struct Trial {
+  std::string scene;
+  unsigned long seed = 0;
+  bool ro = false;
+  bool exact = false, validated = false;
+  double first_time_s = -1, first_cost = 0, final_cost = 0, solve_time_s = 0, guide_time_s = 0;
+  double steer_per_sample = 0;
+  unsigned long iterations = 0, ro_calls = 0, ro_successes = 0;
+  std::string message;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+double mean(const std::vector<double>& v) {
+  return v.empty() ? NAN : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+  return out;
+}
+
+Trial runTrial(const world::Scene& scene, const std::shared_ptr<world::World>& world, bool ro, unsigned long seed,
+               double time_s, bool refine) {
+  Trial t;
+  t.scene = scene.name;
+  t.seed = seed;
+  t.ro = ro;
+  auto ss =
+      adapters::makeSetup(world, dynamics::KinoState::atRest(scene.start), dynamics::KinoState::atRest(scene.goal));
+  auto p = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
+  p->setRegionalOptimization(ro);
+  p->setRefine(refine);
+  p->setSeed(seed);
+  ss->setPlanner(p);
+  const ob::PlannerStatus st = ss->solve(time_s);
+  const auto& s = p->statistics();
+  t.exact = st == ob::PlannerStatus::EXACT_SOLUTION;
+  t.first_time_s = s.first_solution_time_s;
+  t.first_cost = s.first_solution_cost / ss->rho();
+  t.solve_time_s = s.solve_time_s;
+  t.guide_time_s = s.guide_time_s;
+  t.steer_per_sample = s.steerCallsPerSample();
+  t.iterations = s.iterations;
+  t.ro_calls = s.ro_calls;
+  t.ro_successes = s.ro_successes;
+  if (t.exact) {
+    // Re-validate here too (the planner already did): limits, FCL at <= 1 ms / 1 mm, ends.
+    auto path = ss->trajectoryPath();
+    const adapters::TrajectoryValidator v(world, ss->limits());
+    const auto report = v.validate(path->trajectory(), ss->startState(), ss->goalState());
+    t.validated = report.valid && path->check();
+    t.message = report.message;
+    t.final_cost = adapters::trajectoryCost(path->trajectory(), ss->rho()) / ss->rho();
+  }
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int trials = 50;
+  double time_s = 1.0;
+  unsigned long first_seed = 1;
+  bool refine = false;
+  std::string json_path, scenes_arg = "forest,corridor,walls";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "missing value after %s\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--trials")
+      trials = std::stoi(next());
+    else if (a == "--time")
+      time_s = std::stod(next());
+    else if (a == "--scenes")
+      scenes_arg = next();
+    else if (a == "--json")
+      json_path = next();
+    else if (a == "--refine")
+      refine = true;
+    else if (a == "--first-seed")
+      first_seed = std::stoul(next());
+    else {
+      std::fprintf(stderr,
+                   "usage: %s [--trials N] [--time S] [--scenes a,b] [--refine] [--json FILE] [--first-seed K]\n",
+                   argv[0]);
+      return 2;
+    }
+  }
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  std::vector<Trial> all;
+  std::printf("kRRT* RO on/off study: %d trials per scene, %.2f s each%s\n", trials, time_s, refine ? ", refine" : "");
+  std::printf("%-9s %-4s %8s %8s %10s %10s %9s %9s %8s %9s %9s %7s\n", "scene", "RO", "success", "valid", "t1 med ms",
+              "t1 mean ms", "c1/rho", "cost/rho", "steer/s", "RO calls", "RO succ", "iters");
+  for (const std::string& type : split(scenes_arg)) {
+    std::vector<Trial> rows;
+    for (int k = 0; k < trials; ++k) {
+      const unsigned long seed = first_seed + static_cast<unsigned long>(k);
+      const world::Scene scene = world::makeScene(type, seed);
+      const auto world = world::buildWorld(scene);
+      for (const bool ro : {true, false}) rows.push_back(runTrial(scene, world, ro, seed, time_s, refine));
+    }
+    for (const bool ro : {true, false}) {
+      std::vector<double> t1, c1, cf, sps, calls, succ, iters;
+      int exact = 0, valid = 0;
+      for (const Trial& t : rows) {
+        if (t.ro != ro) continue;
+        sps.push_back(t.steer_per_sample);
+        calls.push_back(static_cast<double>(t.ro_calls));
+        succ.push_back(static_cast<double>(t.ro_successes));
+        iters.push_back(static_cast<double>(t.iterations));
+        if (!t.exact) continue;
+        ++exact;
+        valid += t.validated;
+        t1.push_back(1e3 * t.first_time_s);
+        c1.push_back(t.first_cost);
+        cf.push_back(t.final_cost);
+      }
+      std::printf("%-9s %-4s %7.1f%% %8d %10.1f %10.1f %9.2f %9.2f %8.1f %9.0f %9.0f %7.0f\n", type.c_str(),
+                  ro ? "on" : "off", 100.0 * exact / trials, valid, median(t1), mean(t1), mean(c1), mean(cf), mean(sps),
+                  mean(calls), mean(succ), mean(iters));
+      std::fflush(stdout);
+    }
+    all.insert(all.end(), rows.begin(), rows.end());
+  }
+  if (!json_path.empty()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const Trial& t : all)
+      j.push_back({{"scene", t.scene},
+                   {"seed", t.seed},
+                   {"ro", t.ro},
+                   {"exact", t.exact},
+                   {"validated", t.validated},
+                   {"first_solution_time_s", t.first_time_s},
+                   {"first_cost_over_rho", t.first_cost},
+                   {"cost_over_rho", t.final_cost},
+                   {"solve_time_s", t.solve_time_s},
+                   {"guide_time_s", t.guide_time_s},
+                   {"steer_calls_per_sample", t.steer_per_sample},
+                   {"iterations", t.iterations},
+                   {"ro_calls", t.ro_calls},
+                   {"ro_successes", t.ro_successes},
+                   {"message", t.message}});
+    std::ofstream(json_path) << j.dump(1) << "\n";
+  }
+  return 0;
+}
