@@ -13,14 +13,14 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kInvK[8] = {0.0, 1.0, 1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 5, 1.0 / 6, 1.0 / 7};
 
-// An upper bound on x^(1/k) (x > 0, inv_k = 1/k), tight within a factor 1.13, without pow():
-// the IEEE-754 bit pattern of x read as an integer is an affine under-estimate of log2(x)
-// (x = 2^e (1 + f): bits / 2^52 - 1023 = e + f <= e + log2(1 + f), short by at most 0.0861).
-// Scaling that estimate by 1/k and decoding it again under-estimates x^(1/k) by at most a
-// factor 2^(0.0861/k) <= 1.0615, which the factor 1.0625 covers.
-double kthRootUpperBound(double x, double inv_k) {
-  if (!(x >= std::numeric_limits<double>::min()) || !(x <= std::numeric_limits<double>::max()))
-    return (x > 0.0) ? 1.0625 * std::pow(x, inv_k) : 0.0;  // subnormal or inf: the slow, exact way
+// An upper bound on x^(1/k) (finite x >= 0, inv_k = 1/k), tight within a factor 1.13 for normal
+// x, without pow(): the IEEE-754 bit pattern of a normal x read as an integer is an affine
+// under-estimate of log2(x) (x = 2^e (1 + f): bits / 2^52 - 1023 = e + f <= e + log2(1 + f),
+// short by at most 0.0861). Scaling that estimate by 1/k and decoding it again under-estimates
+// x^(1/k) by at most a factor 2^(0.0861/k) <= 1.0615, which the factor 1.0625 covers. For a
+// subnormal x (and 0) the bit pattern over-estimates log2(x) (f - 1 >= log2 f on (0, 1]), so the
+// result is still an upper bound, only a loose one.
+inline double kthRootUpperBound(double x, double inv_k) {
   std::int64_t bits;
   std::memcpy(&bits, &x, sizeof bits);
   constexpr double kOneBits = 4607182418800017408.0;  // bit pattern of 1.0, (1023 << 52)
@@ -30,25 +30,51 @@ double kthRootUpperBound(double x, double inv_k) {
   return 1.0625 * y;
 }
 
-// Lagrange-type bound on the positive roots of c[0] + ... + c[d] t^d (c[d] != 0): with k the
-// number of coefficients of sign opposite to c[d], every t > max_i (k |c_i / c_d|)^(1/(d-i))
-// has k |c_i| t^i < |c_d| t^d for each such i, so the leading term outweighs their sum and
+// Lagrange-type bound on the positive roots of c[0] + ... + c[D] t^D (c[D] != 0): with k the
+// number of coefficients of sign opposite to c[D], every t > max_i (k |c_i / c_D|)^(1/(D-i))
+// has k |c_i| t^i < |c_D| t^D for each such i, so the leading term outweighs their sum and
 // p(t) != 0. Returns 0 if no coefficient has the opposite sign (Descartes: no positive root).
-double positiveUpper(const double* c, int d) {
-  const double lead_sign = c[d];
-  double m[Polynomial::kMaxDegree];
+template <int D>
+double positiveUpper(const double* c) {
+  const bool lead_negative = std::signbit(c[D]);
+  const double inv_lead = 1.0 / std::abs(c[D]);
+  double m[D];
   int k = 0;
-  for (int i = 0; i < d; ++i) {
-    const bool opposite = c[i] * lead_sign < 0.0;
-    m[i] = opposite ? std::abs(c[i]) : 0.0;
+  for (int i = 0; i < D; ++i) {
+    const bool opposite = c[i] != 0.0 && std::signbit(c[i]) != lead_negative;
+    m[i] = opposite ? std::abs(c[i]) * inv_lead : 0.0;
     k += opposite ? 1 : 0;
   }
   if (k == 0) return 0.0;
-  const double s = k / std::abs(c[d]);
+  // The bit-pattern bound is valid for every finite m >= 0 (for subnormals and 0 it over-estimates,
+  // which keeps it a bound); only inf and NaN ratios need care.
+  bool finite = true;
   double u = 0.0;
-  for (int i = 0; i < d; ++i)
-    if (m[i] != 0.0) u = std::max(u, kthRootUpperBound(m[i] * s, kInvK[d - i]));
-  return u;
+  for (int i = 0; i < D; ++i) {
+    const double x = m[i] * k;
+    finite = finite && x <= std::numeric_limits<double>::max();
+    u = std::max(u, kthRootUpperBound(x, kInvK[D - i]));
+  }
+  return finite ? u : std::numeric_limits<double>::infinity();
+}
+
+double positiveUpper(const double* c, int d) {
+  switch (d) {
+    case 1:
+      return positiveUpper<1>(c);
+    case 2:
+      return positiveUpper<2>(c);
+    case 3:
+      return positiveUpper<3>(c);
+    case 4:
+      return positiveUpper<4>(c);
+    case 5:
+      return positiveUpper<5>(c);
+    case 6:
+      return positiveUpper<6>(c);
+    default:
+      return positiveUpper<7>(c);
+  }
 }
 
 // Power-to-Bernstein weights C(j, i) / C(n, i) for degree n <= 6 (i <= j <= n).
@@ -128,6 +154,7 @@ double bracketedRoot(const double* c, double a, double b, double fa, double x0) 
   double lo = a, hi = b;
   double x = x0;
   double step_old = hi - lo, step = step_old;
+  bool last_was_halley = false;
   for (int it = 0; it < 128; ++it) {
     double f, df, h;
     hornerWithSlopes<D>(c, x, f, df, h);
@@ -143,12 +170,24 @@ double bracketedRoot(const double* c, double a, double b, double fa, double x0) 
     if (df != 0.0) {
       // Halley: dx = f / (p' - f p'' / (2 p')) = f p' / (p'^2 - f p''/2).
       const double df2 = df * df, den = df2 - f * h;
-      const double dx = (den >= 0.5 * df2 && den <= 2.0 * df2) ? f * df / den : f / df;
+      const bool halley = den >= 0.5 * df2 && den <= 2.0 * df2;
+      const double dx = halley ? f * df / den : f / df;
       next = x - dx;
       if (std::abs(dx) <= 2.0 * kEps * std::abs(x)) return next;  // converged
-      if (!(next > lo && next < hi && std::abs(2.0 * dx) <= std::abs(step_old))) next = splitPoint(lo, hi);
+      // Cubic convergence e' ~ K e^3, with K estimated from this and the previous Halley step:
+      // when the predicted next correction |dx| (dx/step)^3 is below rounding, x - dx is final.
+      if (halley && last_was_halley) {
+        const double r = dx / step;
+        if (std::abs(dx * r * r * r) <= 2.0 * kEps * std::abs(x) && next > lo && next < hi) return next;
+      }
+      last_was_halley = halley;
+      if (!(next > lo && next < hi && std::abs(2.0 * dx) <= std::abs(step_old))) {
+        next = splitPoint(lo, hi);
+        last_was_halley = false;
+      }
     } else {
       next = splitPoint(lo, hi);
+      last_was_halley = false;
     }
     step_old = step;
     step = next - x;
@@ -272,6 +311,52 @@ void rootsDispatch(const double* c, int d, double lo, double hi, RootSet& out) {
   }
 }
 
+// isOnlyRootIn for p of degree D >= 2 (see the header for the argument).
+template <int D>
+bool onlyRootCertificate(const double* c, double root, double lo, double hi) {
+  constexpr int n = D - 1;  // degree of the quotient q
+  // Deflation q_{k-1} = c_k + root q_k, and a bound on |q_computed(t) - q_exact(t)| for
+  // |t| <= M: the rounding error of step k is <= eps (|c_k| + |root q_k|) and is multiplied by
+  // root at each later step, so it contributes <= eps k (|c_k| + |root q_k|) M^(k-1) in total.
+  double q[D];
+  double acc = 0.0;
+  for (int k = D; k >= 1; --k) {
+    acc = c[k] + root * acc;
+    q[k - 1] = acc;
+  }
+  const double M = std::max(std::max(std::abs(lo), std::abs(hi)), std::abs(root));
+  double err_q = 0.0, Mk = 1.0;
+  for (int k = 1; k <= D; ++k, Mk *= M) err_q += k * (std::abs(c[k]) + (k < D ? std::abs(root * q[k]) : 0.0)) * Mk;
+  err_q *= 2.0 * kEps;
+  // Re-expand around lo (Taylor shift) so that the interval becomes [0, w].
+  if (lo != 0.0) {
+    err_q += 8.0 * D * kEps * evaluationScale<n>(q, M);
+    for (int i = 0; i < n; ++i)
+      for (int k = n - 1; k >= i; --k) q[k] += lo * q[k + 1];
+  }
+  // Power basis in u = (t - lo) / w, then Bernstein coefficients b_j = sum_{i <= j} C(j, i) / C(n, i) a_i:
+  // q on [lo, hi] lies in their hull, so min_j |b_j| bounds |q| from below when all share a sign.
+  const double w = hi - lo;
+  double a[D], wi = 1.0, abs_sum = 0.0;
+  for (int i = 0; i <= n; ++i, wi *= w) {
+    a[i] = q[i] * wi;
+    abs_sum += std::abs(a[i]);
+  }
+  double bmin = std::numeric_limits<double>::infinity(), bmax = -bmin;
+  for (int j = 0; j <= n; ++j) {
+    double bj = 0.0;
+    for (int i = 0; i <= j; ++i) bj += kBernstein.w[n][j][i] * a[i];
+    bmin = std::min(bmin, bj);
+    bmax = std::max(bmax, bj);
+  }
+  const double qmin = (bmin > 0.0) ? bmin : (bmax < 0.0 ? -bmax : 0.0);
+  const double margin = err_q + 4.0 * D * kEps * abs_sum;
+  if (!(qmin > 2.0 * margin)) return false;
+  // |p(root)| including its evaluation error; p can vanish only within |p(root)| / (qmin/2) of root.
+  const double pr = std::abs(horner<D>(c, root)) + 2.0 * D * kEps * evaluationScale<D>(c, root);
+  return 2.0 * pr / qmin <= 1e-12 * std::abs(root);
+}
+
 }  // namespace
 
 RootSet realRootsInInterval(const Polynomial& p, double lo, double hi) {
@@ -313,8 +398,9 @@ RootBounds positiveRootBounds(const Polynomial& p) {
   return b;
 }
 
-double rootInBracket(const Polynomial& p, double a, double b) {
-  const double fa = p(a), fb = p(b);
+double rootInBracket(const Polynomial& p, double a, double b) { return rootInBracket(p, a, b, p(a), p(b)); }
+
+double rootInBracket(const Polynomial& p, double a, double b, double fa, double fb) {
   if (!(a < b) || !((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)))
     throw std::invalid_argument("rootInBracket: p(a) and p(b) must be nonzero with opposite signs, a < b");
   const double* c = p.coefficients().data();
@@ -338,51 +424,26 @@ double rootInBracket(const Polynomial& p, double a, double b) {
 }
 
 bool isOnlyRootIn(const Polynomial& p, double root, double lo, double hi) {
-  const int d = p.degree();
-  if (d == 0 || !(lo <= hi) || !std::isfinite(root) || !std::isfinite(lo) || !std::isfinite(hi)) return false;
-  if (d == 1) return true;
+  if (!(lo <= hi) || !std::isfinite(root) || !std::isfinite(lo) || !std::isfinite(hi)) return false;
   const double* c = p.coefficients().data();
-  // Deflation q_{k-1} = c_k + root q_k, and a bound on |q_computed(t) - q_exact(t)| for
-  // |t| <= M: the rounding error of step k is <= eps (|c_k| + |root q_k|) and is multiplied by
-  // root at each later step, so it contributes <= eps k (|c_k| + |root q_k|) M^(k-1) in total.
-  double q[Polynomial::kMaxDegree] = {};
-  const double M = std::max({std::abs(lo), std::abs(hi), std::abs(root)});
-  double acc = 0.0, err_q = 0.0, Mk = 1.0;
-  for (int k = d; k >= 1; --k) {
-    acc = c[k] + root * acc;
-    q[k - 1] = acc;
+  switch (p.degree()) {
+    case 0:
+      return false;
+    case 1:
+      return true;
+    case 2:
+      return onlyRootCertificate<2>(c, root, lo, hi);
+    case 3:
+      return onlyRootCertificate<3>(c, root, lo, hi);
+    case 4:
+      return onlyRootCertificate<4>(c, root, lo, hi);
+    case 5:
+      return onlyRootCertificate<5>(c, root, lo, hi);
+    case 6:
+      return onlyRootCertificate<6>(c, root, lo, hi);
+    default:
+      return onlyRootCertificate<7>(c, root, lo, hi);
   }
-  for (int k = 1; k <= d; ++k, Mk *= M) err_q += k * (std::abs(c[k]) + std::abs(root * (k < d ? q[k] : 0.0))) * Mk;
-  err_q *= 2.0 * kEps;
-  const int n = d - 1;
-  // Re-expand around lo (Taylor shift) and scale to u = (t - lo) / w in [0, 1].
-  if (lo != 0.0) {
-    const Polynomial shifted = Polynomial(q, n + 1).shifted(lo);
-    double scale = 0.0, Mi = 1.0;
-    for (int i = 0; i <= n; ++i, Mi *= M) scale += std::abs(q[i]) * Mi;
-    err_q += 8.0 * (n + 1) * kEps * scale;
-    for (int i = 0; i <= n; ++i) q[i] = shifted.coefficient(i);
-  }
-  const double w = hi - lo;
-  double a[Polynomial::kMaxDegree] = {}, wi = 1.0, abs_sum = 0.0;
-  for (int i = 0; i <= n; ++i, wi *= w) {
-    a[i] = q[i] * wi;
-    abs_sum += std::abs(a[i]);
-  }
-  // Bernstein coefficients b_j = sum_{i <= j} C(j, i) / C(n, i) a_i; q lies in their hull.
-  double bmin = std::numeric_limits<double>::infinity(), bmax = -bmin;
-  for (int j = 0; j <= n; ++j) {
-    double bj = 0.0;
-    for (int i = 0; i <= j; ++i) bj += kBernstein.w[n][j][i] * a[i];
-    bmin = std::min(bmin, bj);
-    bmax = std::max(bmax, bj);
-  }
-  const double qmin = (bmin > 0.0) ? bmin : (bmax < 0.0 ? -bmax : 0.0);
-  const double margin = err_q + 4.0 * (n + 1) * kEps * abs_sum;
-  if (!(qmin > 2.0 * margin)) return false;
-  // |p(root)| including its evaluation error; p can vanish only within |p(root)| / (qmin/2).
-  const double pr = std::abs(p(root)) + 2.0 * d * kEps * evaluationScale<Polynomial::kMaxDegree>(c, root);
-  return 2.0 * pr / qmin <= 1e-12 * std::abs(root);
 }
 
 double cauchyRootBound(const Polynomial& p) {

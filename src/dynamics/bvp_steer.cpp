@@ -93,11 +93,13 @@ bool certifiedSingleMinimum(const core::Polynomial& p, const EnergyLaurent& L, d
                             double& E) {
   if (!(L.e[5] > 0.0)) return false;  // p(0) = -5 e5 / (2ρ) < 0 is needed below
   const core::RootBounds bounds = core::positiveRootBounds(p);
+  // p < 0 below its smallest positive root (bounds.lower) and > 0 above its largest (bounds.upper),
+  // so those ends need no evaluation; T_max inside the bounds does.
   const double hi = std::min(Tmax, bounds.upper);
-  if (!(p(hi) > 0.0)) return false;
-  double lo = (1.0 - 1e-9) * bounds.lower;
-  if (!(lo < hi && p(lo) < 0.0)) lo = 0.0;
-  const double r = core::rootInBracket(p, lo, hi);
+  if (hi < bounds.upper && !(p(hi) > 0.0)) return false;
+  const double lo = (1.0 - 1e-9) * bounds.lower;
+  if (!(lo < hi)) return false;
+  const double r = core::rootInBracket(p, lo, hi, -1.0, 1.0);
   const double Er = L.at(r);
   const double horizon = std::min(Tmax, (r + 0.5 * Er / rho) * (1.0 + 1e-9));
   if (!(r < horizon) || !core::isOnlyRootIn(p, r, 0.0, horizon)) return false;
@@ -124,9 +126,9 @@ SteerResult solveDuration(const KinoState& from, const KinoState& to, const Stee
   }
   const double Tmax = o.max_duration_s;
   const core::Polynomial p = stationarity(L, o.rho);
-  bool finite = L.isFinite();
-  for (int i = 0; i <= 6; ++i) finite = finite && std::isfinite(p.coefficient(i));
-  if (!finite) {  // |Δ|² or 1/ρ overflows: no meaningful optimum in double precision
+  double sum = 0.0;  // any inf or NaN coefficient makes the sum non-finite
+  for (int i = 0; i <= 6; ++i) sum += p.coefficient(i);
+  if (!std::isfinite(sum) || !L.isFinite()) {  // |Δ|² or 1/ρ overflows: no meaningful optimum in double precision
     r.status = SteerStatus::kInvalidInput;
     return r;
   }
@@ -193,27 +195,28 @@ core::PolySegment minimumJerkSegment(const KinoState& x0, const KinoState& x1, d
   s.duration = T;
   const Eigen::Vector3d d = x0.p - x1.p;
   const Eigen::Vector3d &v0 = x0.v, &v1 = x1.v, &a0 = x0.a, &a1 = x1.a;
-  const double T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
+  // One division: the 1/T^k factors are powers of 1/T.
+  const double T2 = T * T, u = 1.0 / T, u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
   s.coeffs.col(0) = x0.p;
   s.coeffs.col(1) = v0;
   switch (variant) {
     case BoundaryVariant::kFullyConstrained:  // notes §1.2
       s.coeffs.col(2) = 0.5 * a0;
-      s.coeffs.col(3) = -(20.0 * d + T * (12.0 * v0 + 8.0 * v1) + T2 * (3.0 * a0 - a1)) / (2.0 * T3);
-      s.coeffs.col(4) = (30.0 * d + T * (16.0 * v0 + 14.0 * v1) + T2 * (3.0 * a0 - 2.0 * a1)) / (2.0 * T4);
-      s.coeffs.col(5) = -(12.0 * d + 6.0 * T * (v0 + v1) + T2 * (a0 - a1)) / (2.0 * T5);
+      s.coeffs.col(3) = -(20.0 * d + T * (12.0 * v0 + 8.0 * v1) + T2 * (3.0 * a0 - a1)) * (0.5 * u3);
+      s.coeffs.col(4) = (30.0 * d + T * (16.0 * v0 + 14.0 * v1) + T2 * (3.0 * a0 - 2.0 * a1)) * (0.5 * u4);
+      s.coeffs.col(5) = -(12.0 * d + 6.0 * T * (v0 + v1) + T2 * (a0 - a1)) * (0.5 * u5);
       break;
     case BoundaryVariant::kEndAccelerationFree:  // notes §1.3, j(T) = 0
       s.coeffs.col(2) = 0.5 * a0;
-      s.coeffs.col(3) = -(20.0 * d + T * (14.0 * v0 + 6.0 * v1) + 4.0 * T2 * a0) / (3.0 * T3);
-      s.coeffs.col(4) = (50.0 * d + T * (32.0 * v0 + 18.0 * v1) + 7.0 * T2 * a0) / (6.0 * T4);
-      s.coeffs.col(5) = -(8.0 * d + T * (5.0 * v0 + 3.0 * v1) + T2 * a0) / (3.0 * T5);
+      s.coeffs.col(3) = -(20.0 * d + T * (14.0 * v0 + 6.0 * v1) + 4.0 * T2 * a0) * (u3 / 3.0);
+      s.coeffs.col(4) = (50.0 * d + T * (32.0 * v0 + 18.0 * v1) + 7.0 * T2 * a0) * (u4 / 6.0);
+      s.coeffs.col(5) = -(8.0 * d + T * (5.0 * v0 + 3.0 * v1) + T2 * a0) * (u5 / 3.0);
       break;
     case BoundaryVariant::kStartAccelerationFree:  // notes §1.4, j(0) = 0
-      s.coeffs.col(2) = -(20.0 * d + T * (12.0 * v0 + 8.0 * v1) - T2 * a1) / (6.0 * T2);
+      s.coeffs.col(2) = -(20.0 * d + T * (12.0 * v0 + 8.0 * v1) - T2 * a1) * (u2 / 6.0);
       s.coeffs.col(3).setZero();
-      s.coeffs.col(4) = (10.0 * d + T * (4.0 * v0 + 6.0 * v1) - T2 * a1) / (2.0 * T4);
-      s.coeffs.col(5) = -(8.0 * d + T * (3.0 * v0 + 5.0 * v1) - T2 * a1) / (3.0 * T5);
+      s.coeffs.col(4) = (10.0 * d + T * (4.0 * v0 + 6.0 * v1) - T2 * a1) * (0.5 * u4);
+      s.coeffs.col(5) = -(8.0 * d + T * (3.0 * v0 + 5.0 * v1) - T2 * a1) * (u5 / 3.0);
       break;
   }
   return s;

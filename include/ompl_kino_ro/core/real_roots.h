@@ -42,6 +42,9 @@ RootBounds positiveRootBounds(const Polynomial& p);
 /// method safeguarded by the bracket, to ~2 eps relative. Throws std::invalid_argument if there is
 /// no such sign change (or a >= b).
 double rootInBracket(const Polynomial& p, double a, double b);
+/// The same with the signs of p(a) and p(b) already known (fa, fb: p(a), p(b) or any values of
+/// the same signs), which saves two evaluations on hot paths.
+double rootInBracket(const Polynomial& p, double a, double b, double fa, double fb);
 
 /// Certificate that `root` (a root of p, e.g. from rootInBracket) is the only real root of p in
 /// [lo, hi]: true if p provably has no root in [lo, hi] farther than 1e-12 |root| from `root`.
