@@ -135,6 +135,7 @@ Scene makeCave(const CaveParams& params, unsigned long seed) {
   s.start = {p.start_goal.start_x + b, p.start_goal.start_y, p.start_goal.z};
   s.goal = {p.start_goal.goal_x + b, p.start_goal.goal_y, p.start_goal.z};
   s.parameters["derived.start_goal_offset"] = b;
+  s.has_start_goal = true;
   if (!s.bounds.contains(s.start) || !s.bounds.contains(s.goal))
     throw std::invalid_argument("cave: start or goal outside the bounds");
 

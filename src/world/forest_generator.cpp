@@ -85,6 +85,7 @@ Scene makeForest(const ForestParams& params, unsigned long seed) {
   s.start = {p.start_goal.start_x + b, p.start_goal.start_y, p.start_goal.z};
   s.goal = {p.start_goal.goal_x + b, p.start_goal.goal_y, p.start_goal.z};
   s.parameters["derived.start_goal_offset"] = b;
+  s.has_start_goal = true;
   const auto zones = detail::startGoalZones(p.start_goal);
 
   // Rings first: pillars keep away from them (as the authors' generator does).

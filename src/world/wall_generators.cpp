@@ -30,6 +30,7 @@ Scene frame(const std::string& name, unsigned long seed, double w, double l, dou
   s.robot_radius = r;
   s.resolution = res;
   s.bounds = Bounds{{-0.5 * w, -0.5 * l, 0.0}, {0.5 * w, 0.5 * l, h}};
+  s.has_start_goal = true;
   return s;
 }
 
