@@ -136,6 +136,22 @@ void BM_WithinLimits(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
 }
 
+// The exact maxima of |v|, |a|, |j| (the scoring path, not the planner's hot path).
+void BM_SegmentMaxima(benchmark::State& state) {
+  const auto& P = pairs();
+  const SteerOptions o = optionsFor(static_cast<int>(state.range(0)));
+  std::vector<ompl_kino_ro::core::PolySegment> segs;
+  segs.reserve(P.size());
+  for (const auto& q : P) segs.push_back(ompl_kino_ro::dynamics::steer(q.from, q.to, o).segment);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto m = ompl_kino_ro::dynamics::segmentMaxima(segs[i]);
+    benchmark::DoNotOptimize(m);
+    i = (i + 1 == segs.size()) ? 0 : i + 1;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+
 void BM_SteerAndLimitCheck(benchmark::State& state) {
   const auto& P = pairs();
   const SteerOptions o = optionsFor(static_cast<int>(state.range(0)));
@@ -171,6 +187,7 @@ BENCHMARK(BM_Steer)->DenseRange(0, 2);
 BENCHMARK(BM_SteerCost)->DenseRange(0, 2);
 BENCHMARK(BM_WithinLimits)->DenseRange(0, 2);
 BENCHMARK(BM_SteerAndLimitCheck)->DenseRange(0, 2);
+BENCHMARK(BM_SegmentMaxima)->DenseRange(0, 2);
 BENCHMARK(BM_EigenTauStar)->DenseRange(0, 2);
 
 // Not timed: both τ* solvers agree on every pair (1e-6 relative), and the statuses match

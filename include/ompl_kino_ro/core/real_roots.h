@@ -1,12 +1,17 @@
 #pragma once
 // Real roots of a polynomial of degree <= 7 inside an interval.
 //
-// Method: closed forms for degree <= 2; above, recursive isolation by the roots of the derivative
-// (between two consecutive critical points a polynomial is monotone, so each such interval holds
-// at most one simple root, found by safeguarded Newton/bisection). This is as robust as a Sturm
-// sequence for the simple roots we need (the minimizer of J(T), extrema of |v|^2 ...), exact to
-// ~1e-14 relative, and allocation-free. A root of even multiplicity (no sign change) is reported
-// only when it coincides with a critical point where |p| is at rounding level.
+// Method: closed forms for degree <= 2; above, the interval is first narrowed to Lagrange-type
+// bounds on the roots (of p, of p(-t) and of the reversed polynomial, so tiny and huge roots are
+// treated alike), then roots are isolated recursively by the roots of the derivative (between
+// two consecutive critical points a polynomial is monotone, so each such piece holds at most one
+// simple root), each found by Halley's method safeguarded by its bracket (split at the geometric
+// mean when the bracket spans orders of magnitude). As robust as a Sturm sequence for the simple
+// roots we need (the minimiser of J(T), extrema of |v|^2 ...), accurate to the root's condition
+// number (~1e-15 relative for well-separated roots, at any scale), allocation-free. A root of even
+// multiplicity (no sign change) is reported only when it coincides with a critical point where
+// |p| is at rounding level; inside a cluster of nearly equal roots the count is what the double
+// coefficients determine, every returned root being an exact root of a nearby polynomial.
 
 #include "ompl_kino_ro/core/polynomial.h"
 
