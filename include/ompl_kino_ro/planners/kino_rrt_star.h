@@ -200,7 +200,7 @@ class KinoRRTstar : public ::ompl::base::Planner {
   double rho_param_ = 0, v_max_param_ = 0, a_max_param_ = 0, j_max_param_ = 0;
   bool ro_ = true;
   int ro_pieces_ = 2, ro_max_attempts_ = 2;
-  double near_cost_bound_s_ = 2.0;
+  double near_cost_bound_s_ = 3.0;
   int max_near_candidates_ = 30;
   bool rewire_ = true, time_enlargement_ = true, refine_ = false, guide_ = true;
   unsigned long seed_ = 0;
