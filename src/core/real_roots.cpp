@@ -313,7 +313,7 @@ void rootsDispatch(const double* c, int d, double lo, double hi, RootSet& out) {
 
 // isOnlyRootIn for p of degree D >= 2 (see the header for the argument).
 template <int D>
-bool onlyRootCertificate(const double* c, double root, double lo, double hi) {
+bool onlyRootCertificate(const double* c, double root, double lo, double hi, double tol) {
   constexpr int n = D - 1;  // degree of the quotient q
   // Deflation q_{k-1} = c_k + root q_k, and a bound on |q_computed(t) - q_exact(t)| for
   // |t| <= M: the rounding error of step k is <= eps (|c_k| + |root q_k|) and is multiplied by
@@ -354,7 +354,7 @@ bool onlyRootCertificate(const double* c, double root, double lo, double hi) {
   if (!(qmin > 2.0 * margin)) return false;
   // |p(root)| including its evaluation error; p can vanish only within |p(root)| / (qmin/2) of root.
   const double pr = std::abs(horner<D>(c, root)) + 2.0 * D * kEps * evaluationScale<D>(c, root);
-  return 2.0 * pr / qmin <= 1e-12 * std::abs(root);
+  return 2.0 * pr / qmin <= tol * std::abs(root);
 }
 
 }  // namespace
@@ -423,7 +423,7 @@ double rootInBracket(const Polynomial& p, double a, double b, double fa, double 
   }
 }
 
-bool isOnlyRootIn(const Polynomial& p, double root, double lo, double hi) {
+bool isOnlyRootIn(const Polynomial& p, double root, double lo, double hi, double relative_tolerance) {
   if (!(lo <= hi) || !std::isfinite(root) || !std::isfinite(lo) || !std::isfinite(hi)) return false;
   const double* c = p.coefficients().data();
   switch (p.degree()) {
@@ -432,17 +432,17 @@ bool isOnlyRootIn(const Polynomial& p, double root, double lo, double hi) {
     case 1:
       return true;
     case 2:
-      return onlyRootCertificate<2>(c, root, lo, hi);
+      return onlyRootCertificate<2>(c, root, lo, hi, relative_tolerance);
     case 3:
-      return onlyRootCertificate<3>(c, root, lo, hi);
+      return onlyRootCertificate<3>(c, root, lo, hi, relative_tolerance);
     case 4:
-      return onlyRootCertificate<4>(c, root, lo, hi);
+      return onlyRootCertificate<4>(c, root, lo, hi, relative_tolerance);
     case 5:
-      return onlyRootCertificate<5>(c, root, lo, hi);
+      return onlyRootCertificate<5>(c, root, lo, hi, relative_tolerance);
     case 6:
-      return onlyRootCertificate<6>(c, root, lo, hi);
+      return onlyRootCertificate<6>(c, root, lo, hi, relative_tolerance);
     default:
-      return onlyRootCertificate<7>(c, root, lo, hi);
+      return onlyRootCertificate<7>(c, root, lo, hi, relative_tolerance);
   }
 }
 

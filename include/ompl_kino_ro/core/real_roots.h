@@ -52,11 +52,14 @@ double rootInBracket(const Polynomial& p, double a, double b);
 double rootInBracket(const Polynomial& p, double a, double b, double fa, double fb);
 
 /// Certificate that `root` (a root of p, e.g. from rootInBracket) is the only real root of p in
-/// [lo, hi]: true if p provably has no root in [lo, hi] farther than 1e-12 |root| from `root`.
-/// Method: p(t) = (t - root) q(t) + p(root); q's Bernstein coefficients on [lo, hi] all of one
-/// sign bound |q| from below there, with margins for every rounding error, so p can vanish only
-/// where |t - root| <= |p(root)| / min |q|. False means undecided (another root, a near-multiple
-/// root, or q too close to zero on the interval), not that another root exists.
-bool isOnlyRootIn(const Polynomial& p, double root, double lo, double hi);
+/// [lo, hi]: true if p provably has no root in [lo, hi] farther than relative_tolerance |root|
+/// from `root`. Method: p(t) = (t - root) q(t) + p(root); q's Bernstein coefficients on [lo, hi]
+/// all of one sign bound |q| from below there, with margins for every rounding error, so p can
+/// vanish only where |t - root| <= (|p(root)| + its rounding bound) / min |q|. That radius is at
+/// least the root's own rounding uncertainty (~eps sum|c_i||root|^i / |p'(root)|), so an
+/// ill-conditioned root needs a looser tolerance. False means undecided (another root, a
+/// near-multiple root, q too close to zero on the interval, or the tolerance too tight), not
+/// that another root exists.
+bool isOnlyRootIn(const Polynomial& p, double root, double lo, double hi, double relative_tolerance = 1e-12);
 
 }  // namespace ompl_kino_ro::core
