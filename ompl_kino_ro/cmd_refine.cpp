@@ -1,0 +1,68 @@
+// `ompl_kino_ro refine`: refines the trajectory of a result.json with the back-end refiner (paper
+// §III-E) and writes DIR/result.json (docs/result-format.md). The output is independently
+// validated; status "exact" if the refined trajectory passes, "failed" (input kept) otherwise.
+#include <chrono>
+#include <cstdio>
+
+#include "command.h"
+#include "fly_trajectory_io.h"
+#include "ompl_kino_ro/ompl/trajectory_metrics.h"
+#include "ompl_kino_ro/ompl/trajectory_validator.h"
+#include "ompl_kino_ro/optimization/refiner.h"
+#include "ompl_kino_ro/world/scene_io.h"
+#include "result_json.h"
+
+namespace ompl_kino_ro::cli {
+namespace {
+
+using nlohmann::json;
+
+int runRefine(const Args& a) {
+  a.rejectUnknown({"scene", "seed", "trajectory", "out", "rho"});
+  const std::string out = a.require("out");
+  const long seed = a.getInt("seed", 1);
+  const double rho = a.getDouble("rho", 50.0);
+  if (!(rho > 0)) throw UsageError("--rho must be > 0");
+  world::Scene scene;
+  core::PiecewiseTrajectory input;
+  try {
+    scene = world::loadOrGenerateScene(a.require("scene"), static_cast<unsigned long>(seed));
+    input = readTrajectoryFile(a.require("trajectory"));
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
+  auto world = world::buildWorld(scene);
+  const dynamics::DynamicLimits limits;
+  const optimization::Refiner refiner(world, limits, rho);
+  const auto t0 = std::chrono::steady_clock::now();
+  const optimization::RefineResult r = refiner.refine(input);
+  const double refine_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const adapters::TrajectoryValidator validator(world, limits);
+  const auto report = validator.validate(r.trajectory);
+  const bool ok = r.success && report.valid;
+  const core::PiecewiseTrajectory& t = ok ? r.trajectory : input;
+  json metrics = metricsToJson(adapters::computeMetrics(t, rho, world));
+  metrics["refine_time_s"] = refine_s;
+  metrics["iterations"] = r.iterations;
+  metrics["validated"] = ok;
+  json result = {{"status", ok ? "exact" : "failed"},
+                 {"planner", "refiner"},
+                 {"seed", seed},
+                 {"scene", scene.name},
+                 {"limits", limitsToJson(limits)},
+                 {"rho", rho},
+                 {"refine_status", optimization::toString(r.status)},
+                 {"trajectory", trajectoryToJson(t)},
+                 {"input_trajectory", trajectoryToJson(input)},
+                 {"metrics", metrics}};
+  if (!report.valid) result["validation_message"] = report.message;
+  writeResult(out, result);
+  printMetrics(result);
+  return 0;
+}
+
+const Registrar kRegistrar{
+    {"refine", "refine a result.json trajectory with the back-end refiner; writes DIR/result.json", {}, runRefine}};
+
+}  // namespace
+}  // namespace ompl_kino_ro::cli

@@ -1,0 +1,31 @@
+#pragma once
+// Writing `plan` / `refine` results: DIR/result.json (CONTRACT.md; docs/result-format.md). Reading
+// the trajectory back is fly_trajectory_io.h's trajectoryFromJson().
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "ompl_kino_ro/core/piecewise_trajectory.h"
+#include "ompl_kino_ro/dynamics/triple_integrator.h"
+#include "ompl_kino_ro/ompl/trajectory_metrics.h"
+
+namespace ompl_kino_ro::cli {
+
+/// {"segments": [{"duration": T, "coefficients": [[c0..c5] x, y, z]}]}, ascending powers.
+nlohmann::json trajectoryToJson(const core::PiecewiseTrajectory& t);
+
+/// The CONTRACT.md metric keys of a trajectory (cost, cost_over_rho, duration_s, length_m,
+/// jerk_integral, max_speed, max_acc, max_jerk, min_clearance_m).
+nlohmann::json metricsToJson(const adapters::TrajectoryMetrics& m);
+
+nlohmann::json limitsToJson(const dynamics::DynamicLimits& l);
+nlohmann::json vec3(const Eigen::Vector3d& v);
+
+/// Creates DIR if needed and writes DIR/result.json (pretty, numbers round-trip). Throws
+/// std::runtime_error if it cannot.
+void writeResult(const std::string& dir, const nlohmann::json& result);
+
+/// Prints the metrics block of a result as "key: value" lines (the README's summary).
+void printMetrics(const nlohmann::json& result);
+
+}  // namespace ompl_kino_ro::cli
