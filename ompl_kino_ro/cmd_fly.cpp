@@ -2,6 +2,7 @@
 // writes DIR/summary.json (CONTRACT.md keys) and the flight log DIR/flight_log.csv.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "command.h"
 #include "fly_trajectory_io.h"
 #include "ompl_kino_ro/sim/simulator.h"
+#include "ompl_kino_ro/world/scene_io.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
@@ -69,13 +71,18 @@ int runFly(const Args& a) {
   const sim::FlightResult flight = sim::fly(ref, options);
   const sim::FlightMetrics& m = flight.metrics;
 
-  // min_clearance_m needs the world: the flown positions are in flight.log (at log_rate_hz).
-  // TODO(lead): once world/ can load a scene (NAME or FILE), build its World and take
-  // min over flight.log of World::clearanceExact(sample.position).
+  // min_clearance_m: the exact clearance (World::clearanceExact, FCL ground truth) of the flown
+  // positions, sampled at log_rate_hz, in the scene given by --scene (NAME generated with --seed, or FILE).
   json min_clearance = nullptr;
-  const std::string clearance_note = a.has("scene")
-                                         ? "not computed yet: scene loading is not connected to fly (docs/simulator.md)"
-                                         : "not computed: no --scene given";
+  std::string clearance_note = "not computed: no --scene given";
+  if (a.has("scene")) {
+    const world::Scene scene = world::loadOrGenerateScene(a.get("scene", ""), options.seed);
+    const auto w = world::buildWorld(scene);
+    double c = std::numeric_limits<double>::infinity();
+    for (const auto& s : flight.log) c = std::min(c, w->clearanceExact(s.position));
+    min_clearance = number(c);
+    clearance_note = "exact clearance of the flown positions at the log rate";
+  }
 
   std::error_code ec;
   fs::create_directories(out, ec);

@@ -47,7 +47,7 @@ def draw_obstacles(ax, scene, view):
             else:
                 ax.add_patch(Polygon([(c[1] - sy / 2, c[2] - sz / 2), (c[1] + sy / 2, c[2] - sz / 2),
                                       (c[1] + sy / 2, c[2] + sz / 2), (c[1] - sy / 2, c[2] + sz / 2)],
-                                     closed=True, color="0.45", alpha=0.25, lw=0))
+                                     closed=True, color="0.45", alpha=0.08, lw=0))
         elif ob["type"] in ("cylinder", "sphere"):
             r = ob["radius"]
             if view == "xy":
@@ -55,7 +55,7 @@ def draw_obstacles(ax, scene, view):
             else:
                 h = ob.get("height", 2 * r) / 2
                 ax.add_patch(Polygon([(c[1] - r, c[2] - h), (c[1] + r, c[2] - h), (c[1] + r, c[2] + h),
-                                      (c[1] - r, c[2] + h)], closed=True, color="0.45", alpha=0.25, lw=0))
+                                      (c[1] - r, c[2] + h)], closed=True, color="0.45", alpha=0.08, lw=0))
 
 
 def main():
@@ -89,9 +89,9 @@ def main():
     if args.flight:
         with open(args.flight) as f:
             rows = list(csv.DictReader(f))
-        if rows and "x" in rows[0]:
-            ax.plot([float(r["x"]) for r in rows], [float(r["y"]) for r in rows], "k--", lw=0.8, label="flown")
-            ax2.plot([float(r["y"]) for r in rows], [float(r["z"]) for r in rows], "k--", lw=0.8)
+        if rows and "x_m" in rows[0]:
+            ax.plot([float(r["x_m"]) for r in rows], [float(r["y_m"]) for r in rows], "k--", lw=0.8, label="flown")
+            ax2.plot([float(r["y_m"]) for r in rows], [float(r["z_m"]) for r in rows], "k--", lw=0.8)
     if "start" in scene:
         ax.plot(scene["start"][0], scene["start"][1], "go", ms=8, label="start")
         ax.plot(scene["goal"][0], scene["goal"][1], "r*", ms=12, label="goal")
@@ -106,7 +106,7 @@ def main():
     ax2.set_ylim(lo[2], hi[2])
     ax2.set_xlabel("y [m]")
     ax2.set_ylabel("z [m]")
-    ax2.set_title("side view")
+    ax2.set_title("side view (obstacles faint)")
     fig.tight_layout()
     fig.savefig(args.out, dpi=110)
     print(f"wrote {args.out}")
