@@ -76,4 +76,17 @@ void CandidateLists::build(const GridInfo& grid, const std::vector<Primitive>& p
               [](const Candidate& a, const Candidate& c) { return a.gap < c.gap || (a.gap == c.gap && a.id < c.id); });
 }
 
+void CandidateLists::computeBlockNearest(const GridInfo& grid,
+                                         const std::function<long(const Eigen::Vector3d&)>& nearest) {
+  const double bs = (1 << kBlockShift) * grid.resolution;
+  nearest_.assign(nbx_ * nby_ * nbz_, kNone);
+  for (std::size_t bz = 0; bz < nbz_; ++bz)
+    for (std::size_t by = 0; by < nby_; ++by)
+      for (std::size_t bx = 0; bx < nbx_; ++bx) {
+        const Eigen::Vector3d c = grid.origin + bs * Eigen::Vector3d(bx + 0.5, by + 0.5, bz + 0.5);
+        const long id = nearest(c);
+        if (id >= 0) nearest_[bx + nbx_ * (by + nby_ * bz)] = static_cast<std::uint32_t>(id);
+      }
+}
+
 }  // namespace ompl_kino_ro::world::detail

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "primitive.h"
@@ -27,8 +28,19 @@ class CandidateLists {
   void build(const GridInfo& grid, const std::vector<Primitive>& prims, double range);
 
   double range() const { return range_; }
-  std::size_t bytes() const { return entries_.size() * sizeof(Candidate) + offsets_.size() * sizeof(std::uint32_t); }
+  std::size_t bytes() const {
+    return entries_.size() * sizeof(Candidate) + (offsets_.size() + nearest_.size()) * sizeof(std::uint32_t);
+  }
   std::size_t entryCount() const { return entries_.size(); }
+
+  /// Records, per block, the primitive nearest to the block centre (`nearest(centre)`, -1 for
+  /// none): a good first guess for exact nearest-obstacle searches from the block.
+  void computeBlockNearest(const GridInfo& grid, const std::function<long(const Eigen::Vector3d&)>& nearest);
+  /// The primitive nearest to the centre of the block holding cell (ix, iy, iz), or -1.
+  long blockNearest(int ix, int iy, int iz) const {
+    const std::uint32_t v = nearest_[block(ix, iy, iz)];
+    return v == kNone ? -1 : static_cast<long>(v);
+  }
 
   /// Candidates of the block holding cell (ix, iy, iz), sorted by gap.
   const Candidate* begin(int ix, int iy, int iz) const { return entries_.data() + offsets_[block(ix, iy, iz)]; }
@@ -40,7 +52,9 @@ class CandidateLists {
            nbx_ * (static_cast<std::size_t>(iy >> kBlockShift) + nby_ * static_cast<std::size_t>(iz >> kBlockShift));
   }
 
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   std::size_t nbx_ = 0, nby_ = 0, nbz_ = 0;
+  std::vector<std::uint32_t> nearest_;
   double range_ = 0.0;
   std::vector<std::uint32_t> offsets_;
   std::vector<Candidate> entries_;

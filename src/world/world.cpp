@@ -16,6 +16,7 @@
 #include "distance_grid.h"
 #include "fcl_scene.h"
 #include "primitive.h"
+#include "primitive_bvh.h"
 
 namespace ompl_kino_ro::world {
 namespace {
@@ -50,6 +51,7 @@ struct World::Impl {
   std::vector<detail::Primitive> prims;
   detail::DistanceGrid grid;
   detail::CandidateLists lists;
+  detail::PrimitiveBvh bvh;
   std::unique_ptr<detail::FclScene> fcl;
 
   // Exact sphere test against the block's candidates (sorted by gap).
@@ -62,13 +64,7 @@ struct World::Impl {
     return true;
   }
 
-  double exactClearance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
-    Eigen::Vector3d nearest;
-    const double d = fcl->distance(p, gradient ? &nearest : nullptr);
-    if (gradient)
-      *gradient = (d > 0.0 && std::isfinite(d)) ? Eigen::Vector3d((p - nearest) / d) : Eigen::Vector3d::Zero();
-    return d - r;
-  }
+  double exactClearance(const Eigen::Vector3d& p) const { return fcl->distance(p) - r; }
 };
 
 World::World(const Bounds& bounds, std::vector<Obstacle> obstacles, const WorldOptions& options)
@@ -87,6 +83,12 @@ World::World(const Bounds& bounds, std::vector<Obstacle> obstacles, const WorldO
   m.grid.build(bounds, m.prims, m.r, options.resolution, options.max_grid_cells);
   // The lists must reach at least r (the isFree fallback needs every primitive within r).
   m.lists.build(m.grid.info(), m.prims, std::max(options.candidate_range, m.r) + 1e-6);
+  m.bvh.build(m.prims);
+  m.lists.computeBlockNearest(m.grid.info(), [&m](const Eigen::Vector3d& c) {
+    long id = -1;
+    m.bvh.nearest(m.prims, c, id);
+    return id;
+  });
   m.fcl = std::make_unique<detail::FclScene>(m.obstacles);
 }
 
@@ -97,7 +99,7 @@ const std::vector<Obstacle>& World::obstacles() const { return impl_->obstacles;
 double World::robotRadius() const { return impl_->r; }
 double World::resolution() const { return impl_->grid.resolution(); }
 const GridInfo& World::grid() const { return impl_->grid.info(); }
-std::size_t World::fastPathBytes() const { return impl_->grid.bytes() + impl_->lists.bytes(); }
+std::size_t World::fastPathBytes() const { return impl_->grid.bytes() + impl_->lists.bytes() + impl_->bvh.bytes(); }
 
 bool World::isFree(const Eigen::Vector3d& p) const {
   const Impl& m = *impl_;
@@ -123,27 +125,44 @@ double World::clearance(const Eigen::Vector3d& p) const { return clearance(p, nu
 
 double World::clearance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
   const Impl& m = *impl_;
-  int ix, iy, iz;
-  if (!m.grid.cellOf(p, ix, iy, iz)) return m.exactClearance(p, gradient);
   double best2 = std::numeric_limits<double>::infinity();
-  const detail::Primitive* best = nullptr;
-  for (const detail::Candidate *c = m.lists.begin(ix, iy, iz), *e = m.lists.end(ix, iy, iz); c != e; ++c) {
-    const double g = c->gap;
-    if (g * g >= best2) break;
-    const double d2 = m.prims[c->id].squaredDistance(p);
-    if (d2 < best2) {
-      best2 = d2;
-      best = &m.prims[c->id];
+  long best = -1;
+  int ix, iy, iz;
+  if (m.grid.cellOf(p, ix, iy, iz)) {
+    for (const detail::Candidate *c = m.lists.begin(ix, iy, iz), *e = m.lists.end(ix, iy, iz); c != e; ++c) {
+      const double g = c->gap;
+      if (g * g >= best2) break;
+      const double d2 = m.prims[c->id].squaredDistance(p);
+      if (d2 < best2) {
+        best2 = d2;
+        best = c->id;
+      }
     }
   }
-  // Exact only if the nearest obstacle lies within the lists' range; otherwise ask FCL.
-  if (!(best2 < m.lists.range() * m.lists.range())) return m.exactClearance(p, gradient);
+  // The lists are complete only within their range (candidate_lists.h); beyond it (or outside
+  // the grid) search the whole scene, starting from what the lists found.
+  if (!(best2 < m.lists.range() * m.lists.range())) {
+    if (best < 0 && m.grid.cellOf(p, ix, iy, iz)) {  // seed with the primitive nearest to the block
+      best = m.lists.blockNearest(ix, iy, iz);
+      if (best >= 0) best2 = m.prims[static_cast<std::size_t>(best)].squaredDistance(p);
+    }
+    long far = -1;
+    best2 = m.bvh.nearest(m.prims, p, far, best2);
+    if (far >= 0) best = far;
+  }
+  if (best < 0) {
+    if (gradient) gradient->setZero();
+    return std::numeric_limits<double>::infinity();
+  }
   const double d = std::sqrt(best2);
-  if (gradient) *gradient = d > 0.0 ? Eigen::Vector3d((p - best->nearestPoint(p)) / d) : Eigen::Vector3d::Zero();
+  if (gradient) {
+    const auto& prim = m.prims[static_cast<std::size_t>(best)];
+    *gradient = d > 0.0 ? Eigen::Vector3d((p - prim.nearestPoint(p)) / d) : Eigen::Vector3d::Zero();
+  }
   return d - m.r;
 }
 
-double World::clearanceExact(const Eigen::Vector3d& p) const { return impl_->exactClearance(p, nullptr); }
+double World::clearanceExact(const Eigen::Vector3d& p) const { return impl_->exactClearance(p); }
 
 double World::clearanceLowerBound(const Eigen::Vector3d& p) const {
   const Impl& m = *impl_;
