@@ -45,6 +45,7 @@ GridAstarResult gridAstar(const world::World& world, const Eigen::Vector3d& star
   GridAstarResult result;
   const double res = options.resolution_m > 0.0 ? options.resolution_m : world.resolution();
   if (!(res > 0.0)) throw std::invalid_argument("gridAstar: resolution must be > 0");
+  if (!(options.heuristic_weight >= 1.0)) throw std::invalid_argument("gridAstar: heuristic_weight must be >= 1");
   const auto& bounds = world.bounds();
   const Eigen::Vector3d lo =
       (start.cwiseMin(goal) - Eigen::Vector3d::Constant(options.window_margin_m)).cwiseMax(bounds.min);
@@ -84,8 +85,8 @@ GridAstarResult gridAstar(const world::World& world, const Eigen::Vector3d& star
   auto point = [&](int x, int y, int z) {
     return Eigen::Vector3d(start.x() + res * (x - s[0]), start.y() + res * (y - s[1]), start.z() + res * (z - s[2]));
   };
-  constexpr float kTieBreak = 1.0001f;
-  auto heuristic = [&](int x, int y, int z) { return kTieBreak * octile(x - gi[0], y - gi[1], z - gi[2]); };
+  const float weight = static_cast<float>(options.heuristic_weight);
+  auto heuristic = [&](int x, int y, int z) { return weight * octile(x - gi[0], y - gi[1], z - gi[2]); };
   const auto by_f = [](const std::pair<float, std::int32_t>& a, const std::pair<float, std::int32_t>& b) {
     return a.first > b.first;
   };
@@ -106,6 +107,16 @@ GridAstarResult gridAstar(const world::World& world, const Eigen::Vector3d& star
     std::uint8_t& fc = w.flags[static_cast<std::size_t>(c)];
     if (fc & kClosed) continue;
     fc |= kClosed;
+    // Lazy free test: a cell is tested when it is first popped, not when it is generated (most
+    // generated cells are never expanded, and the free test dominates the cost).
+    if (!(fc & kChecked)) {
+      fc |= kChecked;
+      const int cx = c % n[0], cy = (c / n[0]) % n[1], cz = c / (n[0] * n[1]);
+      const Eigen::Vector3d q = point(cx, cy, cz);
+      if (world.isFree(q) && (options.min_clearance_m <= 0.0 || world.clearance(q) >= options.min_clearance_m))
+        fc |= kFree;
+    }
+    if (!(fc & kFree)) continue;
     const int x = c % n[0], y = (c / n[0]) % n[1], z = c / (n[0] * n[1]);
     if (std::abs(x - gi[0]) <= 1 && std::abs(y - gi[1]) <= 1 && std::abs(z - gi[2]) <= 1) {
       reached = c;
@@ -126,8 +137,7 @@ GridAstarResult gridAstar(const world::World& world, const Eigen::Vector3d& star
           touch(nc);
           std::uint8_t& fn = w.flags[static_cast<std::size_t>(nc)];
           if (fn & kClosed) continue;
-          if (!(fn & kChecked)) fn |= kChecked | (world.isFree(point(nx, ny, nz)) ? kFree : 0);
-          if (!(fn & kFree)) continue;
+          if ((fn & kChecked) && !(fn & kFree)) continue;
           const int steps = std::abs(dx) + std::abs(dy) + std::abs(dz);
           const float ng = gc + (steps == 1 ? 1.0f : steps == 2 ? 1.41421356f : 1.73205081f);
           if (ng < w.g[static_cast<std::size_t>(nc)]) {

@@ -90,6 +90,7 @@ RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
   astar.window_margin_m = o.astar_window_margin_m;
   astar.max_expansions = o.astar_max_expansions;
   astar.max_time_s = o.astar_max_time_s;
+  astar.heuristic_weight = o.astar_heuristic_weight;
   std::vector<AttractingPoint> tuples;
 
   // §7.5: one attracting point per collision interval of `traj` (global times), on every piece

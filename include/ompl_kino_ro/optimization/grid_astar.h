@@ -2,7 +2,8 @@
 // Local grid A* between the two free ends of a collision (paper §III-D; notes §7.5 step 1).
 //
 // A lattice of step `resolution` anchored at the start point, 26-connected, edge cost = Euclidean
-// step, heuristic = 3-D octile distance × (1 + 1e-4) (tie-breaking, as the reference), free test =
+// step, heuristic = 3-D octile distance × heuristic_weight (default 1 + 1e-4: the reference's
+// tie-breaker), free test =
 // World::isFree at the lattice point. The search stays inside the box spanned by start and goal
 // padded by `window_margin_m` (and the scene bounds), and stops after `max_expansions` nodes or
 // `max_time_s` wall-clock seconds, whichever comes first (the reference has only a 1 ms clock
@@ -26,6 +27,14 @@ struct GridAstarOptions {
   int max_expansions = 20000;
   /// Wall-clock limit (s); <= 0 disables it. The reference uses 1 ms.
   double max_time_s = 1e-3;
+  /// Heuristic factor: 1.0001 is the reference's tie-breaker (optimal paths); > 1 trades path
+  /// length for far fewer expansions (weighted A*: the path costs at most this factor times the
+  /// optimum). Sensible: 1.0001-3.
+  double heuristic_weight = 1.0001;
+  /// A lattice point counts as free only with at least this clearance (m, World::clearance);
+  /// 0 = World::isFree alone. With clearance >= step·√3/2 the straight moves between free
+  /// lattice points are free too.
+  double min_clearance_m = 0.0;
 };
 
 struct GridAstarResult {

@@ -48,6 +48,9 @@ struct RegionalOptimizerOptions {
   double astar_window_margin_m = 1.0;
   int astar_max_expansions = 20000;
   double astar_resolution_m = 0.0;  ///< <= 0: the world's resolution
+  /// Weighted A* (GridAstarOptions::heuristic_weight). 2 halves the A* time on the forest harvest
+  /// with the same RO success (docs/optimizer.md); the reference uses 1.0001.
+  double astar_heuristic_weight = 2.0;
   /// HEAD: an A* failure on any interval fails the call; INIT (default): that interval is skipped.
   bool fail_on_astar_failure = false;
   /// Time enlargement on a limit violation: durations × factor, at most max_enlargements times.
