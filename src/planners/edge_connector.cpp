@@ -70,9 +70,21 @@ ConnectOutcome EdgeConnector::connect(const dynamics::KinoState& a, const dynami
   return ConnectOutcome::kFeasible;
 }
 
-bool EdgeConnector::regionalConnect(const core::PolySegment& colliding, Edge& out) {
+bool EdgeConnector::mayOptimize(const core::PolySegment& colliding) const {
 #if OKR_HAVE_REGIONAL_OPTIMIZER
   if (!optimizer_) return false;
+  const optimization::NeedOptimizeOptions need;
+  const double d = (colliding.position(colliding.duration) - colliding.position(0.0)).norm();
+  return d > need.min_distance_m && d < need.max_distance_m;
+#else
+  (void)colliding;
+  return false;
+#endif
+}
+
+bool EdgeConnector::regionalConnect(const core::PolySegment& colliding, Edge& out) {
+#if OKR_HAVE_REGIONAL_OPTIMIZER
+  if (!mayOptimize(colliding)) return false;
   ++counters_.collision_checks;
   const std::vector<world::CollisionInterval> collisions = checker_.collisionIntervals(colliding);
   if (collisions.empty() || !optimization::worthOptimizing(colliding, collisions)) return false;

@@ -204,7 +204,8 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
         parent = c.node;
         best = std::move(e);
       }
-    } else if (o == ConnectOutcome::kCollision && ro && static_cast<int>(ro_list.size()) < ro_max_attempts_) {
+    } else if (o == ConnectOutcome::kCollision && ro && static_cast<int>(ro_list.size()) < ro_max_attempts_ &&
+               connector_->mayOptimize(seg)) {
       ro_list.push_back({c.node, seg});
     }
   }

@@ -65,6 +65,10 @@ class EdgeConnector {
   ConnectOutcome connect(const dynamics::KinoState& a, const dynamics::KinoState& b, Edge& out,
                          core::PolySegment* colliding = nullptr);
 
+  /// Cheap pre-test of NeedOptimize's distance rule (2 m < |p(T) - p(0)| < 5 m by default), before
+  /// the collision intervals of a long edge are computed for nothing.
+  bool mayOptimize(const core::PolySegment& colliding) const;
+
   /// Regional optimization of a colliding edge (paper Alg. 2 lines 8-10): collision intervals,
   /// NeedOptimize, the optimizer, then the same limit and collision tests as connect().
   bool regionalConnect(const core::PolySegment& colliding, Edge& out);
