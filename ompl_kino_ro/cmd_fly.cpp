@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <vector>
 
 #include "command.h"
 #include "fly_trajectory_io.h"
@@ -53,19 +54,26 @@ sim::SimOptions simOptions(const Args& a) {
 }
 
 int runFly(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "wind", "wind-force", "trajectory", "out", "position-noise", "velocity-noise",
+  a.rejectUnknown({"scene", "seed", "wind", "wind-force", "trajectory", "time", "out", "position-noise", "velocity-noise",
                    "log-rate", "settle", "drag-compensation", "no-rate-feedforward"});
   const fs::path out = a.require("out");
   const sim::SimOptions options = simOptions(a);
 
-  // TODO(lead): without --trajectory, plan first: load --scene (with --seed), plan with the default
-  // planner as `ompl_kino_ro plan` does, and fly its trajectory. Connect here once the planner's
-  // setup/plan API (ompl/kino_setup.h + planners/) and the scene loading (world/) are in.
-  if (!a.has("trajectory"))
-    throw UsageError(
-        "--trajectory RESULT.json is required until fly is connected to the planner: run `ompl_kino_ro plan "
-        "--scene ... --out DIR` and pass --trajectory DIR/result.json");
-  const std::string traj_path = a.get("trajectory", "");
+  // Without --trajectory, plan first exactly as `ompl_kino_ro plan --scene S --seed N --refine
+  // --out DIR/plan` does (same command, same defaults), then fly its result.
+  std::string traj_path = a.get("trajectory", "");
+  if (traj_path.empty()) {
+    if (!a.has("scene")) throw UsageError("give --scene (to plan first) or --trajectory RESULT.json");
+    const fs::path plan_dir = out / "plan";
+    std::vector<std::string> words = {"--scene", a.get("scene", ""), "--seed", std::to_string(options.seed),
+                                      "--refine", "--time", a.get("time", "1"), "--out", plan_dir.string()};
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    const Command& plan = registry().at("plan");
+    const int rc = plan.run(Args(static_cast<int>(argv.size()), argv.data(), plan.boolean_flags));
+    if (rc != 0) return rc;
+    traj_path = (plan_dir / "result.json").string();
+  }
   const core::PiecewiseTrajectory ref = readTrajectoryFile(traj_path);
 
   const sim::FlightResult flight = sim::fly(ref, options);
