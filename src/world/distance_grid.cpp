@@ -153,6 +153,29 @@ void DistanceGrid::build(const Bounds& bounds, const std::vector<Primitive>& pri
   for (const Primitive& p : prims)
     leave = leave || (p.aabb.lo.array() < glo.array()).any() || (p.aabb.hi.array() > ghi.array()).any();
   fillFarField(bounds, leave);
+  markFreeBlocks(robot_radius);
+}
+
+void DistanceGrid::markFreeBlocks(double robot_radius) {
+  // A cell is free for all its points if v q - r > delta (plus World's rounding margin).
+  const double need = (robot_radius + half_diag_ + 1e-9) / kQuantum;
+  const auto need_v =
+      static_cast<std::uint32_t>(std::min(65535.0, std::floor(need) + 1.0));  // v >= need_v  =>  v > need
+  fbx_ = static_cast<std::size_t>((info_.nx + 3) / 4);
+  fby_ = static_cast<std::size_t>((info_.ny + 3) / 4);
+  const std::size_t fbz = static_cast<std::size_t>((info_.nz + 3) / 4);
+  std::vector<std::uint8_t> ok(fbx_ * fby_ * fbz, 1);
+  for (int iz = 0; iz < info_.nz; ++iz)
+    for (int iy = 0; iy < info_.ny; ++iy) {
+      const std::uint16_t* row = v_.data() + index(0, iy, iz);
+      std::uint8_t* brow =
+          ok.data() + fbx_ * (static_cast<std::size_t>(iy >> 2) + fby_ * static_cast<std::size_t>(iz >> 2));
+      for (int ix = 0; ix < info_.nx; ++ix)
+        if (row[ix] < need_v) brow[ix >> 2] = 0;
+    }
+  free_blocks_.assign((ok.size() + 63) / 64, 0);
+  for (std::size_t b = 0; b < ok.size(); ++b)
+    if (ok[b]) free_blocks_[b >> 6] |= std::uint64_t{1} << (b & 63);
 }
 
 }  // namespace ompl_kino_ro::world::detail

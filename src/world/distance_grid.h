@@ -31,7 +31,7 @@ class DistanceGrid {
   /// Distance (m) below which cell values are exact (rounded down to a quantum).
   double bandCap() const { return cap_; }
   double halfDiagonal() const { return half_diag_; }
-  std::size_t bytes() const { return v_.size() * sizeof(std::uint16_t); }
+  std::size_t bytes() const { return v_.size() * sizeof(std::uint16_t) + free_blocks_.size() * sizeof(std::uint64_t); }
 
   /// Cell of p; false if p lies outside the grid (or is NaN).
   bool cellOf(const Eigen::Vector3d& p, int& ix, int& iy, int& iz) const {
@@ -50,6 +50,14 @@ class DistanceGrid {
                (static_cast<std::size_t>(iy) + static_cast<std::size_t>(info_.ny) * static_cast<std::size_t>(iz));
   }
   std::uint16_t value(std::size_t idx) const { return v_[idx]; }
+  /// True if every point of every cell in the 4 x 4 x 4-cell block holding cell (ix, iy, iz) is
+  /// certified free by the grid (v q - r > delta). A bitmap of a few kB, so the common free-space
+  /// query is answered from cache without touching the 2-byte cells.
+  bool blockSurelyFree(int ix, int iy, int iz) const {
+    const std::size_t b = static_cast<std::size_t>(ix >> 2) +
+                          fbx_ * (static_cast<std::size_t>(iy >> 2) + fby_ * static_cast<std::size_t>(iz >> 2));
+    return (free_blocks_[b >> 6] >> (b & 63)) & 1u;
+  }
   Eigen::Vector3d center(int ix, int iy, int iz) const {
     return info_.origin + info_.resolution * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
   }
@@ -58,12 +66,15 @@ class DistanceGrid {
   void chooseGeometry(const Bounds& bounds, double robot_radius, double resolution, std::size_t max_cells);
   void rasterizeBand(const std::vector<Primitive>& prims);
   void fillFarField(const Bounds& bounds, bool obstacles_leave_grid);
+  void markFreeBlocks(double robot_radius);
 
   GridInfo info_;
   double inv_h_ = 0.0;
   double cap_ = 0.0;
   double half_diag_ = 0.0;
   std::vector<std::uint16_t> v_;
+  std::size_t fbx_ = 0, fby_ = 0;
+  std::vector<std::uint64_t> free_blocks_;
 };
 
 }  // namespace ompl_kino_ro::world::detail

@@ -92,7 +92,7 @@ IntervalSet SegmentMarcher::inBoundsIntervals() const {
   return out;
 }
 
-std::optional<SegmentMarcher::Entry> SegmentMarcher::firstHit(double a, double b) {
+std::optional<SegmentMarcher::Entry> SegmentMarcher::firstHit(double a, double b, bool refine) {
   double t = a, last_free = a;
   bool have_free = false;
   for (;;) {
@@ -110,7 +110,7 @@ std::optional<SegmentMarcher::Entry> SegmentMarcher::firstHit(double a, double b
     have_free = true;
     t = advance(t, std::max(c, options_.min_step_m), b);
   }
-  if (!have_free) return Entry{t, t};
+  if (!have_free || !refine) return Entry{have_free ? last_free : t, t};
   // Bisect [free, colliding] down to the time tolerance.
   double lo = last_free, hi = t;
   while (hi - lo > options_.time_tolerance_s) {
@@ -138,6 +138,79 @@ std::optional<double> SegmentMarcher::firstExit(double a, double b) {
     (freeAt(position(mid)) ? hi : lo) = mid;
   }
   return hi;
+}
+
+double SegmentMarcher::certifiedClearance(double t) {
+  const Eigen::Vector3d p = position(t);
+  double c = lowerBoundAt(p);
+  if (c >= exact_below_) return c;
+  c = clearanceAt(p);
+  if (c > 1e-12) return c;
+  return freeAt(p) ? 0.0 : -1.0;
+}
+
+// Interval covering. A sample t with certified clearance c certifies [t - c / V, t + c / V] of its
+// piece (V = the piece's speed bound); the segment is free once the certified intervals cover
+// it. The first batch of samples is evenly spread and independent of each other, so their grid
+// lookups overlap in the memory system instead of waiting on one another as the time-ordered
+// march does; only the remaining gaps are bisected. A step below min_step_m is never required:
+// as in firstHit, each sample certifies at least min_step_m / V.
+bool SegmentMarcher::coveredFree() {
+  const double T = s_.duration;
+  if (T == 0.0) return certifiedClearance(0.0) >= 0.0;
+  constexpr int kPer = 4;
+  constexpr int kN = kPieces * kPer + 1;
+  std::array<double, kN> ts{}, cs{};
+  std::array<Eigen::Vector3d, kN> ps;
+  for (int i = 0; i < kN; ++i) {
+    ts[static_cast<std::size_t>(i)] = i == kN - 1 ? T : T * i / (kN - 1);
+    ps[static_cast<std::size_t>(i)] = position(ts[static_cast<std::size_t>(i)]);
+  }
+  for (int i = 0; i < kN; ++i) cs[static_cast<std::size_t>(i)] = lowerBoundAt(ps[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < kN; ++i) {
+    double& c = cs[static_cast<std::size_t>(i)];
+    if (c >= exact_below_) continue;
+    c = clearanceAt(ps[static_cast<std::size_t>(i)]);
+    if (c <= 1e-12) {
+      if (!freeAt(ps[static_cast<std::size_t>(i)])) return false;
+      c = 0.0;
+    }
+  }
+  for (int k = 0; k < kPieces; ++k) {
+    double piece_end = 0.0;
+    const double v = speedAt(ts[static_cast<std::size_t>(k * kPer)], piece_end);
+    for (int j = k * kPer; j < (k + 1) * kPer; ++j)
+      if (!coverGap(ts[static_cast<std::size_t>(j)], cs[static_cast<std::size_t>(j)],
+                    ts[static_cast<std::size_t>(j) + 1], cs[static_cast<std::size_t>(j) + 1], v))
+        return false;
+  }
+  return true;
+}
+
+bool SegmentMarcher::coverGap(double ta, double ca, double tb, double cb, double v) {
+  if (!(v > 0.0)) return true;  // the piece is a single point, already certified
+  struct Gap {
+    double ta, ca, tb, cb;
+  };
+  std::array<Gap, 96> stack;
+  int top = 0;
+  stack[static_cast<std::size_t>(top++)] = {ta, ca, tb, cb};
+  const double ms = options_.min_step_m;
+  while (top > 0) {
+    const Gap g = stack[static_cast<std::size_t>(--top)];
+    if (g.ta + std::max(g.ca, ms) / v >= g.tb - std::max(g.cb, ms) / v) continue;  // covered
+    const double m = 0.5 * (g.ta + g.tb);
+    if (!(m > g.ta && m < g.tb) || top + 2 > static_cast<int>(stack.size())) {
+      // Out of resolution or stack: finish this gap with the time-ordered march.
+      if (firstHit(g.ta, g.tb, false)) return false;
+      continue;
+    }
+    const double cm = certifiedClearance(m);
+    if (cm < 0.0) return false;
+    stack[static_cast<std::size_t>(top++)] = {m, cm, g.tb, g.cb};
+    stack[static_cast<std::size_t>(top++)] = {g.ta, g.ca, m, cm};
+  }
+  return true;
 }
 
 double SegmentMarcher::minClearance(double best) {

@@ -43,10 +43,16 @@ class SegmentMarcher {
   struct Entry {
     double free, hit;
   };
-  std::optional<Entry> firstHit(double a, double b);
+  /// With refine = false the first colliding sample is returned without bisecting its entry
+  /// (enough to know the segment collides).
+  std::optional<Entry> firstHit(double a, double b, bool refine = true);
   /// From a colliding time a, the first free time in [a, b] (bracketed to the tolerance), or
   /// nullopt if the segment stays in collision through b.
   std::optional<double> firstExit(double a, double b);
+
+  /// True iff [0, T] (which must lie in the bounds) is free: the same certificates as
+  /// firstHit, gathered by interval covering instead of in time order (see the .cpp).
+  bool coveredFree();
 
   /// Min over [0, T] of clearance, given the best value found so far (min_step_m tolerance).
   double minClearance(double best);
@@ -55,6 +61,10 @@ class SegmentMarcher {
   bool freeAt(const Eigen::Vector3d& p) const;
   double clearanceAt(const Eigen::Vector3d& p) const;
   double lowerBoundAt(const Eigen::Vector3d& p) const;
+  /// A lower bound (>= 0) on the clearance at p(t), or -1 if p(t) collides.
+  double certifiedClearance(double t);
+  /// Covers [ta, tb] of a piece with speed bound v by certified balls, bisecting the gaps.
+  bool coverGap(double ta, double ca, double tb, double cb, double v);
   /// Speed bound valid on [t, piece_end] and that piece's end.
   double speedAt(double t, double& piece_end);
   /// The time reached by moving at most `dist` (m) from t, not beyond `limit`.

@@ -91,7 +91,12 @@ std::optional<double> TrajectoryChecker::firstCollision(const core::PolySegment&
   return std::nullopt;
 }
 
-bool TrajectoryChecker::isFree(const core::PolySegment& s) const { return !firstCollision(s).has_value(); }
+bool TrajectoryChecker::isFree(const core::PolySegment& s) const {
+  detail::SegmentMarcher m(*world_, options_, s);
+  const detail::IntervalSet in = m.inBoundsIntervals();
+  if (in.count == 0 || in.item[0].a > 0.0 || in.item[0].b < s.duration) return false;
+  return m.coveredFree();
+}
 
 std::optional<double> TrajectoryChecker::firstCollision(const core::PiecewiseTrajectory& t) const {
   double t0 = 0.0;
@@ -102,7 +107,11 @@ std::optional<double> TrajectoryChecker::firstCollision(const core::PiecewiseTra
   return std::nullopt;
 }
 
-bool TrajectoryChecker::isFree(const core::PiecewiseTrajectory& t) const { return !firstCollision(t).has_value(); }
+bool TrajectoryChecker::isFree(const core::PiecewiseTrajectory& t) const {
+  for (const auto& s : t.segments())
+    if (!isFree(s)) return false;
+  return true;
+}
 
 std::vector<CollisionInterval> TrajectoryChecker::collisionIntervals(const core::PolySegment& s) const {
   return segmentIntervals(*world_, options_, s);

@@ -106,6 +106,7 @@ bool World::isFree(const Eigen::Vector3d& p) const {
   if (!m.bounds.contains(p)) return false;
   int ix, iy, iz;
   if (!m.grid.cellOf(p, ix, iy, iz)) return !m.fcl->collides(p, m.r);  // not reached: the grid covers the bounds
+  if (m.grid.blockSurelyFree(ix, iy, iz)) return true;
   const double v = m.grid.value(m.grid.index(ix, iy, iz));
   const double dc2 = (p - m.grid.center(ix, iy, iz)).squaredNorm();
   // d(p) >= v q - |p - x_c| > r  =>  free.
@@ -168,7 +169,8 @@ double World::clearanceLowerBound(const Eigen::Vector3d& p) const {
   const Impl& m = *impl_;
   int ix, iy, iz;
   if (!m.grid.cellOf(p, ix, iy, iz)) return clearance(p);
-  return m.grid.value(m.grid.index(ix, iy, iz)) * kQ - m.grid.halfDiagonal() - m.r - kEps;
+  // d(p) >= D(x_c) - |p - x_c| >= v q - |p - x_c|.
+  return m.grid.value(m.grid.index(ix, iy, iz)) * kQ - (p - m.grid.center(ix, iy, iz)).norm() - m.r - kEps;
 }
 
 }  // namespace ompl_kino_ro::world

@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "ompl_kino_ro/world/scene_generators.h"
 #include "world_test_util.h"
 
 using namespace ompl_kino_ro;
@@ -164,6 +165,7 @@ TEST(TrajectoryChecker, IntervalsMatchBruteForceSampling) {
       }
       ++compared;
     }
+    EXPECT_EQ(checker.isFree(seg), got.empty()) << "segment " << i;  // covering vs time-ordered march
     if (!got.empty()) {
       ++with_collision;
       const auto first = checker.firstCollision(seg);
@@ -264,4 +266,34 @@ TEST(TrajectoryChecker, RejectsInvalidSegments) {
   s.coeffs.col(0) = Eigen::Vector3d(0.5, 0.5, 0.5);
   EXPECT_TRUE(checker.isFree(s));  // a single free point
   EXPECT_THROW(TrajectoryChecker(nullptr), std::invalid_argument);
+}
+
+TEST(TrajectoryChecker, CoveringAndMarchingAgreeInTheForest) {
+  // isFree (interval covering) against firstCollision (time-ordered march) on many edges of a
+  // scene with thin ring chains, and against the FCL-only checker.
+  const auto scene = ompl_kino_ro::world::makeScene("forest", 2);
+  const auto w = buildWorld(scene);
+  TrajectoryChecker fast(w);
+  TrajectoryCheckOptions exact_options;
+  exact_options.exact_only = true;
+  TrajectoryChecker exact(w, exact_options);
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int colliding = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Eigen::Vector3d lo(scene.bounds.min.x(), scene.bounds.min.y(), 0.5),
+        hi(scene.bounds.max.x(), scene.bounds.max.y(), 3.0);
+    const Eigen::Vector3d p0 = uniformIn(rng, lo, hi);
+    const double ang = 6.283 * u(rng);
+    const Eigen::Vector3d p1 =
+        (p0 + (3 + 5 * u(rng)) * Eigen::Vector3d(std::cos(ang), std::sin(ang), 0)).cwiseMax(lo).cwiseMin(hi);
+    const auto seg = quinticSegment(p0, uniformIn(rng, {-3, -3, 0}, {3, 3, 0}), Eigen::Vector3d::Zero(), p1,
+                                    uniformIn(rng, {-3, -3, 0}, {3, 3, 0}), Eigen::Vector3d::Zero(), 2.0);
+    const bool free = fast.isFree(seg);
+    EXPECT_EQ(free, !fast.firstCollision(seg).has_value()) << i;
+    EXPECT_EQ(free, exact.isFree(seg)) << i;
+    colliding += !free;
+  }
+  EXPECT_GT(colliding, 50);
+  EXPECT_LT(colliding, 350);
 }
