@@ -54,8 +54,8 @@ sim::SimOptions simOptions(const Args& a) {
 }
 
 int runFly(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "wind", "wind-force", "trajectory", "time", "out", "position-noise", "velocity-noise",
-                   "log-rate", "settle", "drag-compensation", "no-rate-feedforward"});
+  a.rejectUnknown({"scene", "seed", "wind", "wind-force", "trajectory", "time", "out", "position-noise",
+                   "velocity-noise", "log-rate", "settle", "drag-compensation", "no-rate-feedforward"});
   const fs::path out = a.require("out");
   const sim::SimOptions options = simOptions(a);
 
@@ -65,8 +65,9 @@ int runFly(const Args& a) {
   if (traj_path.empty()) {
     if (!a.has("scene")) throw UsageError("give --scene (to plan first) or --trajectory RESULT.json");
     const fs::path plan_dir = out / "plan";
-    std::vector<std::string> words = {"--scene", a.get("scene", ""), "--seed", std::to_string(options.seed),
-                                      "--refine", "--time", a.get("time", "1"), "--out", plan_dir.string()};
+    std::vector<std::string> words = {
+        "--scene", a.get("scene", ""), "--seed", std::to_string(options.seed), "--refine", "--time", a.get("time", "1"),
+        "--out",   plan_dir.string()};
     std::vector<char*> argv;
     for (auto& w : words) argv.push_back(w.data());
     const Command& plan = registry().at("plan");

@@ -18,16 +18,21 @@ Eigen::Vector3d triple(const Args& a, const std::string& key, const Eigen::Vecto
 
 int runSteer(const Args& a) {
   a.rejectUnknown({"from", "to", "from-vel", "to-vel", "from-acc", "to-acc", "rho", "variant", "samples"});
-  dynamics::KinoState from(triple(a, "from", {0, 0, 1}), triple(a, "from-vel", {0, 0, 0}), triple(a, "from-acc", {0, 0, 0}));
+  dynamics::KinoState from(triple(a, "from", {0, 0, 1}), triple(a, "from-vel", {0, 0, 0}),
+                           triple(a, "from-acc", {0, 0, 0}));
   dynamics::KinoState to(triple(a, "to", {10, 5, 2}), triple(a, "to-vel", {2, 0, 0}), triple(a, "to-acc", {0, 0, 0}));
   dynamics::SteerOptions o;
   o.rho = a.getDouble("rho", 50.0);
   if (!(o.rho > 0)) throw UsageError("--rho must be > 0");
   const std::string v = a.get("variant", "full");
-  if (v == "full") o.variant = dynamics::BoundaryVariant::kFullyConstrained;
-  else if (v == "end-acc-free") o.variant = dynamics::BoundaryVariant::kEndAccelerationFree;
-  else if (v == "start-acc-free") o.variant = dynamics::BoundaryVariant::kStartAccelerationFree;
-  else throw UsageError("--variant must be full, end-acc-free or start-acc-free");
+  if (v == "full")
+    o.variant = dynamics::BoundaryVariant::kFullyConstrained;
+  else if (v == "end-acc-free")
+    o.variant = dynamics::BoundaryVariant::kEndAccelerationFree;
+  else if (v == "start-acc-free")
+    o.variant = dynamics::BoundaryVariant::kStartAccelerationFree;
+  else
+    throw UsageError("--variant must be full, end-acc-free or start-acc-free");
   const long samples = a.getInt("samples", 11);
   if (samples < 2 || samples > 100000) throw UsageError("--samples must be in [2, 100000]");
 
@@ -36,8 +41,8 @@ int runSteer(const Args& a) {
   if (!r.ok()) return 0;
   const dynamics::SegmentMaxima m = dynamics::segmentMaxima(r.segment);
   const dynamics::DynamicLimits limits;
-  std::printf("  tau* = %.6f s\n  cost J = %.6f (rho = %g), J/rho = %.6f, jerk integral = %.6f m^2/s^5\n",
-              r.duration, r.cost, o.rho, r.cost / o.rho, r.jerk_energy);
+  std::printf("  tau* = %.6f s\n  cost J = %.6f (rho = %g), J/rho = %.6f, jerk integral = %.6f m^2/s^5\n", r.duration,
+              r.cost, o.rho, r.cost / o.rho, r.jerk_energy);
   std::printf("  max |v| = %.4f m/s, max |a| = %.4f m/s^2, max |j| = %.4f m/s^3  (limits %g / %g / %g: %s)\n",
               m.max_speed, m.max_acc, m.max_jerk, limits.v_max, limits.a_max, limits.j_max,
               dynamics::withinLimits(r.segment, limits) ? "within" : "violated");

@@ -75,7 +75,8 @@ std::string svgView(const json& scene, const std::vector<Sample>& traj, bool top
   const auto& lo = scene["bounds"]["min"];
   const auto& hi = scene["bounds"]["max"];
   const int ia = top ? 0 : 1, ib = top ? 1 : 2;
-  Frame f{lo[ia].get<double>(), hi[ia].get<double>(), lo[ib].get<double>(), hi[ib].get<double>(), top ? 360.0 : 700.0, 0};
+  Frame f{lo[ia].get<double>(), hi[ia].get<double>(), lo[ib].get<double>(),
+          hi[ib].get<double>(), top ? 360.0 : 700.0,  0};
   f.H = f.W * (f.w1 - f.w0) / (f.u1 - f.u0);
   std::ostringstream o;
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << f.W << "' height='" << f.H

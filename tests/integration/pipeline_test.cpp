@@ -1,0 +1,247 @@
+// The tool's main pipeline as a user runs it: scene -> plan -> refine -> fly -> view, and the
+// clear errors for bad input (CONTRACT.md). Every returned trajectory is re-checked here against
+// the scene's primitives with our own analytic distances, sampled every 1 ms: a check that shares
+// nothing with the library's collision code.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct CliRun {
+  int status;
+  std::string output;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(OKR_CLI) + " " + args + " 2>&1";
+  CliRun r{-1, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  return r;
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::path(OKR_BINARY_DIR) / "integration_tmp" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  return json::parse(in);
+}
+
+// A small hand-made scene: a yawed box in the middle, a cylinder and a sphere.
+const char* kSmallScene = R"({"bounds":{"min":[-5,-5,0],"max":[5,5,3]},"resolution":0.1,"robot_radius":0.3,
+  "start":[-4,0,1],"goal":[4,0,1],"seed":1,"generator":{"name":"manual","parameters":{}},
+  "obstacles":[{"type":"box","center":[0,0,1.5],"size":[2,2,3],"yaw":0.2},
+               {"type":"cylinder","center":[2.5,2.5,1.5],"radius":0.4,"height":3},
+               {"type":"sphere","center":[-2.5,-2.5,1.5],"radius":0.5}]})";
+
+fs::path writeSmallScene(const fs::path& dir) {
+  std::ofstream(dir / "scene.json") << kSmallScene;
+  return dir / "scene.json";
+}
+
+// Distance from p to an obstacle (0 inside), analytic.
+double distanceTo(const json& ob, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d c(ob["center"][0], ob["center"][1], ob["center"][2]);
+  const std::string type = ob["type"];
+  if (type == "sphere") return std::max(0.0, (p - c).norm() - ob["radius"].get<double>());
+  if (type == "cylinder") {
+    const Eigen::Vector3d d = p - c;
+    const double radial = std::max(0.0, std::hypot(d.x(), d.y()) - ob["radius"].get<double>());
+    const double axial = std::max(0.0, std::abs(d.z()) - ob["height"].get<double>() / 2);
+    return std::hypot(radial, axial);
+  }
+  const Eigen::Vector3d local = Eigen::AngleAxisd(-ob.value("yaw", 0.0), Eigen::Vector3d::UnitZ()) * (p - c);
+  const Eigen::Vector3d half(ob["size"][0].get<double>() / 2, ob["size"][1].get<double>() / 2,
+                             ob["size"][2].get<double>() / 2);
+  return (local.cwiseAbs() - half).cwiseMax(0.0).norm();
+}
+
+struct Eval {
+  Eigen::Vector3d p, v, a, j;
+};
+
+Eval evaluate(const json& seg, double t) {
+  Eval e{};
+  for (int k = 0; k < 3; ++k) {
+    double c[6];
+    for (int i = 0; i < 6; ++i) c[i] = seg["coefficients"][k][i].get<double>();
+    e.p[k] = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
+    e.v[k] = c[1] + t * (2 * c[2] + t * (3 * c[3] + t * (4 * c[4] + t * 5 * c[5])));
+    e.a[k] = 2 * c[2] + t * (6 * c[3] + t * (12 * c[4] + t * 20 * c[5]));
+    e.j[k] = 6 * c[3] + t * (24 * c[4] + t * 60 * c[5]);
+  }
+  return e;
+}
+
+// Re-validates an exact result: continuity, start/goal, limits and collision every 1 ms.
+// `ends` holds the "start" and "goal" of the problem (a plan result).
+void expectValidTrajectory(const json& result, const json& scene, const json& ends) {
+  const auto& segs = result["trajectory"]["segments"];
+  ASSERT_FALSE(segs.empty());
+  const double r = scene["robot_radius"], vmax = result["limits"]["v_max"], amax = result["limits"]["a_max"],
+               jmax = result["limits"]["j_max"];
+  const Eigen::Vector3d lo(scene["bounds"]["min"][0], scene["bounds"]["min"][1], scene["bounds"]["min"][2]);
+  const Eigen::Vector3d hi(scene["bounds"]["max"][0], scene["bounds"]["max"][1], scene["bounds"]["max"][2]);
+  const Eigen::Vector3d start(ends["start"][0], ends["start"][1], ends["start"][2]);
+  const Eigen::Vector3d goal(ends["goal"][0], ends["goal"][1], ends["goal"][2]);
+  EXPECT_LT((evaluate(segs.front(), 0.0).p - start).norm(), 1e-6);
+  Eval prev = evaluate(segs.front(), 0.0);
+  double worst = 1e9;
+  for (const auto& s : segs) {
+    const double T = s["duration"];
+    ASSERT_GT(T, 0.0);
+    const Eval first = evaluate(s, 0.0);
+    EXPECT_LT((first.p - prev.p).norm(), 1e-6);
+    EXPECT_LT((first.v - prev.v).norm(), 1e-6);
+    EXPECT_LT((first.a - prev.a).norm(), 1e-5);
+    const int n = static_cast<int>(std::ceil(T / 1e-3));
+    for (int k = 0; k <= n; ++k) {
+      const Eval e = evaluate(s, T * k / n);
+      EXPECT_LE(e.v.norm(), vmax + 1e-6);
+      EXPECT_LE(e.a.norm(), amax + 1e-6);
+      EXPECT_LE(e.j.norm(), jmax + 1e-6);
+      EXPECT_TRUE((e.p.array() >= lo.array()).all() && (e.p.array() <= hi.array()).all());
+      for (const auto& ob : scene["obstacles"]) worst = std::min(worst, distanceTo(ob, e.p) - r);
+    }
+    prev = evaluate(s, T);
+  }
+  EXPECT_GT(worst, -1e-6) << "trajectory penetrates an obstacle by " << -worst << " m";
+  EXPECT_LT((prev.p - goal).norm(), 0.05);
+}
+
+TEST(Pipeline, SceneWritesContractKeys) {
+  const fs::path d = tempDir("scene");
+  for (const char* type : {"forest", "corridor", "walls"}) {
+    const CliRun r = run(std::string("scene --type ") + type + " --seed 7 --out " + (d / type).string() + ".json");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const json s = readJson(d / (std::string(type) + ".json"));
+    for (const char* key : {"bounds", "resolution", "robot_radius", "start", "goal", "seed", "generator", "obstacles"})
+      EXPECT_TRUE(s.contains(key)) << type << " lacks " << key;
+    EXPECT_EQ(s["seed"], 7);
+    EXPECT_FALSE(s["obstacles"].empty());
+  }
+  EXPECT_EQ(run("scene --type bogus --out " + (d / "x.json").string()).status, 2);
+  EXPECT_EQ(run("scene --type forest").status, 2);  // no --out
+}
+
+TEST(Pipeline, PlanRefineFlyViewOnASmallScene) {
+  const fs::path d = tempDir("pipeline");
+  const fs::path scenePath = writeSmallScene(d);
+  const json scene = readJson(scenePath);
+
+  CliRun r = run("plan --scene " + scenePath.string() + " --seed 3 --time 0.5 --out " + (d / "plan").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json plan = readJson(d / "plan" / "result.json");
+  for (const char* key : {"status", "planner", "seed", "limits", "rho", "trajectory", "metrics"})
+    EXPECT_TRUE(plan.contains(key)) << key;
+  for (const char* key :
+       {"planning_time_s", "first_solution_time_s", "cost", "cost_over_rho", "duration_s", "length_m", "jerk_integral",
+        "max_speed", "max_acc", "max_jerk", "min_clearance_m", "ro_calls", "ro_successes"})
+    EXPECT_TRUE(plan["metrics"].contains(key)) << key;
+  ASSERT_EQ(plan["status"], "exact") << r.output;
+  expectValidTrajectory(plan, scene, plan);
+
+  r = run("refine --scene " + scenePath.string() + " --trajectory " + (d / "plan" / "result.json").string() +
+          " --out " + (d / "refined").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json refined = readJson(d / "refined" / "result.json");
+  ASSERT_EQ(refined["status"], "exact") << r.output;
+  expectValidTrajectory(refined, scene, plan);
+
+  r = run("fly --scene " + scenePath.string() + " --trajectory " + (d / "plan" / "result.json").string() + " --out " +
+          (d / "flight").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json fl = readJson(d / "flight" / "summary.json");
+  for (const char* key : {"rms_tracking_error_m", "max_tracking_error_m", "min_clearance_m", "max_tilt_deg",
+                          "motor_saturation_s", "sim_time_s", "wall_time_s"})
+    EXPECT_TRUE(fl.contains(key)) << key;
+  EXPECT_LT(fl["rms_tracking_error_m"].get<double>(), 0.3);
+  EXPECT_TRUE(fs::exists(d / "flight" / "flight_log.csv"));
+
+  fs::copy_file(scenePath, d / "plan" / "scene.json");
+  EXPECT_EQ(run("view " + (d / "plan").string()).status, 0);
+  EXPECT_TRUE(fs::exists(d / "plan" / "view.html"));
+}
+
+TEST(Pipeline, FlyWithoutTrajectoryPlansFirst) {
+  const fs::path d = tempDir("fly_plans");
+  const fs::path scenePath = writeSmallScene(d);
+  const CliRun r = run("fly --scene " + scenePath.string() + " --time 0.5 --out " + (d / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(d / "out" / "plan" / "result.json"));
+  EXPECT_TRUE(fs::exists(d / "out" / "summary.json"));
+}
+
+TEST(Pipeline, InvalidProblemsGetAClearErrorAndStatus) {
+  const fs::path d = tempDir("invalid");
+  const fs::path scenePath = writeSmallScene(d);
+  struct Case {
+    std::string args, status, message;
+  };
+  for (const Case& c :
+       {Case{"--start 0,0,1", "invalid_start", "collision"}, Case{"--goal 9,0,1", "invalid_goal", "outside"},
+        Case{"--start 20,0,1", "invalid_start", "outside"}}) {
+    const fs::path out = d / c.status;
+    const CliRun r = run("plan --scene " + scenePath.string() + " " + c.args + " --time 0.2 --out " + out.string());
+    EXPECT_NE(r.status, 0) << c.args;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one-line message: " << r.output;
+    ASSERT_TRUE(fs::exists(out / "result.json")) << c.args;
+    EXPECT_EQ(readJson(out / "result.json")["status"], c.status);
+  }
+  for (const char* bad : {"--start nan,0,1", "--time -1", "--seed x", "--planner nosuch"}) {
+    const CliRun r = run("plan --scene " + scenePath.string() + " " + bad + " --out " + (d / "x").string());
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+  }
+}
+
+TEST(Pipeline, MalformedSceneFilesNameTheFileAndTheProblem) {
+  const fs::path d = tempDir("malformed");
+  std::string small = kSmallScene;
+  struct Case {
+    std::string name, text, message;
+  };
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string s = small;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  for (const Case& c : {Case{"truncated.json", small.substr(0, small.size() / 2), "JSON"},
+                        Case{"negative.json", replaced("\"radius\":0.4", "\"radius\":-0.4"), "radius"},
+                        Case{"nan.json", replaced("\"radius\":0.4", "\"radius\":NaN"), "JSON"},
+                        Case{"inverted.json", replaced("\"max\":[5,5,3]", "\"max\":[-6,5,3]"), "bounds"},
+                        Case{"empty.json", "", "JSON"}}) {
+    std::ofstream(d / c.name) << c.text;
+    const CliRun r = run("plan --scene " + (d / c.name).string() + " --out " + (d / "out").string());
+    EXPECT_EQ(r.status, 2) << c.name;
+    EXPECT_NE(r.output.find(c.name), std::string::npos) << c.name << ": " << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.name << ": " << r.output;
+  }
+  const CliRun r = run("plan --scene " + (d / "missing.json").string() + " --out " + (d / "out").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("missing.json"), std::string::npos);
+}
+
+}  // namespace
