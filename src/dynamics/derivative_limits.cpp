@@ -73,21 +73,32 @@ enum class Decision { kWithin, kViolated, kUndecided };
 
 // Is |q| <= limit on the piece with control points b? The curve lies in the convex hull of its
 // control points (all within the ball: yes), and the end control points are curve points (one
-// outside: no). Otherwise halve the piece (de Casteljau) and decide both halves; after `depth`
-// halvings the piece is left undecided (its maximum is within rounding of the limit, or the curve
-// grazes it) for the exact check.
+// outside: no). Otherwise split the piece (de Casteljau) at the parameter of its largest control
+// point, clamped to [1/4, 3/4] -- the split point is a curve point, usually near the maximum, so
+// a violation is mostly found at the first split -- and decide both halves. After `depth` splits
+// the piece is left undecided (its maximum is within ~1e-3 of the limit, or the curve grazes it)
+// for the exact check.
 Decision decide(const Coeffs& b, int n, double l2, int depth) {
   double hull = 0.0;
-  for (int j = 0; j <= n; ++j) hull = std::max(hull, b.col(j).squaredNorm());
+  int arg = 0;
+  for (int j = 0; j <= n; ++j) {
+    const double m = b.col(j).squaredNorm();
+    if (m > hull) {
+      hull = m;
+      arg = j;
+    }
+  }
   if (hull <= l2) return Decision::kWithin;
   if (b.col(0).squaredNorm() > l2 || b.col(n).squaredNorm() > l2) return Decision::kViolated;
   if (depth == 0) return Decision::kUndecided;
+  const double u = std::min(0.75, std::max(0.25, static_cast<double>(arg) / n));
   Coeffs left, right, w = b;
   for (int r = 0; r <= n; ++r) {
     left.col(r) = w.col(0);
     right.col(n - r) = w.col(n - r);
-    for (int j = 0; j < n - r; ++j) w.col(j) = 0.5 * (w.col(j) + w.col(j + 1));
+    for (int j = 0; j < n - r; ++j) w.col(j) += u * (w.col(j + 1) - w.col(j));
   }
+  if (left.col(n).squaredNorm() > l2) return Decision::kViolated;  // the split point
   const Decision l = decide(left, n, l2, depth - 1);
   if (l == Decision::kViolated) return l;
   const Decision r = decide(right, n, l2, depth - 1);

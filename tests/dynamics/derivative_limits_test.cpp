@@ -97,11 +97,11 @@ TEST(DerivativeLimits, WithinLimitsAgreesWithExactMaxima) {
 }
 
 TEST(DerivativeLimits, NearTiesAreDecidedByTheExactMaximum) {
-  // Limits within 1e-6 .. 1e-3 relative of the maximum: the subdivision cannot decide these in
-  // 6 halvings, so they exercise the exact fall-back.
+  // Limits within 1e-8 .. 1e-3 relative of the maximum: the closer ones cannot be decided by 6
+  // subdivisions, so they exercise the exact fall-back.
   const auto segs = mixedSegments(404, 500);
   std::mt19937_64 rng(405);
-  std::uniform_real_distribution<double> u(-1.0, 1.0), ue(3.0, 6.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), ue(3.0, 8.0);
   for (const auto& s : segs) {
     const SegmentMaxima m = segmentMaxima(s);
     for (int k = 0; k < 3; ++k) {
