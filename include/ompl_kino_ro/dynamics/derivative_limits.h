@@ -5,10 +5,13 @@
 // likewise a·j (degree 5) for |a| and j·s (degree 3) for |j|. No sampling.
 // The limit test decides by Bernstein subdivision: a derivative curve lies in the convex hull of
 // its Bernstein control points (all inside the ball |x| <= limit: within), and its end control
-// points are curve points (one outside: violated); otherwise the piece is halved (de Casteljau),
-// at most 6 times, and only a piece still undecided then (its maximum within ~1e-3 of the limit)
-// gets the exact maximum. The answer is therefore the exact one: withinLimits(s, l) ==
-// (maxDerivativeNorm(s, k) <= limit_k for k = 1, 2, 3), up to rounding at exact ties.
+// points are curve points (one outside: violated); otherwise the piece is split (de Casteljau) at
+// the parameter of its largest control point -- the split point, a curve point near the maximum,
+// is tested too -- at most 6 levels deep, and only a piece still undecided then (its maximum
+// within ~1e-3 of the limit) gets the exact maximum. The answer is therefore the exact one,
+// withinLimits(s, l) == (maxDerivativeNorm(s, k) <= limit_k for k = 1, 2, 3), up to rounding at
+// exact ties. A value on the limit counts as within (the reference code's `>=` check counts it
+// as a violation; algorithm-notes §0.2).
 //
 // Input: a segment duration must be >= 0 and a limit >= 0 (+inf disables that limit); otherwise
 // std::invalid_argument. A segment with a non-finite coefficient is never within limits, and
