@@ -75,8 +75,9 @@ struct Raster {
         int x0, x1;
         range(0, c.x() - w, c.x() + w, x0, x1);
         std::uint16_t* r = row(iy, iz);
-        for (int i = x0; i <= x1; ++i) {
-          const double dx = cx(i) - c.x(), c2 = dx * dx + s;
+        double dx = cx(x0) - c.x();
+        for (int i = x0; i <= x1; ++i, dx += g.resolution) {
+          const double c2 = dx * dx + s;
           if (c2 >= reach2) continue;
           if (c2 <= R2) {
             r[i] = 0;

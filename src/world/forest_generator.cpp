@@ -42,9 +42,10 @@ std::vector<Eigen::Vector3d> drawRing(detail::SceneRng& rng, const ForestParams&
       (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
        Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
           .toRotationMatrix();
-  // Spacing <= the sphere radius along the curve (|d/dtheta| <= max(a, b)): a closed tube.
+  // Sphere spacing <= 1.5 radii along the curve (|d/dtheta| <= max(a, b)): a closed tube whose
+  // thickness varies between ring_thickness (at the centres) and 0.66 ring_thickness (midway).
   const double rho = 0.5 * p.ring_thickness;
-  const int n = std::max(8, static_cast<int>(std::ceil(2 * kPi * std::max(a, b) / rho)));
+  const int n = std::max(8, static_cast<int>(std::ceil(2 * kPi * std::max(a, b) / (1.5 * rho))));
   const double keep = p.start_goal.clear_radius + p.robot_radius + rho;
   std::vector<Eigen::Vector3d> pts;
   for (int i = 0; i < n; ++i) {

@@ -29,10 +29,10 @@ struct StartGoalParams {
 };
 
 /// Forest (F.): pillars (square cross-section, random yaw, Halton-placed) and elliptic rings
-/// (chains of small spheres). Bounds x in [-width/2, width/2], y in [-length/2, length/2],
-/// z in [0, height]; obstacles fill the central forest_length of y (docs/scene-format.md: the
-/// notes' 55 m forest does not hold the +-30 m starts, so the bounds are the authors' 70 m
-/// planning map around the 55 m forest).
+/// (chains of small spheres spaced 1.5 radii apart, so the tube is 0.10-0.15 m thick). Bounds x in [-width/2, width/2],
+/// y in [-length/2, length/2], z in [0, height]; obstacles fill the central forest_length of y (docs/scene-format.md:
+/// the notes' 55 m forest does not hold the +-30 m starts, so the bounds are the authors' 70 m planning map around the
+/// 55 m forest).
 struct ForestParams {
   double width = 18.0, length = 70.0, height = 3.5;
   double forest_length = 55.0;
@@ -42,7 +42,7 @@ struct ForestParams {
   int rings = 60;
   double ring_scale_min = 0.6, ring_scale_max = 2.0;  ///< R
   double ring_axis_min = 0.5, ring_axis_max = 2.0;    ///< semi-axes a R, b R
-  double ring_thickness = 0.13;                       ///< sphere-chain diameter (m)
+  double ring_thickness = 0.15;                       ///< sphere diameter (m); 0.1 m between spheres
   double ring_z_min = 1.0, ring_z_max = 2.5;          ///< ring centre height (m)
   double ring_pillar_gap = 1.0;                       ///< pillars stay this far from rings (m)
   double robot_radius = 0.3, resolution = 0.1;
