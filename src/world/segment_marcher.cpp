@@ -97,6 +97,7 @@ std::optional<SegmentMarcher::Entry> SegmentMarcher::firstHit(double a, double b
   bool have_free = false;
   for (;;) {
     const Eigen::Vector3d p = position(t);
+    tick();
     double c = lowerBoundAt(p);
     if (c < exact_below_) {
       c = clearanceAt(p);
@@ -124,6 +125,7 @@ std::optional<double> SegmentMarcher::firstExit(double a, double b) {
   double t = a, last_hit = a;
   for (;;) {
     const Eigen::Vector3d p = position(t);
+    tick();
     if (freeAt(p)) break;
     if (t >= b) return std::nullopt;
     last_hit = t;
@@ -140,8 +142,14 @@ std::optional<double> SegmentMarcher::firstExit(double a, double b) {
   return hi;
 }
 
+void SegmentMarcher::tick() {
+  if (++samples_ > kMaxSamples)
+    throw std::runtime_error("TrajectoryChecker: a segment needed more than 1e7 samples (absurd speed or duration?)");
+}
+
 double SegmentMarcher::certifiedClearance(double t) {
   const Eigen::Vector3d p = position(t);
+  tick();
   double c = lowerBoundAt(p);
   if (c >= exact_below_) return c;
   c = clearanceAt(p);
@@ -222,6 +230,7 @@ double SegmentMarcher::minClearance(double best) {
   double t = 0.0;
   for (;;) {
     const Eigen::Vector3d p = position(t);
+    tick();
     double c = lowerBoundAt(p);
     if (!(c >= best)) {  // the bound cannot rule t out: evaluate exactly
       c = clearanceAt(p);

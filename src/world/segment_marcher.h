@@ -70,7 +70,13 @@ class SegmentMarcher {
   /// The time reached by moving at most `dist` (m) from t, not beyond `limit`.
   double advance(double t, double dist, double limit);
 
+  /// Counts samples; past kMaxSamples throws std::runtime_error (a guard against absurd input:
+  /// a quintic inside finite bounds needs far fewer).
+  void tick();
+
   static constexpr int kPieces = 4;
+  static constexpr long kMaxSamples = 10'000'000;
+  long samples_ = 0;
   const World& world_;
   const TrajectoryCheckOptions& options_;
   const core::PolySegment& s_;

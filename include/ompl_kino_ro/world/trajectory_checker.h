@@ -8,9 +8,15 @@
 // free. Symmetrically, a colliding sample with depth r - d certifies a colliding stretch. Leaving
 // the bounds is found exactly from the roots of p_k(t) - bound_k (core/real_roots.h).
 //
+// isFree() gathers the same certificates by interval covering (a first batch of evenly spread,
+// independent samples, then bisection of the uncovered gaps), which lets the grid lookups overlap
+// in memory; firstCollision() and collisionIntervals() march in time order and bisect entry and
+// exit times down to time_tolerance_s.
+//
 // Invalid input (non-finite coefficients or duration, duration < 0) throws
-// std::invalid_argument; a zero-duration segment is checked as its single point. All
-// queries are const and thread-safe.
+// std::invalid_argument; a zero-duration segment is checked as its single point; a segment that
+// would need more than 10^7 samples (absurd speeds) throws std::runtime_error. All queries are
+// const and thread-safe.
 
 #include <optional>
 #include <vector>

@@ -91,8 +91,11 @@ class World {
   double clearance(const Eigen::Vector3d& p) const;
   double clearanceExact(const Eigen::Vector3d& p) const;
 
-  /// A lower bound on clearance(p) that costs one grid lookup (may be conservative by up to
-  /// one cell diagonal). Used to certify step lengths along trajectories.
+  /// A lower bound on clearance(p) that costs one grid lookup: D(x_c) - |p - x_c| - r with D
+  /// the cell centre's stored distance. Near obstacles (within r + 2 cells) it is conservative by
+  /// at most one cell diagonal plus 1 mm; farther away, where D comes from the EDT, by up to
+  /// about two more half diagonals. Outside the grid it is clearance(p). Used to certify step
+  /// lengths along trajectories.
   double clearanceLowerBound(const Eigen::Vector3d& p) const;
 
   /// clearance(p) and its gradient with respect to p (unit vector from the nearest obstacle
