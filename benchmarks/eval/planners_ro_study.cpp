@@ -1,10 +1,12 @@
 // The RO on/off study of kRRT* (issue 5): seeded trials per scene, regional optimization on and
 // off on the same worlds, one run. Prints per scene: success (exact and independently validated),
-// median / mean first-solution time, cost/ρ (first and final), steer calls per sample, RO calls
-// and successes; optionally writes every trial to JSON. A program, not a unit test.
+// median / mean first-solution time, median cost/ρ (first and final), steer calls per sample, RO
+// calls, successes and time, and validation failures (every exact solution is re-checked here with
+// adapters::TrajectoryValidator); optionally writes every trial to JSON. Planner parameters can be
+// overridden with --set (e.g. --set ro_time_fraction=1). A program, not a unit test.
 //
 //   eval_planners_ro_study [--trials 50] [--time 1.0] [--scenes forest,corridor,walls]
-//                          [--refine] [--json FILE] [--first-seed 1]
+//                          [--refine] [--json FILE] [--first-seed 1] [--set name=value]...
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +16,7 @@
 #include <numeric>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ompl_kino_ro/ompl/kino_setup.h"
@@ -33,9 +36,11 @@ struct Trial {
   unsigned long seed = 0;
   bool ro = false;
   bool exact = false, validated = false;
+  bool tree_solution = false;  // the search found a goal-reaching tree path (before the final check)
   double first_time_s = -1, first_cost = 0, final_cost = 0, solve_time_s = 0, guide_time_s = 0;
   double steer_per_sample = 0;
-  unsigned long iterations = 0, ro_calls = 0, ro_successes = 0;
+  unsigned long iterations = 0, ro_calls = 0, ro_successes = 0, ro_skipped = 0;
+  double ro_time_s = 0;
   std::string message;
 };
 
@@ -57,7 +62,7 @@ std::vector<std::string> split(const std::string& s) {
 }
 
 Trial runTrial(const world::Scene& scene, const std::shared_ptr<world::World>& world, bool ro, unsigned long seed,
-               double time_s, bool refine) {
+               double time_s, bool refine, const std::vector<std::pair<std::string, std::string>>& params) {
   Trial t;
   t.scene = scene.name;
   t.seed = seed;
@@ -68,6 +73,11 @@ Trial runTrial(const world::Scene& scene, const std::shared_ptr<world::World>& w
   p->setRegionalOptimization(ro);
   p->setRefine(refine);
   p->setSeed(seed);
+  for (const auto& [k, v] : params)
+    if (!p->params().setParam(k, v)) {
+      std::fprintf(stderr, "unknown planner parameter or bad value: %s=%s\n", k.c_str(), v.c_str());
+      std::exit(2);
+    }
   ss->setPlanner(p);
   const ob::PlannerStatus st = ss->solve(time_s);
   const auto& s = p->statistics();
@@ -80,6 +90,10 @@ Trial runTrial(const world::Scene& scene, const std::shared_ptr<world::World>& w
   t.iterations = s.iterations;
   t.ro_calls = s.ro_calls;
   t.ro_successes = s.ro_successes;
+  t.ro_skipped = s.ro_skipped_budget;
+  t.ro_time_s = s.ro_time_s;
+  t.tree_solution = s.first_solution_time_s >= 0;
+  if (!t.exact && t.tree_solution) t.message = "planner's independent check failed: " + s.validation_message;
   if (t.exact) {
     // Re-validate here too (the planner already did): limits, FCL at <= 1 ms / 1 mm, ends.
     auto path = ss->trajectoryPath();
@@ -100,6 +114,7 @@ int main(int argc, char** argv) {
   unsigned long first_seed = 1;
   bool refine = false;
   std::string json_path, scenes_arg = "forest,corridor,walls";
+  std::vector<std::pair<std::string, std::string>> params;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&]() -> std::string {
@@ -119,51 +134,70 @@ int main(int argc, char** argv) {
       json_path = next();
     else if (a == "--refine")
       refine = true;
-    else if (a == "--first-seed")
+    else if (a == "--set") {
+      const std::string kv = next();
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) {
+        std::fprintf(stderr, "--set expects name=value\n");
+        return 2;
+      }
+      params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    } else if (a == "--first-seed")
       first_seed = std::stoul(next());
     else {
       std::fprintf(stderr,
-                   "usage: %s [--trials N] [--time S] [--scenes a,b] [--refine] [--json FILE] [--first-seed K]\n",
+                   "usage: %s [--trials N] [--time S] [--scenes a,b] [--refine] [--json FILE] [--first-seed K] [--set name=value]...\n",
                    argv[0]);
       return 2;
     }
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   std::vector<Trial> all;
-  std::printf("kRRT* RO on/off study: %d trials per scene, %.2f s each%s\n", trials, time_s, refine ? ", refine" : "");
-  std::printf("%-9s %-4s %8s %8s %10s %10s %9s %9s %8s %9s %9s %7s\n", "scene", "RO", "success", "valid", "t1 med ms",
-              "t1 mean ms", "c1/rho", "cost/rho", "steer/s", "RO calls", "RO succ", "iters");
+  std::printf("kRRT* RO on/off study: %d trials per scene, %.2f s each%s", trials, time_s, refine ? ", refine" : "");
+  for (const auto& [k, v] : params) std::printf(", %s=%s", k.c_str(), v.c_str());
+  std::printf("\nsuccess: exact and passing the independent check (planner's and again here); val fail: a tree\n"
+              "solution or exact result that failed either check; times and costs over successful trials\n");
+  std::printf("%-9s %-4s %8s %8s %10s %10s %9s %9s %8s %9s %9s %9s %7s\n", "scene", "RO", "success", "val fail",
+              "t1 med ms", "t1 mean ms", "c1/rho md", "c/rho md", "steer/s", "RO calls", "RO succ", "RO ms", "iters");
+  int total_fail = 0;
   for (const std::string& type : split(scenes_arg)) {
     std::vector<Trial> rows;
     for (int k = 0; k < trials; ++k) {
       const unsigned long seed = first_seed + static_cast<unsigned long>(k);
       const world::Scene scene = world::makeScene(type, seed);
       const auto world = world::buildWorld(scene);
-      for (const bool ro : {true, false}) rows.push_back(runTrial(scene, world, ro, seed, time_s, refine));
+      for (const bool ro : {true, false}) rows.push_back(runTrial(scene, world, ro, seed, time_s, refine, params));
     }
     for (const bool ro : {true, false}) {
-      std::vector<double> t1, c1, cf, sps, calls, succ, iters;
-      int exact = 0, valid = 0;
+      std::vector<double> t1, c1, cf, sps, calls, succ, ro_ms, iters;
+      int ok = 0, fail = 0;
       for (const Trial& t : rows) {
         if (t.ro != ro) continue;
         sps.push_back(t.steer_per_sample);
         calls.push_back(static_cast<double>(t.ro_calls));
         succ.push_back(static_cast<double>(t.ro_successes));
+        ro_ms.push_back(1e3 * t.ro_time_s);
         iters.push_back(static_cast<double>(t.iterations));
-        if (!t.exact) continue;
-        ++exact;
-        valid += t.validated;
+        if ((t.tree_solution && !t.exact) || (t.exact && !t.validated)) {
+          ++fail;
+          std::fprintf(stderr, "validation failure: %s seed %lu RO %s: %s\n", t.scene.c_str(), t.seed,
+                       t.ro ? "on" : "off", t.message.c_str());
+        }
+        if (!t.exact || !t.validated) continue;
+        ++ok;
         t1.push_back(1e3 * t.first_time_s);
         c1.push_back(t.first_cost);
         cf.push_back(t.final_cost);
       }
-      std::printf("%-9s %-4s %7.1f%% %8d %10.1f %10.1f %9.2f %9.2f %8.1f %9.0f %9.0f %7.0f\n", type.c_str(),
-                  ro ? "on" : "off", 100.0 * exact / trials, valid, median(t1), mean(t1), mean(c1), mean(cf), mean(sps),
-                  mean(calls), mean(succ), mean(iters));
+      total_fail += fail;
+      std::printf("%-9s %-4s %7.1f%% %8d %10.1f %10.1f %9.2f %9.2f %8.1f %9.1f %9.1f %9.1f %7.0f\n", type.c_str(),
+                  ro ? "on" : "off", 100.0 * ok / trials, fail, median(t1), mean(t1), median(c1), median(cf),
+                  mean(sps), mean(calls), mean(succ), mean(ro_ms), mean(iters));
       std::fflush(stdout);
     }
     all.insert(all.end(), rows.begin(), rows.end());
   }
+  std::printf("validation failures in total: %d\n", total_fail);
   if (!json_path.empty()) {
     nlohmann::json j = nlohmann::json::array();
     for (const Trial& t : all)
@@ -181,8 +215,11 @@ int main(int argc, char** argv) {
                    {"iterations", t.iterations},
                    {"ro_calls", t.ro_calls},
                    {"ro_successes", t.ro_successes},
+                   {"ro_skipped_budget", t.ro_skipped},
+                   {"ro_time_s", t.ro_time_s},
+                   {"tree_solution", t.tree_solution},
                    {"message", t.message}});
     std::ofstream(json_path) << j.dump(1) << "\n";
   }
-  return 0;
+  return total_fail == 0 ? 0 : 1;
 }

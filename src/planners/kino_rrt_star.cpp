@@ -58,6 +58,8 @@ KinoRRTstar::KinoRRTstar(const oc::SpaceInformationPtr& si) : ob::Planner(si, "k
                      &KinoRRTstar::getRegionalOptimization, "0,1");
   declareParam<int>("ro_pieces", this, &KinoRRTstar::setRoPieces, &KinoRRTstar::getRoPieces, "2:1:4");
   declareParam<int>("ro_max_attempts", this, &KinoRRTstar::setRoMaxAttempts, &KinoRRTstar::getRoMaxAttempts, "1:1:10");
+  declareParam<double>("ro_time_fraction", this, &KinoRRTstar::setRoTimeFraction, &KinoRRTstar::getRoTimeFraction,
+                       "0.:0.05:1.");
   declareParam<double>("near_cost_bound", this, &KinoRRTstar::setNearCostBound, &KinoRRTstar::getNearCostBound,
                        "0.5:0.25:5.");
   declareParam<int>("max_near_candidates", this, &KinoRRTstar::setMaxNearCandidates, &KinoRRTstar::getMaxNearCandidates,
@@ -133,6 +135,10 @@ void KinoRRTstar::setRoPieces(int j) {
 void KinoRRTstar::setRoMaxAttempts(int n) {
   requireRange(n, 0, 1000, "ro_max_attempts");
   ro_max_attempts_ = n;
+}
+void KinoRRTstar::setRoTimeFraction(double f) {
+  requireRange(f, 0.0, 1.0, "ro_time_fraction");
+  ro_time_fraction_ = f;
 }
 void KinoRRTstar::setNearCostBound(double s) {
   requireRange(s, 0.05, 100.0, "near_cost_bound");
@@ -288,6 +294,8 @@ void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
   data.properties["validated BOOLEAN"] = stats_.validated ? "1" : "0";
   data.properties["validation time REAL"] = ::ompl::toString(stats_.validation_time_s);
   data.properties["steer calls per sample REAL"] = ::ompl::toString(stats_.steerCallsPerSample());
+  data.properties["ro time REAL"] = ::ompl::toString(stats_.ro_time_s);
+  data.properties["ro skipped by budget INTEGER"] = std::to_string(stats_.ro_skipped_budget);
   data.properties["improvements INTEGER"] = std::to_string(stats_.improvements);
 }
 

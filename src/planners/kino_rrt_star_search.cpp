@@ -3,6 +3,7 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "ompl_kino_ro/ompl/triple_integrator_state_space.h"
@@ -214,7 +215,7 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
     // candidates being in ascending cost order).
     for (const RoCandidate& rc : ro_list) {
       Edge e;
-      if (connector_->regionalConnect(rc.segment, e) && rc.node->cost + e.cost < best_total) {
+      if (tryRegional(rc.segment, e) && rc.node->cost + e.cost < best_total) {
         best_total = rc.node->cost + e.cost;
         parent = rc.node;
         best = std::move(e);
@@ -224,6 +225,23 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
   }
   if (!parent) return nullptr;
   return insert(x, parent, std::move(best));
+}
+
+bool KinoRRTstar::tryRegional(const core::PolySegment& colliding, Edge& out) {
+  if (!connector_->mayOptimize(colliding)) return false;
+  // The budget shrinks with the observed RO success rate below 10 % (walls: ~0.5 %, so RO there
+  // hardly ever pays for its ~1 ms), the +1s keeping the first calls allowed.
+  const EdgeCounters& c = connector_->counters();
+  const double rate_scale = std::min(1.0, (static_cast<double>(c.ro_successes) + 1.0) /
+                                              (0.1 * static_cast<double>(c.ro_calls) + 1.0));
+  if (ro_time_fraction_ < 1.0 && stats_.ro_time_s > ro_time_fraction_ * rate_scale * elapsed()) {
+    ++stats_.ro_skipped_budget;
+    return false;
+  }
+  const auto t0 = Clock::now();
+  const bool ok = connector_->regionalConnect(colliding, out);
+  stats_.ro_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
+  return ok;
 }
 
 void KinoRRTstar::attachGoal(GoalTarget& g, TreeNode* parent, Edge edge) {
@@ -249,7 +267,7 @@ void KinoRRTstar::tryConnectGoal(TreeNode* node) {
     if (o == ConnectOutcome::kFeasible) {
       if (node->cost + e.cost < current) attachGoal(g, node, std::move(e));
     } else if (o == ConnectOutcome::kCollision && ro) {
-      if (connector_->regionalConnect(seg, e) && node->cost + e.cost < current) attachGoal(g, node, std::move(e));
+      if (tryRegional(seg, e) && node->cost + e.cost < current) attachGoal(g, node, std::move(e));
     }
   }
 }

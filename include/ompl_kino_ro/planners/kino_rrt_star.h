@@ -56,6 +56,8 @@ class KinoRRTstar : public ::ompl::base::Planner {
     unsigned long steer_cost_calls = 0;  ///< J*-only steer calls
     unsigned long steer_calls = 0;       ///< full steer calls (coefficients, then limits and collision)
     unsigned long ro_calls = 0, ro_successes = 0;
+    unsigned long ro_skipped_budget = 0;  ///< RO candidates not tried because the RO time budget was spent
+    double ro_time_s = 0.0;               ///< wall time inside regionalConnect()
     unsigned long improvements = 0;       ///< published solutions
     double guide_time_s = 0.0;            ///< included in the planning time
     double first_solution_time_s = -1.0;  ///< from the start of solve(); -1 if none
@@ -103,6 +105,13 @@ class KinoRRTstar : public ::ompl::base::Planner {
   /// RO: optimizer calls allowed per sample in ChooseParent (candidates in ascending cost). 1-10.
   void setRoMaxAttempts(int n);
   int getRoMaxAttempts() const { return ro_max_attempts_; }
+  /// RO time budget: a regional optimization is attempted only while the time spent in RO is at
+  /// most this share of the elapsed solve time (0-1; 1 = no budget). RO calls cost ~1 ms and mostly
+  /// fail in open scenes; the budget bounds the loss of iteration rate there, while in narrow gaps
+  /// (where few samples get a direct parent anyway) RO still runs often. The share is scaled down
+  /// by min(1, (successes + 1) / (0.1 calls + 1)): RO that keeps failing gets less time.
+  void setRoTimeFraction(double f);
+  double getRoTimeFraction() const { return ro_time_fraction_; }
   /// Near-set cost bound R in seconds of J/ρ: candidates are nodes with J* <= ρR (notes §2; the
   /// reference uses R = 4, a ~30 m ball). Range 0.5-5.
   void setNearCostBound(double seconds);
@@ -186,6 +195,8 @@ class KinoRRTstar : public ::ompl::base::Planner {
   TreeNode* insert(const dynamics::KinoState& x, TreeNode* parent, Edge edge);
   TreeNode* chooseParent(const dynamics::KinoState& x, double upper);
   void tryConnectGoal(TreeNode* node);
+  /// connector_->regionalConnect() within the RO time budget, timed.
+  bool tryRegional(const core::PolySegment& colliding, Edge& out);
   void rewire(TreeNode* node);
   void noteClosest(TreeNode* node);
   TreeNode* bestGoal() const;
@@ -199,7 +210,8 @@ class KinoRRTstar : public ::ompl::base::Planner {
   // Parameters.
   double rho_param_ = 0, v_max_param_ = 0, a_max_param_ = 0, j_max_param_ = 0;
   bool ro_ = true;
-  int ro_pieces_ = 2, ro_max_attempts_ = 2;
+  int ro_pieces_ = 2, ro_max_attempts_ = 1;
+  double ro_time_fraction_ = 0.25;
   double near_cost_bound_s_ = 3.0;
   int max_near_candidates_ = 30;
   bool rewire_ = true, time_enlargement_ = true, refine_ = false, guide_ = true;
