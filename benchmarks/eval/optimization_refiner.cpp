@@ -85,7 +85,15 @@ double paramOr(const world::Scene& s, const std::string& key, double fallback) {
 
 int main(int argc, char** argv) try {
   const okr_test::Args args(argc, argv,
-                            {{"scenes", "forest,corridor"}, {"trajectories", "300"}, {"seed", "1"}, {"json", ""}});
+                            {{"scenes", "forest,corridor"},
+                             {"trajectories", "300"},
+                             {"seed", "1"},
+                             {"segment-min", "2"},
+                             {"segment-max", "5"},
+                             {"json", ""}});
+  okr_test::FrontEndOptions fo;
+  fo.min_segment_m = args.num("segment-min");
+  fo.max_segment_m = args.num("segment-max");
   const unsigned long seed = static_cast<unsigned long>(args.integer("seed"));
   const int count = static_cast<int>(args.integer("trajectories"));
   const dynamics::DynamicLimits limits;
@@ -93,6 +101,7 @@ int main(int argc, char** argv) try {
   nlohmann::json out;
   out["command"] = "eval_optimization_refiner";
   out["seed"] = seed;
+  out["front_end_segment_m"] = {fo.min_segment_m, fo.max_segment_m};
   const char* names[3] = {"Proposed", "Base 1", "Base 2"};
   for (const std::string& type : args.list("scenes")) {
     const world::Scene scene = world::makeScene(type, seed);
@@ -119,7 +128,7 @@ int main(int argc, char** argv) try {
     while (static_cast<int>(inputs.size()) < count && attempts < 4 * count) {
       ++attempts;
       const double b = offset(rng);
-      const auto t = okr_test::makeFrontEnd(w, s0 + Eigen::Vector3d(b, 0, 0), g0 + Eigen::Vector3d(b, 0, 0), rng);
+      const auto t = okr_test::makeFrontEnd(w, s0 + Eigen::Vector3d(b, 0, 0), g0 + Eigen::Vector3d(b, 0, 0), rng, fo);
       if (!t || t->size() < 2) continue;
       inputs.push_back(*t);
       input_jerk.push_back(t->jerkIntegral());

@@ -94,12 +94,14 @@ int main(int argc, char** argv) try {
                              {"pieces", "2"},
                              {"max-iterations", "15"},
                              {"astar-time", "0.001"},
+                             {"astar-weight", "2"},
                              {"all-colliding", "0"},
                              {"json", ""}});
   optimization::RegionalOptimizerOptions o;
   o.pieces = static_cast<int>(args.integer("pieces"));
   o.max_iterations = static_cast<int>(args.integer("max-iterations"));
   o.astar_max_time_s = args.num("astar-time");
+  o.astar_heuristic_weight = args.num("astar-weight");
   const bool worth_only = args.integer("all-colliding") == 0;
   nlohmann::json out;
   out["command"] = "eval_optimization_regional";
@@ -109,6 +111,7 @@ int main(int argc, char** argv) try {
                     {"window_s", o.window_s},
                     {"min_push_m", o.min_push_m},
                     {"astar_max_time_s", o.astar_max_time_s},
+                    {"astar_heuristic_weight", o.astar_heuristic_weight},
                     {"enlarge_factor", o.enlarge_factor},
                     {"max_enlargements", o.max_enlargements},
                     {"edges", worth_only ? "worthOptimizing (default NeedOptimizeOptions)" : "all colliding"},

@@ -140,7 +140,6 @@ RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
   loop.max_iterations = o.max_iterations;
   loop.enlarge_factor = o.enlarge_factor;
   loop.max_enlargements = o.max_enlargements;
-  loop.enlarge_while_colliding = o.enlarge_while_colliding;
   bool ends_in_collision = false;
   const SolveLoopResult r = solveUntilFeasible(qp, checker_, limits_, loop, result.trajectory,
                                                [&](const core::PiecewiseTrajectory& candidate,

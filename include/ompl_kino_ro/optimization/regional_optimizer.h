@@ -56,7 +56,6 @@ struct RegionalOptimizerOptions {
   /// Time enlargement on a limit violation: durations × factor, at most max_enlargements times.
   double enlarge_factor = 1.0 / 0.9;
   int max_enlargements = 8;
-  bool enlarge_while_colliding = false;
 };
 
 enum class RegionalStatus {

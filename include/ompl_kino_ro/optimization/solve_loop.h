@@ -22,8 +22,6 @@ struct SolveLoopOptions {
   int max_iterations = 15;            ///< QP solves, enlargement re-solves included
   double enlarge_factor = 1.0 / 0.9;  ///< duration factor per enlargement (notes §7.8: 1/0.9)
   int max_enlargements = 8;           ///< notes §7.8: at most 8 acc/jerk enlargements
-  /// Also enlarge a colliding iterate that is over the limits (beside adjusting it).
-  bool enlarge_while_colliding = false;
 };
 
 enum class SolveLoopStatus {
@@ -75,11 +73,6 @@ SolveLoopResult solveUntilFeasible(SplineQP& qp, const world::TrajectoryChecker&
     if (!on_collision(static_cast<const core::PiecewiseTrajectory&>(candidate), intervals, qp)) {
       r.status = SolveLoopStatus::kStopped;
       return r;
-    }
-    if (options.enlarge_while_colliding && r.enlargements < options.max_enlargements &&
-        !dynamics::withinLimits(candidate, limits)) {
-      qp.scaleDurations(options.enlarge_factor);
-      ++r.enlargements;
     }
   }
   r.status = SolveLoopStatus::kMaxIterations;
