@@ -50,7 +50,7 @@ SegmentMaxima sampledMaxima(const core::PolySegment& s, int samples) {
 }
 
 TEST(DerivativeLimits, ExactMaximaAgreeWithDenseSamplingAndAreNeverBelow) {
-  const auto segs = mixedSegments(401, 60);
+  const auto segs = mixedSegments(401, static_cast<int>(test::sampleCount(60)));
   for (std::size_t i = 0; i < segs.size(); ++i) {
     const core::PolySegment& s = segs[i];
     const SegmentMaxima e = segmentMaxima(s), d = sampledMaxima(s, 100000);
@@ -68,7 +68,7 @@ TEST(DerivativeLimits, ExactMaximaAgreeWithDenseSamplingAndAreNeverBelow) {
 TEST(DerivativeLimits, WithinLimitsAgreesWithExactMaxima) {
   // Limits drawn around the exact maxima (x0.7 .. x1.3 each), so that every branch of the test
   // (hull inside, end point outside, subdivision, exact fall-back) is exercised both ways.
-  const auto segs = mixedSegments(402, 2500);
+  const auto segs = mixedSegments(402, static_cast<int>(test::sampleCount(2500)));
   std::mt19937_64 rng(403);
   std::uniform_real_distribution<double> u(0.7, 1.3);
   int within = 0, violated = 0, skipped_ties = 0;
@@ -91,15 +91,15 @@ TEST(DerivativeLimits, WithinLimitsAgreesWithExactMaxima) {
       (expected ? within : violated)++;
     }
   }
-  EXPECT_GT(within, 1500);
-  EXPECT_GT(violated, 10000);
+  EXPECT_GT(within, static_cast<int>(test::sampleCount(1500)));
+  EXPECT_GT(violated, static_cast<int>(test::sampleCount(10000)));
   EXPECT_LT(skipped_ties, 5);
 }
 
 TEST(DerivativeLimits, NearTiesAreDecidedByTheExactMaximum) {
   // Limits within 1e-8 .. 1e-3 relative of the maximum: the closer ones cannot be decided by 6
   // subdivisions, so they exercise the exact fall-back.
-  const auto segs = mixedSegments(404, 500);
+  const auto segs = mixedSegments(404, static_cast<int>(test::sampleCount(500)));
   std::mt19937_64 rng(405);
   std::uniform_real_distribution<double> u(-1.0, 1.0), ue(3.0, 8.0);
   for (const auto& s : segs) {
@@ -117,7 +117,7 @@ TEST(DerivativeLimits, NearTiesAreDecidedByTheExactMaximum) {
 
 TEST(DerivativeLimits, SteerEdgesWithDefaultLimits) {
   // The planner's case: default limits (7, 5, 15) on steer edges of every variant.
-  const auto pairs = test::randomPairs(406, 5000);
+  const auto pairs = test::randomPairs(406, test::sampleCount(5000));
   const DynamicLimits l;
   for (const BoundaryVariant v : test::kAllVariants) {
     int feasible = 0;
@@ -128,7 +128,7 @@ TEST(DerivativeLimits, SteerEdgesWithDefaultLimits) {
       ASSERT_EQ(withinLimits(r.segment, l), expected);
       feasible += expected ? 1 : 0;
     }
-    EXPECT_GT(feasible, 10) << test::variantName(v);
+    EXPECT_GE(feasible, static_cast<int>(test::sampleCount(500)) / 50) << test::variantName(v);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstddef>
 #include <random>
 #include <vector>
 
@@ -11,6 +12,17 @@
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 
 namespace ompl_kino_ro::dynamics::test {
+
+/// Sample counts of the randomized tests: as written in optimized builds (NDEBUG, the Release
+/// build the suite's time budget is for), 1/50 in unoptimized ones (Debug, sanitizers), where
+/// Eigen code runs ~50x slower. Thresholds on counts are scaled the same way.
+constexpr std::size_t sampleCount(std::size_t n) {
+#ifdef NDEBUG
+  return n;
+#else
+  return n / 50 > 0 ? n / 50 : 1;
+#endif
+}
 
 inline Eigen::Vector3d uniformInBall(std::mt19937_64& rng, double radius) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);

@@ -79,7 +79,7 @@ TEST(SteerBoundary, ConditionsHoldAtTauStarAndAtFixedDurations) {
   // 1e-9 relative at τ* and at T in [τ*/10, 10 τ*]; at T from 1 ms to 100 s whatever the
   // distance, 1e-9 relative plus the rounding floor of the power basis (a 30 m hop in 1 ms has
   // coefficients ~1e15: no double-precision evaluation is better than that).
-  const auto pairs = test::randomPairs(301, 3000);
+  const auto pairs = test::randomPairs(301, test::sampleCount(3000));
   std::mt19937_64 rng(302);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (const BoundaryVariant v : test::kAllVariants) {
@@ -100,7 +100,7 @@ TEST(SteerBoundary, ConditionsHoldAtTauStarAndAtFixedDurations) {
 }
 
 TEST(SteerBoundary, ClosedFormCostEqualsQuadrature) {
-  const auto pairs = test::randomPairs(303, 3000);
+  const auto pairs = test::randomPairs(303, test::sampleCount(3000));
   std::mt19937_64 rng(304);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (const BoundaryVariant v : test::kAllVariants) {
@@ -139,7 +139,7 @@ core::Polynomial admissiblePerturbation(BoundaryVariant v, double T, double alph
 TEST(SteerBoundary, QuinticMinimisesJerkEnergyAmongAdmissiblePerturbations) {
   // E(x + δ) = E(x) + E(δ) for every admissible δ (the first variation of E vanishes at the
   // optimum, natural conditions included): so E(x + δ) >= E(x), and the identity is checked too.
-  const auto pairs = test::randomPairs(305, 600);
+  const auto pairs = test::randomPairs(305, test::sampleCount(600));
   std::mt19937_64 rng(306);
   std::uniform_real_distribution<double> u(-1.0, 1.0), ue(0.0, 1.0);
   for (const BoundaryVariant v : test::kAllVariants) {

@@ -134,7 +134,7 @@ void compareWithOracle(const test::StatePair& q, const SteerOptions& o, std::siz
 
 TEST(SteerOptimality, TauStarIsTheGlobalMinimiserOnRandomPairs) {
   // 10,000 pairs per variant, default ρ = 50 and T_max = 100 s.
-  const auto pairs = test::randomPairs(101, 10000);
+  const auto pairs = test::randomPairs(101, test::sampleCount(10000));
   for (const BoundaryVariant v : test::kAllVariants) {
     SteerOptions o;
     o.variant = v;
@@ -155,7 +155,7 @@ TEST(SteerOptimality, RandomRhoAndShortHorizons) {
   // (kNoRootInRange, τ = T_max) and many whose J has several local minima in range.
   std::mt19937_64 rng(202);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const auto pairs = test::randomPairs(203, 3000);
+  const auto pairs = test::randomPairs(203, test::sampleCount(3000));
   for (const BoundaryVariant v : test::kAllVariants) {
     Tally tally;
     for (std::size_t i = 0; i < pairs.size(); ++i) {
@@ -168,8 +168,8 @@ TEST(SteerOptimality, RandomRhoAndShortHorizons) {
     }
     std::printf("[ info ] %s: %d exact, %d ties, %d at T_max; %d with several local minima\n", test::variantName(v),
                 tally.ok, tally.ties, tally.at_t_max, tally.several_minima);
-    EXPECT_GT(tally.at_t_max, 100);  // the end-point case is exercised
-    EXPECT_GT(tally.ok, 1000);
+    EXPECT_GT(tally.at_t_max, static_cast<int>(test::sampleCount(100)));  // the end-point case is exercised
+    EXPECT_GT(tally.ok, static_cast<int>(test::sampleCount(1000)));
   }
 }
 
@@ -178,9 +178,10 @@ TEST(SteerOptimality, PairsWithSeveralLocalMinima) {
   // box; draw from such a distribution and keep the pairs where the oracle sees several minima,
   // so the choice between minima (and the fall-back isolation path) is tested on hundreds.
   std::mt19937_64 rng(205);
+  const int wanted = static_cast<int>(test::sampleCount(300));
   int kept = 0, tries = 0;
   Tally tally;
-  while (kept < 300 && tries < 60000) {
+  while (kept < wanted && tries < 60000) {
     ++tries;
     test::StatePair q;
     q.from = test::randomState(rng, 3.0, 2.0, 15.0);
@@ -195,7 +196,7 @@ TEST(SteerOptimality, PairsWithSeveralLocalMinima) {
   }
   std::printf("[ info ] %d pairs with several local minima (of %d drawn): %d exact, %d ties\n", kept, tries, tally.ok,
               tally.ties);
-  EXPECT_EQ(kept, 300);
+  EXPECT_EQ(kept, wanted);
   EXPECT_LE(tally.ties, 3);
 }
 
@@ -205,7 +206,7 @@ TEST(SteerOptimality, CloseAndSlowPairs) {
   std::mt19937_64 rng(204);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Tally tally;
-  for (std::size_t i = 0; i < 2000; ++i) {
+  for (std::size_t i = 0; i < test::sampleCount(2000); ++i) {
     const double scale = std::pow(10.0, -3.0 * u(rng));
     test::StatePair q;
     q.from = test::randomState(rng, 30.0, 7.0 * scale, 5.0 * scale);

@@ -12,7 +12,7 @@ namespace ompl_kino_ro::dynamics {
 namespace {
 
 TEST(TimeEnlargement, FeasibleResultsSatisfyLimitsAndKeepBoundaryStates) {
-  const auto pairs = test::randomPairs(701, 6000);
+  const auto pairs = test::randomPairs(701, test::sampleCount(6000));
   const DynamicLimits limits;  // 7 m/s, 5 m/s^2, 15 m/s^3
   const TimeEnlargementOptions te;
   for (const BoundaryVariant v : test::kAllVariants) {
@@ -63,7 +63,7 @@ TEST(TimeEnlargement, FeasibleResultsSatisfyLimitsAndKeepBoundaryStates) {
     }
     std::printf("[ info ] %s: %d of %zu optimal edges violate the limits, %d made feasible\n", test::variantName(v),
                 violating, pairs.size(), rescued);
-    EXPECT_GT(rescued, 50) << test::variantName(v);
+    EXPECT_GT(rescued, static_cast<int>(test::sampleCount(50))) << test::variantName(v);
   }
 }
 

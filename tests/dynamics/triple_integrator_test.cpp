@@ -19,7 +19,7 @@ double stateError(const KinoState& a, const KinoState& b) {
 TEST(TripleIntegrator, PropagationComposes) {
   std::mt19937_64 rng(501);
   std::uniform_real_distribution<double> ut(-3.0, 3.0);
-  for (int trial = 0; trial < 20000; ++trial) {
+  for (std::size_t trial = 0; trial < test::sampleCount(20000); ++trial) {
     const KinoState x = test::randomState(rng);
     const Eigen::Vector3d j = test::uniformInBall(rng, 20.0);
     const double t1 = ut(rng), t2 = ut(rng);  // either sign: backward propagation too
@@ -32,7 +32,7 @@ TEST(TripleIntegrator, PropagationComposes) {
 TEST(TripleIntegrator, PropagationReversesAndZeroIsIdentity) {
   std::mt19937_64 rng(502);
   std::uniform_real_distribution<double> ut(-5.0, 5.0);
-  for (int trial = 0; trial < 5000; ++trial) {
+  for (std::size_t trial = 0; trial < test::sampleCount(5000); ++trial) {
     const KinoState x = test::randomState(rng);
     const Eigen::Vector3d j = test::uniformInBall(rng, 20.0);
     const double t = ut(rng);
@@ -47,7 +47,7 @@ TEST(TripleIntegrator, PropagationReversesAndZeroIsIdentity) {
 TEST(TripleIntegrator, ConstantJerkSegmentAgreesWithPropagate) {
   std::mt19937_64 rng(503);
   std::uniform_real_distribution<double> ut(0.01, 4.0), uf(0.0, 1.0);
-  for (int trial = 0; trial < 5000; ++trial) {
+  for (std::size_t trial = 0; trial < test::sampleCount(5000); ++trial) {
     const KinoState x = test::randomState(rng);
     const Eigen::Vector3d j = test::uniformInBall(rng, 20.0);
     const double dt = ut(rng);
