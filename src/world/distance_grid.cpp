@@ -92,8 +92,10 @@ void DistanceGrid::fillFarField(const Bounds& bounds, bool obstacles_leave_grid)
     lo[k] = std::max(0, static_cast<int>(std::floor((bounds.min[k] - info_.origin[k]) / h)) - 1);
     hi[k] = std::min(n[k] - 1, static_cast<int>(std::floor((bounds.max[k] - info_.origin[k]) / h)) + 1);
   }
-  std::vector<std::uint16_t> band;
-  band.reserve(v_.size() / 4);
+  std::size_t band_cells = 0;
+  for (const std::uint16_t c : v_) band_cells += c != kUnset;
+  std::vector<std::uint16_t, HugePageAllocator<std::uint16_t>> band;
+  band.reserve(band_cells);
   for (std::uint16_t& c : v_)
     if (c != kUnset) {
       band.push_back(c);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "huge_page_allocator.h"
 #include "primitive.h"
 
 namespace ompl_kino_ro::world::detail {
@@ -72,7 +73,7 @@ class DistanceGrid {
   double inv_h_ = 0.0;
   double cap_ = 0.0;
   double half_diag_ = 0.0;
-  std::vector<std::uint16_t> v_;
+  std::vector<std::uint16_t, HugePageAllocator<std::uint16_t>> v_;
   std::size_t fbx_ = 0, fby_ = 0;
   std::vector<std::uint64_t> free_blocks_;
 };
