@@ -98,11 +98,21 @@ void stridedPass(std::uint16_t* base, std::size_t count, std::size_t stride, int
   tile.resize(static_cast<std::size_t>(kTile) * static_cast<std::size_t>(n));
   for (std::size_t c0 = 0; c0 < count; c0 += kTile) {
     const std::size_t w = std::min<std::size_t>(kTile, count - c0);
+    // A column of only seeds (0) or only unreached cells (kInf) is its own transform.
+    std::uint32_t some_nonzero = 0, some_finite = 0;
     for (int q = 0; q < n; ++q) {
       const std::uint16_t* src = base + c0 + static_cast<std::size_t>(q) * stride;
-      for (std::size_t c = 0; c < w; ++c) tile[c * static_cast<std::size_t>(n) + static_cast<std::size_t>(q)] = src[c];
+      for (std::size_t c = 0; c < w; ++c) {
+        const std::uint16_t v = src[c];
+        tile[c * static_cast<std::size_t>(n) + static_cast<std::size_t>(q)] = v;
+        some_nonzero |= static_cast<std::uint32_t>(v != 0) << c;
+        some_finite |= static_cast<std::uint32_t>(v != kInf) << c;
+      }
     }
-    for (std::size_t c = 0; c < w; ++c) env.run(tile.data() + c * static_cast<std::size_t>(n), n);
+    const std::uint32_t work = some_nonzero & some_finite;
+    if (work == 0) continue;
+    for (std::size_t c = 0; c < w; ++c)
+      if ((work >> c) & 1u) env.run(tile.data() + c * static_cast<std::size_t>(n), n);
     for (int q = 0; q < n; ++q) {
       std::uint16_t* dst = base + c0 + static_cast<std::size_t>(q) * stride;
       for (std::size_t c = 0; c < w; ++c) dst[c] = tile[c * static_cast<std::size_t>(n) + static_cast<std::size_t>(q)];
