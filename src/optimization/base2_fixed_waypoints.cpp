@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 #include <vector>
 
 #include "ompl_kino_ro/optimization/solve_loop.h"
@@ -25,7 +26,9 @@ Base2Refiner::Base2Refiner(std::shared_ptr<const world::World> world, const dyna
                                       options.enlarge_factor, options.max_enlargements),
                 world_)),
       limits_(limits),
-      options_(options) {}
+      options_(options) {
+  if (!(options.min_piece_s > 0.0)) throw std::invalid_argument("Base2Refiner: min_piece_s must be > 0");
+}
 
 RefineResult Base2Refiner::refine(const core::PiecewiseTrajectory& front_end) const {
   const auto t0 = std::chrono::steady_clock::now();
@@ -74,15 +77,21 @@ RefineResult Base2Refiner::refine(const core::PiecewiseTrajectory& front_end) co
       }
       // Split every colliding piece at its middle; the new waypoint lies on the front-end.
       std::vector<Span> next;
+      bool any = false;
       for (std::size_t k = 0; k < spans.size(); ++k) {
         const Span& s = spans[k];
-        if (!split[k]) {
+        if (!split[k] || s.t1 - s.t0 < 2.0 * options_.min_piece_s) {
           next.push_back(s);
           continue;
         }
+        any = true;
         const double mid = 0.5 * (s.t0 + s.t1);
         next.push_back({s.segment, s.t0, mid});
         next.push_back({s.segment, mid, s.t1});
+      }
+      if (!any) {
+        result.status = RefineStatus::kNoImprovement;
+        break;
       }
       spans.swap(next);
     }

@@ -22,6 +22,10 @@ namespace ompl_kino_ro::optimization {
 
 struct Base2Options {
   int max_iterations = 30;  ///< QP solves at most (splits and enlargements included; notes §8.4)
+  /// A piece shorter than this (s) is not split again: with waypoints ever closer together the
+  /// minimum-jerk spline can oscillate, collide in more places and make the piece count explode.
+  /// When no colliding piece can be split, the method gives up (kNoImprovement).
+  double min_piece_s = 0.1;
   double enlarge_factor = 1.0 / 0.9;
   int max_enlargements = 8;
 };
