@@ -93,23 +93,13 @@ struct BernsteinWeights {
 };
 constexpr BernsteinWeights kBernstein{};
 
-// Horner evaluation, its slope, and the rounding scale sum |c_i| |t|^i, for a fixed degree D
-// (so that the loops unroll).
+// Horner evaluation, its first two derivatives, and the rounding scale sum |c_i| |t|^i, for a
+// fixed degree D (so that the loops unroll).
 template <int D>
 inline double horner(const double* c, double t) {
   double v = c[D];
   for (int i = D - 1; i >= 0; --i) v = v * t + c[i];
   return v;
-}
-
-template <int D>
-inline void hornerWithSlope(const double* c, double t, double& v, double& s) {
-  v = c[D];
-  s = 0.0;
-  for (int i = D - 1; i >= 0; --i) {
-    s = s * t + v;
-    v = v * t + c[i];
-  }
 }
 
 // p, p' and p''/2 at t in one pass.
@@ -429,8 +419,8 @@ bool isOnlyRootIn(const Polynomial& p, double root, double lo, double hi, double
   switch (p.degree()) {
     case 0:
       return false;
-    case 1:
-      return true;
+    case 1:  // the single root -c0/c1
+      return std::abs(root + c[0] / c[1]) <= relative_tolerance * std::abs(root);
     case 2:
       return onlyRootCertificate<2>(c, root, lo, hi, relative_tolerance);
     case 3:

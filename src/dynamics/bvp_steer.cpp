@@ -85,7 +85,7 @@ bool identicalStates(const KinoState& from, const KinoState& to, BoundaryVariant
 }
 
 // Fast path for τ* (the common case): find a root r of the stationarity polynomial p by
-// safeguarded Newton inside its positive-root bounds, then prove it is the global minimiser of J
+// safeguarded Halley iteration inside its positive-root bounds, then prove it is the global minimiser of J
 // on (0, T_max]. Because E >= 0, J(T) >= ρT, so no T > J(r)/ρ can beat r; on (0, J(r)/ρ] a
 // Bernstein certificate (core::isOnlyRootIn) shows r is p's only root, and as p(0) < 0 < p(∞)
 // J falls before r and rises after it. Returns false (undecided) to fall back on full isolation.
