@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <thread>
+#include <tuple>
 
 #include "ompl_kino_ro/world/world.h"
 #include "world_test_util.h"
@@ -164,4 +166,25 @@ TEST(World, ClearanceGradientMatchesFiniteDifferences) {
     EXPECT_NEAR(g.norm(), 1.0, 1e-9);
   }
   EXPECT_GT(checked, 1500);
+}
+
+TEST(World, ConcurrentQueriesMatchSerialOnes) {
+  std::mt19937_64 rng(17);
+  const Bounds b{{-6, -4, 0}, {6, 4, 3}};
+  const World w(b, randomObstacles(rng, b, 40));
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 20000; ++i) pts.push_back(uniformIn(rng, b.min, b.max));
+  using Answer = std::tuple<bool, bool, double, double>;
+  auto answer = [&](const Eigen::Vector3d& p) {
+    return Answer{w.isFree(p), w.isFreeExact(p), w.clearance(p), w.clearanceExact(p)};
+  };
+  std::vector<Answer> serial(pts.size()), parallel(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) serial[i] = answer(pts[i]);
+  auto work = [&](std::size_t begin) {
+    for (std::size_t i = begin; i < pts.size(); i += 2) parallel[i] = answer(pts[i]);
+  };
+  std::thread t1(work, 0), t2(work, 1);
+  t1.join();
+  t2.join();
+  EXPECT_EQ(serial, parallel);
 }
