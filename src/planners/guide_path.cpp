@@ -17,7 +17,8 @@ using Clock = std::chrono::steady_clock;
 // The coarse grid and its lazily evaluated passability (0 unknown, 1 passable, 2 blocked).
 class GuideGrid {
  public:
-  GuideGrid(const world::World& world, double h) : world_(world), h_(h), origin_(world.bounds().min) {
+  GuideGrid(const world::World& world, double h, double min_clearance)
+      : world_(world), h_(h), min_clearance_(min_clearance), origin_(world.bounds().min) {
     const Eigen::Vector3d extent = world.bounds().size();
     std::size_t total = 1;
     for (int k = 0; k < 3; ++k) {
@@ -26,7 +27,6 @@ class GuideGrid {
     }
     if (total > 50'000'000) throw std::invalid_argument("findGuidePath: grid too large; use a larger cell size");
     state_.assign(total, 0);
-    margin_ = h * std::sqrt(3.0) / 2.0;
   }
   std::size_t size() const { return state_.size(); }
   const Eigen::Vector3i& dims() const { return dims_; }
@@ -51,9 +51,12 @@ class GuideGrid {
   void forcePassable(std::size_t i) { state_[i] = 1; }
   bool passable(std::size_t i) {
     if (state_[i] == 0) {
+      // The cell centre itself must be free for the sphere (clearance() already subtracts the robot
+      // radius). Accepting centres up to a half diagonal inside the C-obstacle let the guide thread
+      // gaps narrower than the robot, and the frontier sampler then stalled the tree there.
       // One grid lookup decides most cells; only near obstacles is the (analytic) clearance needed.
       const Eigen::Vector3d c = center(cell(i));
-      state_[i] = (world_.clearanceLowerBound(c) > -margin_ || world_.clearance(c) > -margin_) ? 1 : 2;
+      state_[i] = (world_.clearanceLowerBound(c) > min_clearance_ || world_.clearance(c) > min_clearance_) ? 1 : 2;
     }
     return state_[i] == 1;
   }
@@ -68,7 +71,7 @@ class GuideGrid {
 
  private:
   const world::World& world_;
-  double h_, margin_ = 0;
+  double h_, min_clearance_;
   Eigen::Vector3d origin_;
   Eigen::Vector3i dims_;
   std::vector<std::uint8_t> state_;
@@ -82,7 +85,7 @@ GuideResult findGuidePath(const world::World& world, const Eigen::Vector3d& star
   GuideResult result;
   if (!(options.cell_size_m > 0) || !(options.heuristic_weight >= 1.0))
     throw std::invalid_argument("findGuidePath: need cell_size_m > 0 and heuristic_weight >= 1");
-  GuideGrid grid(world, options.cell_size_m);
+  GuideGrid grid(world, options.cell_size_m, options.min_clearance_m);
   const std::size_t s = grid.index(grid.cellOf(start)), g = grid.index(grid.cellOf(goal));
   grid.forcePassable(s);
   grid.forcePassable(g);

@@ -88,6 +88,8 @@ KinoRRTstar::KinoRRTstar(const oc::SpaceInformationPtr& si) : ob::Planner(si, "k
                        &KinoRRTstar::getSampleFrontierFraction, "0.:0.1:1.");
   declareParam<double>("sample_frontier_window", this, &KinoRRTstar::setSampleFrontierWindow,
                        &KinoRRTstar::getSampleFrontierWindow, "1.:1.:50.");
+  declareParam<int>("sample_frontier_stall", this, &KinoRRTstar::setSampleFrontierStall,
+                    &KinoRRTstar::getSampleFrontierStall, "0:100:10000");
   declareParam<int>("max_tree_size", this, &KinoRRTstar::setMaxTreeSize, &KinoRRTstar::getMaxTreeSize,
                     "1000:1000:1000000");
 
@@ -191,6 +193,10 @@ void KinoRRTstar::setSampleFrontierFraction(double f) {
 void KinoRRTstar::setSampleFrontierWindow(double m) {
   requireRange(m, 0.1, 1e3, "sample_frontier_window");
   sampler_options_.frontier_window_m = m;
+}
+void KinoRRTstar::setSampleFrontierStall(int n) {
+  requireRange(n, 0, 1'000'000, "sample_frontier_stall");
+  sampler_options_.frontier_stall_samples = n;
 }
 void KinoRRTstar::setMaxTreeSize(int n) {
   requireRange(n, 2, 50'000'000, "max_tree_size");

@@ -1,6 +1,7 @@
 // KinoRRTstar: the search (paper Alg. 1-2): sample, backward near set, choose parent (with RO),
 // try connect goal (with RO), forward near set, rewire with cost propagation.
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/util/Console.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <algorithm>
 #include <chrono>
@@ -105,6 +106,8 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
     const GuideResult gr = findGuidePath(*world_, start, goal, guide_options_);
     stats_.guide_time_s = gr.time_s;
     if (gr.found) guide_path_ = gr.waypoints;
+    OMPL_INFORM("%s: guide %s, %zu waypoints, %u expansions, %.3f s", getName().c_str(),
+                gr.found ? "found" : "NOT found", guide_path_.size(), static_cast<unsigned>(gr.expansions), gr.time_s);
   }
   sampler_ = std::make_unique<GuideSampler>(world_, edge_limits_, guide_path_, sampler_options_);
   for (const TreeNode& n : tree_.nodes()) sampler_->setProgress(sampler_->progressOf(n.x.p));

@@ -13,6 +13,10 @@
 // frontier_fraction only from a window of ±frontier_window_m around the tree's progress along the
 // guide (setProgress): a sample far beyond the tree's reach has no near-set candidate and would be
 // wasted, so this focuses the search where the tree can grow (a change from the reference).
+// Stall fallback: if the progress has not advanced for frontier_stall_samples guided samples (the
+// window is locked on a guide section the tree cannot pass, or progress jumped to a later section
+// of the guide that passes close by), the window is dropped and the whole guide is sampled until
+// the progress advances again.
 
 #include <Eigen/Core>
 #include <memory>
@@ -33,6 +37,7 @@ struct GuideSamplerOptions {
   double heading_sigma = 0.3;      ///< σ_ψ (rad)
   double frontier_fraction = 0.7;  ///< share of guided samples near the tree's progress, in [0, 1]
   double frontier_window_m = 7.0;  ///< half-width of that window along the guide (m)
+  int frontier_stall_samples = 300;  ///< guided samples without progress before the window is dropped (0 = never)
   int max_tries = 50;
 };
 
@@ -48,7 +53,12 @@ class GuideSampler {
   /// Arc length (m) along the guide of the point of the guide nearest to p.
   double progressOf(const Eigen::Vector3d& p) const;
   /// The tree's progress along the guide (m); the frontier window follows it.
-  void setProgress(double s) { progress_ = std::max(progress_, s); }
+  void setProgress(double s) {
+    if (s > progress_) {
+      progress_ = s;
+      since_progress_ = 0;
+    }
+  }
   /// Once a solution exists the whole guide is sampled uniformly (anytime improvement).
   void setSolved(bool solved) { solved_ = solved; }
   double guideLength() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); }
@@ -63,6 +73,7 @@ class GuideSampler {
   GuideSamplerOptions options_;
   std::vector<double> cumulative_;  // arc length at each guide vertex
   double progress_ = 0.0;
+  long since_progress_ = 0;  // guided samples since the progress last advanced
   bool solved_ = false;
 };
 

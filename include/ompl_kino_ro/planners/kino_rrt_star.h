@@ -160,6 +160,10 @@ class KinoRRTstar : public ::ompl::base::Planner {
   double getSampleFrontierFraction() const { return sampler_options_.frontier_fraction; }
   void setSampleFrontierWindow(double m);
   double getSampleFrontierWindow() const { return sampler_options_.frontier_window_m; }
+  /// After this many guided samples without progress along the guide the frontier window is
+  /// dropped (whole guide sampled) until the progress advances; 0 = never (guide_sampler.h).
+  void setSampleFrontierStall(int n);
+  int getSampleFrontierStall() const { return sampler_options_.frontier_stall_samples; }
   /// Stop growing the tree at this many nodes (memory bound). Range 1e3-1e6.
   void setMaxTreeSize(int n);
   int getMaxTreeSize() const { return max_tree_size_; }
