@@ -40,3 +40,11 @@ add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 600)
+
+# The code stays formatted with the repository's .clang-format.
+find_program(OKR_CLANG_FORMAT clang-format)
+if(OKR_CLANG_FORMAT)
+  add_test(NAME clang_format COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${OKR_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+  set_tests_properties(clang_format PROPERTIES LABELS format)
+endif()

@@ -146,7 +146,8 @@ int main(int argc, char** argv) {
       first_seed = std::stoul(next());
     else {
       std::fprintf(stderr,
-                   "usage: %s [--trials N] [--time S] [--scenes a,b] [--refine] [--json FILE] [--first-seed K] [--set name=value]...\n",
+                   "usage: %s [--trials N] [--time S] [--scenes a,b] [--refine] [--json FILE] [--first-seed K] [--set "
+                   "name=value]...\n",
                    argv[0]);
       return 2;
     }
@@ -155,8 +156,9 @@ int main(int argc, char** argv) {
   std::vector<Trial> all;
   std::printf("kRRT* RO on/off study: %d trials per scene, %.2f s each%s", trials, time_s, refine ? ", refine" : "");
   for (const auto& [k, v] : params) std::printf(", %s=%s", k.c_str(), v.c_str());
-  std::printf("\nsuccess: exact and passing the independent check (planner's and again here); val fail: a tree\n"
-              "solution or exact result that failed either check; times and costs over successful trials\n");
+  std::printf(
+      "\nsuccess: exact and passing the independent check (planner's and again here); val fail: a tree\n"
+      "solution or exact result that failed either check; times and costs over successful trials\n");
   std::printf("%-9s %-4s %8s %8s %10s %10s %9s %9s %8s %9s %9s %9s %7s\n", "scene", "RO", "success", "val fail",
               "t1 med ms", "t1 mean ms", "c1/rho md", "c/rho md", "steer/s", "RO calls", "RO succ", "RO ms", "iters");
   int total_fail = 0;
@@ -191,8 +193,8 @@ int main(int argc, char** argv) {
       }
       total_fail += fail;
       std::printf("%-9s %-4s %7.1f%% %8d %10.1f %10.1f %9.2f %9.2f %8.1f %9.1f %9.1f %9.1f %7.0f\n", type.c_str(),
-                  ro ? "on" : "off", 100.0 * ok / trials, fail, median(t1), mean(t1), median(c1), median(cf),
-                  mean(sps), mean(calls), mean(succ), mean(ro_ms), mean(iters));
+                  ro ? "on" : "off", 100.0 * ok / trials, fail, median(t1), mean(t1), median(c1), median(cf), mean(sps),
+                  mean(calls), mean(succ), mean(ro_ms), mean(iters));
       std::fflush(stdout);
     }
     all.insert(all.end(), rows.begin(), rows.end());

@@ -18,7 +18,8 @@ GuideSampler::GuideSampler(std::shared_ptr<const world::World> world, const dyna
     throw std::invalid_argument("GuideSampler: speed_mean must be > 0 and every sigma >= 0");
   if (!(options.frontier_fraction >= 0 && options.frontier_fraction <= 1 && options.frontier_window_m > 0 &&
         options.frontier_stall_samples >= 0))
-    throw std::invalid_argument("GuideSampler: frontier_fraction in [0, 1], frontier_window_m > 0, frontier_stall_samples >= 0 required");
+    throw std::invalid_argument(
+        "GuideSampler: frontier_fraction in [0, 1], frontier_window_m > 0, frontier_stall_samples >= 0 required");
   if (guide_.size() < 2) guide_.clear();
   double acc = 0.0;
   for (std::size_t i = 0; i < guide_.size(); ++i) {
@@ -59,8 +60,7 @@ bool GuideSampler::sampleGuided(std::mt19937_64& rng, dynamics::KinoState& x) {
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const double L = cumulative_.back();
   double lo = 0.0, hi = L;
-  const bool stalled =
-      options_.frontier_stall_samples > 0 && ++since_progress_ > options_.frontier_stall_samples;
+  const bool stalled = options_.frontier_stall_samples > 0 && ++since_progress_ > options_.frontier_stall_samples;
   if (!solved_ && !stalled && u01(rng) < options_.frontier_fraction) {
     lo = std::max(0.0, progress_ - options_.frontier_window_m);
     hi = std::min(L, progress_ + options_.frontier_window_m);

@@ -1,8 +1,8 @@
 // KinoRRTstar: the search (paper Alg. 1-2): sample, backward near set, choose parent (with RO),
 // try connect goal (with RO), forward near set, rewire with cost propagation.
 #include <ompl/base/ProblemDefinition.h>
-#include <ompl/util/Console.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/util/Console.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -235,8 +235,8 @@ bool KinoRRTstar::tryRegional(const core::PolySegment& colliding, Edge& out) {
   // The budget shrinks with the observed RO success rate below 10 % (walls: ~0.5 %, so RO there
   // hardly ever pays for its ~1 ms), the +1s keeping the first calls allowed.
   const EdgeCounters& c = connector_->counters();
-  const double rate_scale = std::min(1.0, (static_cast<double>(c.ro_successes) + 1.0) /
-                                              (0.1 * static_cast<double>(c.ro_calls) + 1.0));
+  const double rate_scale =
+      std::min(1.0, (static_cast<double>(c.ro_successes) + 1.0) / (0.1 * static_cast<double>(c.ro_calls) + 1.0));
   if (ro_time_fraction_ < 1.0 && stats_.ro_time_s > ro_time_fraction_ * rate_scale * elapsed()) {
     ++stats_.ro_skipped_budget;
     return false;

@@ -16,8 +16,9 @@ namespace ompl_kino_ro::planners {
 struct GuideOptions {
   double cell_size_m = 0.25;      ///< grid cell (m); 0.1-0.5 is sensible
   double heuristic_weight = 2.0;  ///< weighted A* (>= 1; 1 = optimal on the grid)
-  double min_clearance_m = 0.0;   ///< a cell is passable if its centre has at least this clearance (m, robot radius excluded)
-  double max_time_s = 0.25;       ///< give up after this (the planner then samples without a guide)
+  double min_clearance_m =
+      0.0;  ///< a cell is passable if its centre has at least this clearance (m, robot radius excluded)
+  double max_time_s = 0.25;  ///< give up after this (the planner then samples without a guide)
 };
 
 struct GuideResult {

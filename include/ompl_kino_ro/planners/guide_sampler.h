@@ -29,14 +29,14 @@
 namespace ompl_kino_ro::planners {
 
 struct GuideSamplerOptions {
-  double uniform_fraction = 0.1;   ///< probability of a uniform sample, in [0, 1]
-  double speed_mean = 4.0;         ///< μ (m/s)
-  double speed_sigma = 1.5;        ///< σ_s (m/s)
-  double lateral_sigma = 1.0;      ///< σ_h (m)
-  double vertical_sigma = 0.5;     ///< σ_v (m)
-  double heading_sigma = 0.3;      ///< σ_ψ (rad)
-  double frontier_fraction = 0.7;  ///< share of guided samples near the tree's progress, in [0, 1]
-  double frontier_window_m = 7.0;  ///< half-width of that window along the guide (m)
+  double uniform_fraction = 0.1;     ///< probability of a uniform sample, in [0, 1]
+  double speed_mean = 4.0;           ///< μ (m/s)
+  double speed_sigma = 1.5;          ///< σ_s (m/s)
+  double lateral_sigma = 1.0;        ///< σ_h (m)
+  double vertical_sigma = 0.5;       ///< σ_v (m)
+  double heading_sigma = 0.3;        ///< σ_ψ (rad)
+  double frontier_fraction = 0.7;    ///< share of guided samples near the tree's progress, in [0, 1]
+  double frontier_window_m = 7.0;    ///< half-width of that window along the guide (m)
   int frontier_stall_samples = 300;  ///< guided samples without progress before the window is dropped (0 = never)
   int max_tries = 50;
 };
