@@ -79,13 +79,14 @@ class GuideGrid {
 
 }  // namespace
 
-GuideResult findGuidePath(const world::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                          const GuideOptions& options) {
-  const auto t0 = Clock::now();
+namespace {
+
+// One weighted A* on the grid whose cells are passable above `min_clearance`; the time limit counts
+// from t0 (shared by both passes of findGuidePath).
+GuideResult searchGuide(const world::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                        const GuideOptions& options, double min_clearance, Clock::time_point t0) {
   GuideResult result;
-  if (!(options.cell_size_m > 0) || !(options.heuristic_weight >= 1.0))
-    throw std::invalid_argument("findGuidePath: need cell_size_m > 0 and heuristic_weight >= 1");
-  GuideGrid grid(world, options.cell_size_m, options.min_clearance_m);
+  GuideGrid grid(world, options.cell_size_m, min_clearance);
   const std::size_t s = grid.index(grid.cellOf(start)), g = grid.index(grid.cellOf(goal));
   grid.forcePassable(s);
   grid.forcePassable(g);
@@ -151,6 +152,27 @@ GuideResult findGuidePath(const world::World& world, const Eigen::Vector3d& star
       anchor = j;
     }
     result.found = true;
+  }
+  return result;
+}
+
+}  // namespace
+
+GuideResult findGuidePath(const world::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                          const GuideOptions& options) {
+  const auto t0 = Clock::now();
+  if (!(options.cell_size_m > 0) || !(options.heuristic_weight >= 1.0))
+    throw std::invalid_argument("findGuidePath: need cell_size_m > 0 and heuristic_weight >= 1");
+  // Pass 1: cells whose centre is free for the sphere (a guide through gaps the robot fits).
+  GuideResult result = searchGuide(world, start, goal, options, options.min_clearance_m, t0);
+  if (!result.found && std::chrono::duration<double>(Clock::now() - t0).count() < options.max_time_s) {
+    // Pass 2: a passage narrower than a cell can hide between free centres (e.g. a 0.75 m gap leaves a
+    // 0.15 m band for the centre); relax to "some point of the cell could be free" (clearance is
+    // 1-Lipschitz: > -cell·√3/2), which keeps every real passage connected at any cell size.
+    const std::size_t strict_expansions = result.expansions;
+    result = searchGuide(world, start, goal, options, -options.cell_size_m * std::sqrt(3.0) / 2.0, t0);
+    result.expansions += strict_expansions;
+    result.relaxed = true;
   }
   result.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;

@@ -2,9 +2,12 @@
 // A fast geometric guide for the sampler (algorithm-notes §5.2a: the reference uses a lattice-PRM
 // path; here a weighted A* on a coarse 26-connected grid, then line-of-sight shortcutting).
 //
-// A cell is passable if the robot sphere at its centre has clearance > -cell·√3/2, i.e. if some
-// point of the cell could be free (clearance is 1-Lipschitz): narrow passages stay connected at any
-// cell size. The guide only biases sampling, so it need not be collision-free itself.
+// Two passes: first a cell is passable if the robot sphere at its centre has clearance >
+// min_clearance_m (a guide through gaps the robot fits; an optimistic guide through gaps it cannot
+// pass stalled the tree in the forest). If that finds no path (a passage narrower than a cell can
+// hide between free centres), a cell is passable if some point of it could be free (clearance >
+// -cell·√3/2; clearance is 1-Lipschitz), which keeps every real passage connected at any cell size.
+// The guide only biases sampling, so it need not be collision-free itself.
 
 #include <Eigen/Core>
 #include <vector>
@@ -23,6 +26,7 @@ struct GuideOptions {
 
 struct GuideResult {
   bool found = false;
+  bool relaxed = false;                    ///< found (or not) by the second, relaxed pass
   std::vector<Eigen::Vector3d> waypoints;  ///< start, corners..., goal (shortcut polyline)
   std::size_t expansions = 0;
   double time_s = 0.0;
