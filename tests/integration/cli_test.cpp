@@ -1,6 +1,8 @@
 // The command-line tool as a user runs it: exit statuses, messages, output files (CONTRACT.md).
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -13,29 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int status;
-  std::string output;  // stdout + stderr
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(OKR_CLI) + " " + args + " 2>&1";
-  CliRun r{-1, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  return r;
-}
-
-fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::path(OKR_BINARY_DIR) / "integration_tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using okr_test::CliRun;
+using okr_test::run;
+using okr_test::tempDir;
 
 TEST(Cli, NoArgumentsIsAUsageError) {
   const CliRun r = run("");
