@@ -5,30 +5,18 @@
 #include "ompl_kino_ro/dynamics/derivative_limits.h"
 #include "ompl_kino_ro/dynamics/time_enlargement.h"
 
-#if __has_include("ompl_kino_ro/optimization/regional_optimizer.h")
 #include "ompl_kino_ro/optimization/regional_optimizer.h"
-#define OKR_HAVE_REGIONAL_OPTIMIZER 1
-#else
-#define OKR_HAVE_REGIONAL_OPTIMIZER 0
-namespace ompl_kino_ro::optimization {
-class RegionalOptimizer {};
-}  // namespace ompl_kino_ro::optimization
-#endif
 
 namespace ompl_kino_ro::planners {
 
 EdgeConnector::EdgeConnector(std::shared_ptr<const world::World> world, const EdgeOptions& options, bool regional)
     : world_(std::move(world)), options_(options), checker_(world_) {
-#if OKR_HAVE_REGIONAL_OPTIMIZER
   if (regional) {
     optimization::RegionalOptimizerOptions ro;
     ro.pieces = options.ro_pieces;
     ro.max_iterations = options.ro_max_iterations;
     optimizer_ = std::make_unique<optimization::RegionalOptimizer>(world_, options.limits, options.rho, ro);
   }
-#else
-  (void)regional;
-#endif
 }
 
 EdgeConnector::~EdgeConnector() = default;
@@ -71,19 +59,13 @@ ConnectOutcome EdgeConnector::connect(const dynamics::KinoState& a, const dynami
 }
 
 bool EdgeConnector::mayOptimize(const core::PolySegment& colliding) const {
-#if OKR_HAVE_REGIONAL_OPTIMIZER
   if (!optimizer_) return false;
   const optimization::NeedOptimizeOptions need;
   const double d = (colliding.position(colliding.duration) - colliding.position(0.0)).norm();
   return d > need.min_distance_m && d < need.max_distance_m;
-#else
-  (void)colliding;
-  return false;
-#endif
 }
 
 bool EdgeConnector::regionalConnect(const core::PolySegment& colliding, Edge& out) {
-#if OKR_HAVE_REGIONAL_OPTIMIZER
   if (!mayOptimize(colliding)) return false;
   ++counters_.collision_checks;
   const std::vector<world::CollisionInterval> collisions = checker_.collisionIntervals(colliding);
@@ -108,11 +90,6 @@ bool EdgeConnector::regionalConnect(const core::PolySegment& colliding, Edge& ou
   out.regional = true;
   ++counters_.ro_successes;
   return true;
-#else
-  (void)colliding;
-  (void)out;
-  return false;
-#endif
 }
 
 }  // namespace ompl_kino_ro::planners

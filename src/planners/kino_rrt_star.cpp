@@ -16,12 +16,7 @@
 #include "ompl_kino_ro/ompl/triple_integrator_state_space.h"
 #include "ompl_kino_ro/ompl/world_validity_checker.h"
 
-#if __has_include("ompl_kino_ro/optimization/refiner.h")
 #include "ompl_kino_ro/optimization/refiner.h"
-#define OKR_HAVE_REFINER 1
-#else
-#define OKR_HAVE_REFINER 0
-#endif
 
 namespace ompl_kino_ro::planners {
 
@@ -381,7 +376,6 @@ ob::PlannerStatus KinoRRTstar::finish() {
   if (g) {
     front_end_ = tree_.trajectoryTo(g);
     stats_.front_end_cost = g->cost;
-#if OKR_HAVE_REFINER
     if (refine_) {
       const auto t0 = Clock::now();
       const optimization::Refiner refiner(world_, limits_, rho_);
@@ -396,9 +390,6 @@ ob::PlannerStatus KinoRRTstar::finish() {
         OMPL_INFORM("%s: refined trajectory rejected by the independent check (%s); returning the front-end one",
                     getName().c_str(), stats_.validation_message.c_str());
     }
-#else
-    if (refine_) OMPL_WARN("%s: refine requested but the optimization layer has no Refiner", getName().c_str());
-#endif
     if (validateAndPublish(front_end_, g)) {
       stats_.solve_time_s = elapsed();
       return ob::PlannerStatus::EXACT_SOLUTION;
