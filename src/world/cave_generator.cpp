@@ -123,13 +123,8 @@ Scene makeCave(const CaveParams& params, unsigned long seed) {
   CaveParams p = params;
   detail::Bindings bs = detail::bind(p);
   detail::checkRanges(bs, "cave");
-  Scene s;
-  s.name = s.generator = "cave";
-  s.seed = seed;
+  Scene s = detail::sceneFrame("cave", seed, p.width, p.length, p.height, p.robot_radius, p.resolution);
   s.parameters = detail::asMap(bs);
-  s.resolution = p.resolution;
-  s.robot_radius = p.robot_radius;
-  s.bounds = Bounds{{-0.5 * p.width, -0.5 * p.length, 0.0}, {0.5 * p.width, 0.5 * p.length, p.height}};
   detail::SceneRng rng_sg(seed, 1);
   const double b = rng_sg.uniform(-p.start_goal.offset_range, p.start_goal.offset_range);
   s.start = {p.start_goal.start_x + b, p.start_goal.start_y, p.start_goal.z};

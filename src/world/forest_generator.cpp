@@ -74,13 +74,8 @@ Scene makeForest(const ForestParams& params, unsigned long seed) {
   if (p.width <= 2.0 || p.forest_length <= 2.0)
     throw std::invalid_argument("forest: width and forest_length must exceed 2 m");
 
-  Scene s;
-  s.name = s.generator = "forest";
-  s.seed = seed;
+  Scene s = detail::sceneFrame("forest", seed, p.width, p.length, p.height, p.robot_radius, p.resolution);
   s.parameters = detail::asMap(bs);
-  s.resolution = p.resolution;
-  s.robot_radius = p.robot_radius;
-  s.bounds = Bounds{{-0.5 * p.width, -0.5 * p.length, 0.0}, {0.5 * p.width, 0.5 * p.length, p.height}};
   detail::SceneRng rng_sg(seed, 1), rng_rings(seed, 2), rng_pillars(seed, 3);
   const double b = rng_sg.uniform(-p.start_goal.offset_range, p.start_goal.offset_range);
   s.start = {p.start_goal.start_x + b, p.start_goal.start_y, p.start_goal.z};

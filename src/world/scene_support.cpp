@@ -64,4 +64,15 @@ std::vector<Obstacle> wallWithGaps(SceneRng& rng, double y, double thickness, do
   return out;
 }
 
+Scene sceneFrame(const std::string& name, unsigned long seed, double w, double l, double h, double r, double res) {
+  Scene s;
+  s.name = s.generator = name;
+  s.seed = seed;
+  s.robot_radius = r;
+  s.resolution = res;
+  s.bounds = Bounds{{-0.5 * w, -0.5 * l, 0.0}, {0.5 * w, 0.5 * l, h}};
+  s.has_start_goal = true;
+  return s;
+}
+
 }  // namespace ompl_kino_ro::world::detail

@@ -23,24 +23,13 @@ void addWalls(Scene& s, detail::SceneRng& rng, double width, double length, doub
   }
 }
 
-Scene frame(const std::string& name, unsigned long seed, double w, double l, double h, double r, double res) {
-  Scene s;
-  s.name = s.generator = name;
-  s.seed = seed;
-  s.robot_radius = r;
-  s.resolution = res;
-  s.bounds = Bounds{{-0.5 * w, -0.5 * l, 0.0}, {0.5 * w, 0.5 * l, h}};
-  s.has_start_goal = true;
-  return s;
-}
-
 }  // namespace
 
 Scene makeCorridor(const CorridorParams& params, unsigned long seed) {
   CorridorParams p = params;
   detail::Bindings bs = detail::bind(p);
   detail::checkRanges(bs, "corridor");
-  Scene s = frame("corridor", seed, p.width, p.length, p.height, p.robot_radius, p.resolution);
+  Scene s = detail::sceneFrame("corridor", seed, p.width, p.length, p.height, p.robot_radius, p.resolution);
   s.parameters = detail::asMap(bs);
   detail::SceneRng rng_sg(seed, 1), rng_walls(seed, 2);
   const double b = rng_sg.uniform(-p.start_goal.offset_range, p.start_goal.offset_range);
@@ -56,7 +45,7 @@ Scene makeWalls(const WallsParams& params, unsigned long seed) {
   WallsParams p = params;
   detail::Bindings bs = detail::bind(p);
   detail::checkRanges(bs, "walls");
-  Scene s = frame("walls", seed, p.width, p.length, p.height, p.robot_radius, p.resolution);
+  Scene s = detail::sceneFrame("walls", seed, p.width, p.length, p.height, p.robot_radius, p.resolution);
   s.parameters = detail::asMap(bs);
   s.start = {p.start_x, p.start_y, p.z};
   s.goal = {p.goal_x, p.goal_y, p.z};
