@@ -4,6 +4,7 @@
 // ground truth every 1 ms, exact derivative maxima, boundary states, continuity).
 //
 //   eval_optimization_regional --scenes forest,corridor --edges 1000 --seed 1 --json ro.json
+//     [--pieces 2] [--max-iterations 15] [--min-push 0.6] [--window 0.2] [--lambda-collision 300]
 //
 // Prints one table row per scene; --json writes the same numbers (and the options) to a file.
 
@@ -95,6 +96,9 @@ int main(int argc, char** argv) try {
                              {"max-iterations", "15"},
                              {"astar-time", "0.001"},
                              {"astar-weight", "2"},
+                             {"min-push", "0.6"},
+                             {"window", "0.2"},
+                             {"lambda-collision", "300"},
                              {"all-colliding", "0"},
                              {"json", ""}});
   optimization::RegionalOptimizerOptions o;
@@ -102,6 +106,9 @@ int main(int argc, char** argv) try {
   o.max_iterations = static_cast<int>(args.integer("max-iterations"));
   o.astar_max_time_s = args.num("astar-time");
   o.astar_heuristic_weight = args.num("astar-weight");
+  o.min_push_m = args.num("min-push");
+  o.window_s = args.num("window");
+  o.lambda_collision = args.num("lambda-collision");
   const bool worth_only = args.integer("all-colliding") == 0;
   nlohmann::json out;
   out["command"] = "eval_optimization_regional";

@@ -7,11 +7,13 @@
 //
 //   eval_planners_ro_study [--trials 50] [--time 1.0] [--scenes forest,corridor,walls]
 //                          [--refine] [--json FILE] [--first-seed 1] [--set name=value]...
+//                          [--scene-set key=value]...   (scene parameter overrides, e.g. gap_width=0.7)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
@@ -115,6 +117,7 @@ int main(int argc, char** argv) {
   bool refine = false;
   std::string json_path, scenes_arg = "forest,corridor,walls";
   std::vector<std::pair<std::string, std::string>> params;
+  std::map<std::string, double> scene_overrides;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&]() -> std::string {
@@ -142,12 +145,20 @@ int main(int argc, char** argv) {
         return 2;
       }
       params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    } else if (a == "--scene-set") {
+      const std::string kv = next();
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) {
+        std::fprintf(stderr, "--scene-set expects key=value\n");
+        return 2;
+      }
+      scene_overrides[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
     } else if (a == "--first-seed")
       first_seed = std::stoul(next());
     else {
       std::fprintf(stderr,
                    "usage: %s [--trials N] [--time S] [--scenes a,b] [--refine] [--json FILE] [--first-seed K] [--set "
-                   "name=value]...\n",
+                   "name=value]... [--scene-set key=value]...\n",
                    argv[0]);
       return 2;
     }
@@ -156,6 +167,7 @@ int main(int argc, char** argv) {
   std::vector<Trial> all;
   std::printf("kRRT* RO on/off study: %d trials per scene, %.2f s each%s", trials, time_s, refine ? ", refine" : "");
   for (const auto& [k, v] : params) std::printf(", %s=%s", k.c_str(), v.c_str());
+  for (const auto& [k, v] : scene_overrides) std::printf(", scene %s=%g", k.c_str(), v);
   std::printf(
       "\nsuccess: exact and passing the independent check (planner's and again here); val fail: a tree\n"
       "solution or exact result that failed either check; times and costs over successful trials\n");
@@ -166,7 +178,7 @@ int main(int argc, char** argv) {
     std::vector<Trial> rows;
     for (int k = 0; k < trials; ++k) {
       const unsigned long seed = first_seed + static_cast<unsigned long>(k);
-      const world::Scene scene = world::makeScene(type, seed);
+      const world::Scene scene = world::makeScene(type, seed, scene_overrides);
       const auto world = world::buildWorld(scene);
       for (const bool ro : {true, false}) rows.push_back(runTrial(scene, world, ro, seed, time_s, refine, params));
     }

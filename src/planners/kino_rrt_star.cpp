@@ -53,6 +53,8 @@ KinoRRTstar::KinoRRTstar(const oc::SpaceInformationPtr& si) : ob::Planner(si, "k
                      &KinoRRTstar::getRegionalOptimization, "0,1");
   declareParam<int>("ro_pieces", this, &KinoRRTstar::setRoPieces, &KinoRRTstar::getRoPieces, "2:1:4");
   declareParam<int>("ro_max_attempts", this, &KinoRRTstar::setRoMaxAttempts, &KinoRRTstar::getRoMaxAttempts, "1:1:10");
+  declareParam<bool>("ro_junction_nodes", this, &KinoRRTstar::setRoJunctionNodes, &KinoRRTstar::getRoJunctionNodes,
+                     "0,1");
   declareParam<double>("ro_time_fraction", this, &KinoRRTstar::setRoTimeFraction, &KinoRRTstar::getRoTimeFraction,
                        "0.:0.05:1.");
   declareParam<double>("near_cost_bound", this, &KinoRRTstar::setNearCostBound, &KinoRRTstar::getNearCostBound,
@@ -310,6 +312,9 @@ bool KinoRRTstar::treeIsConsistent() const {
       continue;
     }
     if (std::abs(n.cost - (n.parent->cost + n.edge.cost)) > 1e-9 * std::max(1.0, n.cost)) return false;
+    // The stored edge cost is the edge's own J = ρT + ½∫|j|².
+    const double J = rho_ * n.edge.trajectory.duration() + 0.5 * n.edge.trajectory.jerkIntegral();
+    if (std::abs(n.edge.cost - J) > 1e-6 * std::max(1.0, J)) return false;
     const auto& segs = n.edge.trajectory.segments();
     if (segs.empty() || !same(dynamics::stateAt(segs.front(), 0.0), n.parent->x) ||
         !same(dynamics::stateAt(segs.back(), segs.back().duration), n.x))

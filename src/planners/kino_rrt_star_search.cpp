@@ -25,8 +25,6 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
   ob::PlannerStatus status;
   if (!initialize(ptc, status)) return status;
 
-  const double bound = rho_ * near_cost_bound_s_;
-  (void)bound;
   while (!ptc && tree_.size() < static_cast<std::size_t>(max_tree_size_)) {
     ++stats_.iterations;
     iterations_ = stats_.iterations;
@@ -227,7 +225,26 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
     }
   }
   if (!parent) return nullptr;
+  parent = insertJunctionNodes(parent, best);
   return insert(x, parent, std::move(best));
+}
+
+TreeNode* KinoRRTstar::insertJunctionNodes(TreeNode* parent, Edge& edge) {
+  if (!edge.regional || !ro_junction_nodes_ || edge.trajectory.size() < 2) return parent;
+  const std::vector<core::PolySegment>& pieces = edge.trajectory.segments();
+  for (std::size_t k = 0; k + 1 < pieces.size(); ++k) {
+    Edge e;
+    e.trajectory = core::PiecewiseTrajectory({pieces[k]});
+    e.cost = rho_ * pieces[k].duration + 0.5 * pieces[k].jerkIntegral();
+    e.regional = true;
+    parent = insert(dynamics::stateAt(pieces[k], pieces[k].duration), parent, std::move(e));
+  }
+  Edge last;
+  last.trajectory = core::PiecewiseTrajectory({pieces.back()});
+  last.cost = rho_ * pieces.back().duration + 0.5 * pieces.back().jerkIntegral();
+  last.regional = true;
+  edge = std::move(last);
+  return parent;
 }
 
 bool KinoRRTstar::tryRegional(const core::PolySegment& colliding, Edge& out) {
@@ -270,7 +287,10 @@ void KinoRRTstar::tryConnectGoal(TreeNode* node) {
     if (o == ConnectOutcome::kFeasible) {
       if (node->cost + e.cost < current) attachGoal(g, node, std::move(e));
     } else if (o == ConnectOutcome::kCollision && ro) {
-      if (tryRegional(seg, e) && node->cost + e.cost < current) attachGoal(g, node, std::move(e));
+      if (tryRegional(seg, e) && node->cost + e.cost < current) {
+        TreeNode* parent = insertJunctionNodes(node, e);
+        attachGoal(g, parent, std::move(e));
+      }
     }
   }
 }

@@ -14,6 +14,7 @@
 #include "ompl_kino_ro/ompl/trajectory_path.h"
 #include "ompl_kino_ro/ompl/trajectory_validator.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "ompl_kino_ro/world/scene_generators.h"
 
 namespace ob = ompl::base;
 using namespace ompl_kino_ro;
@@ -185,4 +186,18 @@ TEST(KinoRRTstar, SampleableGoalRegionsAreAccepted) {
   ASSERT_EQ(ss->solve(0.2), ob::PlannerStatus::EXACT_SOLUTION);
   const auto& t = ss->trajectoryPath()->trajectory();
   EXPECT_LT((t.position(t.duration()) - Eigen::Vector3d(6, -1, 1)).norm(), 1e-6);
+}
+
+// A successful RO edge enters the tree as one node per junction (notes §7.7): the tree stays
+// consistent (costs and joined states) with the junction nodes on, and RO did succeed (forest:
+// ~10 RO successes per 0.5 s).
+TEST(KinoRRTstar, RegionalEdgesEnterTheTreeAsJunctionNodes) {
+  const world::Scene scene = world::makeScene("forest", 3);
+  auto ss = adapters::makeSetup(scene);
+  auto p = plannerFor(*ss, true, 3);
+  ASSERT_TRUE(p->params().setParam("ro_junction_nodes", "1"));
+  ASSERT_TRUE(p->params().setParam("ro_time_fraction", "1"));
+  ss->solve(0.5);
+  EXPECT_GT(p->statistics().ro_successes, 0u) << "no RO success: the junction-node path was not exercised";
+  EXPECT_TRUE(p->treeIsConsistent());
 }

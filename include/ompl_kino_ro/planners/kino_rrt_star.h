@@ -105,6 +105,13 @@ class KinoRRTstar : public ::ompl::base::Planner {
   /// RO: optimizer calls allowed per sample in ChooseParent (candidates in ascending cost). 1-10.
   void setRoMaxAttempts(int n);
   int getRoMaxAttempts() const { return ro_max_attempts_; }
+  /// RO: a successful j-piece edge enters the tree as j nodes, one per junction state (paper
+  /// §III-D, notes §7.7: the midpoint node), and every one of them is a near-set candidate (the
+  /// reference indexes only the end node, or none). The junction usually lies in the free
+  /// passage the optimizer found, so later samples can grow the tree from there. false: one
+  /// j-piece edge to the sample.
+  void setRoJunctionNodes(bool on) { ro_junction_nodes_ = on; }
+  bool getRoJunctionNodes() const { return ro_junction_nodes_; }
   /// RO time budget: a regional optimization is attempted only while the time spent in RO is at
   /// most this share of the elapsed solve time (0-1; 1 = no budget). RO calls cost ~1 ms and mostly
   /// fail in open scenes; the budget bounds the loss of iteration rate there, while in narrow gaps
@@ -174,7 +181,8 @@ class KinoRRTstar : public ::ompl::base::Planner {
   /// The returned trajectory (refined or front-end); empty if none.
   const core::PiecewiseTrajectory& solutionTrajectory() const { return solution_; }
   const std::vector<Eigen::Vector3d>& guidePath() const { return guide_path_; }
-  /// Every node's cost equals its parent's plus its edge's J (1e-9 relative), every edge starts at
+  /// Every node's cost equals its parent's plus its edge's stored cost (1e-9 relative), which is the
+  /// edge's own ρT + ½∫|j|² (1e-6 relative), every edge starts at
   /// the parent's state and ends at the node's (1e-6), and parent/child links agree. For tests.
   bool treeIsConsistent() const;
 
@@ -197,6 +205,9 @@ class KinoRRTstar : public ::ompl::base::Planner {
   double costToGoBound(const dynamics::KinoState& x);
   double costFromStartBound(const dynamics::KinoState& x);
   TreeNode* insert(const dynamics::KinoState& x, TreeNode* parent, Edge edge);
+  /// For an RO edge with junction nodes on: inserts the nodes of all but its last piece under
+  /// `parent` and returns the last of them with the last piece in `edge`; else returns `parent`.
+  TreeNode* insertJunctionNodes(TreeNode* parent, Edge& edge);
   TreeNode* chooseParent(const dynamics::KinoState& x, double upper);
   void tryConnectGoal(TreeNode* node);
   /// connector_->regionalConnect() within the RO time budget, timed.
@@ -215,6 +226,7 @@ class KinoRRTstar : public ::ompl::base::Planner {
   double rho_param_ = 0, v_max_param_ = 0, a_max_param_ = 0, j_max_param_ = 0;
   bool ro_ = true;
   int ro_pieces_ = 2, ro_max_attempts_ = 1;
+  bool ro_junction_nodes_ = true;
   double ro_time_fraction_ = 0.25;
   double near_cost_bound_s_ = 3.0;
   int max_near_candidates_ = 30;
