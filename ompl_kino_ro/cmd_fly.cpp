@@ -54,13 +54,16 @@ sim::SimOptions simOptions(const Args& a) {
 }
 
 int runFly(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "wind", "wind-force", "trajectory", "time", "out", "position-noise",
+  a.rejectUnknown({"scene", "seed", "wind", "wind-force", "trajectory", "time", "margin", "out", "position-noise",
                    "velocity-noise", "log-rate", "settle", "drag-compensation", "no-rate-feedforward"});
   const fs::path out = a.require("out");
   const sim::SimOptions options = simOptions(a);
+  const double margin = marginArg(a);
+  if (a.has("margin") && a.has("trajectory"))
+    throw UsageError("--margin is a planning option: it applies only without --trajectory");
 
   // Without --trajectory, plan first exactly as `ompl_kino_ro plan --scene S --seed N --refine
-  // --out DIR/plan` does (same command, same defaults), then fly its result.
+  // [--margin M] --out DIR/plan` does (same command, same defaults), then fly its result.
   std::string traj_path = a.get("trajectory", "");
   if (traj_path.empty()) {
     if (!a.has("scene")) throw UsageError("give --scene (to plan first) or --trajectory RESULT.json");
@@ -68,6 +71,10 @@ int runFly(const Args& a) {
     std::vector<std::string> words = {
         "--scene", a.get("scene", ""), "--seed", std::to_string(options.seed), "--refine", "--time", a.get("time", "1"),
         "--out",   plan_dir.string()};
+    if (a.has("margin")) {
+      words.push_back("--margin");
+      words.push_back(a.get("margin", "0"));
+    }
     std::vector<char*> argv;
     for (auto& w : words) argv.push_back(w.data());
     const Command& plan = registry().at("plan");
@@ -114,6 +121,7 @@ int runFly(const Args& a) {
   summary["trajectory"] = traj_path;
   summary["scene"] = a.get("scene", "");
   summary["seed"] = options.seed;
+  if (a.has("margin")) summary["safety_margin_m"] = margin;
   summary["wind_mps"] = toJson(options.environment.wind_velocity_mps);
   summary["wind_force_N"] = toJson(options.environment.external_force_N);
   summary["position_noise_std_m"] = options.position_noise_std_m;

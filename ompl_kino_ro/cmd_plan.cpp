@@ -25,8 +25,22 @@ Eigen::Vector3d positionArg(const Args& a, const std::string& key, const Eigen::
   return {t[0], t[1], t[2]};
 }
 
+}  // namespace
+
+double marginArg(const Args& a) {
+  const double m = a.getDouble("margin", 0.0);
+  if (!(m >= 0.0 && m <= adapters::SetupOptions::kMaxSafetyMarginM)) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "--margin must be in [0, %g] m", adapters::SetupOptions::kMaxSafetyMarginM);
+    throw UsageError(buf);
+  }
+  return m;
+}
+
+namespace {
+
 int runPlan(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "planner", "no-ro", "refine", "start", "goal", "time", "out", "verbose"});
+  a.rejectUnknown({"scene", "seed", "planner", "no-ro", "refine", "start", "goal", "time", "margin", "out", "verbose"});
   const std::string out = a.require("out");
   const long seed = a.getInt("seed", 1);
   if (seed < 0) throw UsageError("--seed must be >= 0");
@@ -35,6 +49,7 @@ int runPlan(const Args& a) {
     throw UsageError("--planner: only krrtstar is available (got '" + planner_name + "')");
   const double time_s = a.getDouble("time", 1.0);
   if (!(time_s > 0 && time_s <= 3600)) throw UsageError("--time must be in (0, 3600] seconds");
+  const double margin = marginArg(a);
   const bool ro = !a.has("no-ro"), refine = a.has("refine");
   if (!a.has("verbose")) ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
 
@@ -45,8 +60,12 @@ int runPlan(const Args& a) {
     throw UsageError(e.what());
   }
   const Eigen::Vector3d start = positionArg(a, "start", scene.start), goal = positionArg(a, "goal", scene.goal);
-  auto world = world::buildWorld(scene);
-  auto ss = adapters::makeSetup(world, dynamics::KinoState::atRest(start), dynamics::KinoState::atRest(goal));
+  // Plans in the world whose robot radius is inflated by the margin; the metrics (min clearance)
+  // are computed in the scene's own world, for the true robot radius.
+  adapters::SetupOptions options;
+  options.safety_margin_m = margin;
+  auto ss = adapters::makeSetup(scene, dynamics::KinoState::atRest(start), dynamics::KinoState::atRest(goal), options);
+  const std::shared_ptr<const world::World> world = margin > 0.0 ? world::buildWorld(scene) : ss->world();
 
   json result = {{"planner", planner_name},
                  {"seed", seed},
@@ -56,6 +75,8 @@ int runPlan(const Args& a) {
                  {"time_budget_s", time_s},
                  {"limits", limitsToJson(ss->limits())},
                  {"rho", ss->rho()},
+                 {"safety_margin_m", margin},
+                 {"robot_radius_m", scene.robot_radius},
                  {"start", vec3(start)},
                  {"goal", vec3(goal)}};
   const std::string problem = ss->problemError();

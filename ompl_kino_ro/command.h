@@ -45,6 +45,10 @@ struct Command {
 
 std::map<std::string, Command>& registry();
 
+/// `--margin M` (plan, fly): the planning safety margin in metres, default 0; a UsageError unless
+/// M is a finite number in [0, adapters::SetupOptions::kMaxSafetyMarginM]. Defined in cmd_plan.cpp.
+double marginArg(const Args& a);
+
 /// Registers a subcommand at static-initialisation time: `static Registrar r{{...}};`.
 struct Registrar {
   explicit Registrar(Command c) { registry()[c.name] = std::move(c); }

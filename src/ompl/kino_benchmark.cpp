@@ -58,7 +58,8 @@ void scoreRun(const KinoSetup& setup, ot::Benchmark::RunProperties& run) {
   run["max speed REAL"] = ::ompl::toString(m.max_speed);
   run["max acc REAL"] = ::ompl::toString(m.max_acc);
   run["max jerk REAL"] = ::ompl::toString(m.max_jerk);
-  run["min clearance REAL"] = ::ompl::toString(m.min_clearance_m);
+  // For the true robot radius: the planning world's radius includes the safety margin.
+  run["min clearance REAL"] = ::ompl::toString(m.min_clearance_m + setup.safetyMargin());
   bool validated = false;
   if (pdef->hasExactSolution()) {
     // Independent check, then the ends: starts at the start state, ends inside the goal.

@@ -45,6 +45,15 @@ std::string describe(const Eigen::Vector3d& p) {
 
 }  // namespace
 
+void validateSafetyMargin(double m) {
+  if (!(std::isfinite(m) && m >= 0.0 && m <= SetupOptions::kMaxSafetyMarginM)) {
+    std::ostringstream s;
+    s << "the safety margin must be a finite number in [0, " << SetupOptions::kMaxSafetyMarginM << "] m (got " << m
+      << ")";
+    throw std::invalid_argument(s.str());
+  }
+}
+
 KinoSetup::KinoSetup(std::shared_ptr<const world::World> world, const SetupOptions& options)
     : oc::SimpleSetup(makeControlSpace(makeSpace(world, options), options)),
       world_(std::move(world)),
@@ -56,6 +65,11 @@ KinoSetup::KinoSetup(std::shared_ptr<const world::World> world, const SetupOptio
     throw std::invalid_argument("KinoSetup: need 1 <= min_control_steps <= max_control_steps");
   if (!(options.goal_threshold > 0 && std::isfinite(options.goal_threshold)))
     throw std::invalid_argument("KinoSetup: the goal threshold must be > 0");
+  try {
+    validateSafetyMargin(options.safety_margin_m);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("KinoSetup: ") + e.what());
+  }
   const oc::SpaceInformationPtr& si = getSpaceInformation();
   si->setPropagationStepSize(options.propagation_step_s);
   si->setMinMaxControlDuration(options.min_control_steps, options.max_control_steps);
@@ -83,7 +97,22 @@ std::string KinoSetup::stateError(const dynamics::KinoState& x) const {
   if (!world_->bounds().contains(x.p)) return "position " + describe(x.p) + " is outside the scene bounds";
   if (x.v.norm() > options_.limits.v_max) return "speed exceeds v_max";
   if (x.a.norm() > options_.limits.a_max) return "acceleration exceeds a_max";
-  if (!world_->isFreeExact(x.p)) return "position " + describe(x.p) + " is in collision";
+  if (!world_->isFreeExact(x.p)) {
+    const double margin = options_.safety_margin_m;
+    if (margin > 0.0) {
+      // clearance = distance - radius: the clearance for the true radius is this one + the margin.
+      const double true_clearance = world_->clearanceExact(x.p) + margin;
+      std::ostringstream s;
+      s << "position " << describe(x.p);
+      if (true_clearance > 0.0)
+        s << " is within the safety margin " << margin << " m of an obstacle (clearance " << true_clearance
+          << " m for the true robot radius; free without the margin)";
+      else
+        s << " is in collision (even without the safety margin " << margin << " m)";
+      return s.str();
+    }
+    return "position " + describe(x.p) + " is in collision";
+  }
   return "";
 }
 
@@ -105,14 +134,32 @@ std::shared_ptr<TrajectoryPath> KinoSetup::trajectoryPath() const {
 
 std::shared_ptr<KinoSetup> makeSetup(std::shared_ptr<const world::World> world, const dynamics::KinoState& start,
                                      const dynamics::KinoState& goal, const SetupOptions& options) {
+  if (options.safety_margin_m != 0.0)
+    throw std::invalid_argument(
+        "makeSetup(world, ...): a safety margin needs a scene (a World's robot radius is fixed); use "
+        "makeSetup(scene, ...) or build the world with the inflated radius");
   auto ss = std::make_shared<KinoSetup>(std::move(world), options);
   ss->setStartAndGoal(start, goal);
   return ss;
 }
 
+std::shared_ptr<world::World> buildPlanningWorld(const world::Scene& scene, double safety_margin_m) {
+  validateSafetyMargin(safety_margin_m);
+  if (safety_margin_m == 0.0) return world::buildWorld(scene);
+  world::Scene inflated = scene;
+  inflated.robot_radius += safety_margin_m;
+  return world::buildWorld(inflated);
+}
+
+std::shared_ptr<KinoSetup> makeSetup(const world::Scene& scene, const dynamics::KinoState& start,
+                                     const dynamics::KinoState& goal, const SetupOptions& options) {
+  auto ss = std::make_shared<KinoSetup>(buildPlanningWorld(scene, options.safety_margin_m), options);
+  ss->setStartAndGoal(start, goal);
+  return ss;
+}
+
 std::shared_ptr<KinoSetup> makeSetup(const world::Scene& scene, const SetupOptions& options) {
-  return makeSetup(world::buildWorld(scene), dynamics::KinoState::atRest(scene.start),
-                   dynamics::KinoState::atRest(scene.goal), options);
+  return makeSetup(scene, dynamics::KinoState::atRest(scene.start), dynamics::KinoState::atRest(scene.goal), options);
 }
 
 }  // namespace ompl_kino_ro::adapters

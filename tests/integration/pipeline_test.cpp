@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -60,6 +61,27 @@ double distanceTo(const json& ob, const Eigen::Vector3d& p) {
   return (local.cwiseAbs() - half).cwiseMax(0.0).norm();
 }
 
+// An obstacle with a bounding sphere (centre, radius): its distance from p is >= |p - centre| - bound.
+struct Bounded {
+  const json* spec;
+  Eigen::Vector3d center;
+  double bound;
+};
+
+std::vector<Bounded> boundedObstacles(const json& scene) {
+  std::vector<Bounded> out;
+  for (const auto& ob : scene["obstacles"]) {
+    const Eigen::Vector3d c(ob["center"][0], ob["center"][1], ob["center"][2]);
+    const std::string type = ob["type"];
+    double bound = 0.0;
+    if (type == "sphere") bound = ob["radius"];
+    if (type == "cylinder") bound = std::hypot(ob["radius"].get<double>(), ob["height"].get<double>() / 2);
+    if (type == "box") bound = Eigen::Vector3d(ob["size"][0], ob["size"][1], ob["size"][2]).norm() / 2;
+    out.push_back({&ob, c, bound});
+  }
+  return out;
+}
+
 struct Eval {
   Eigen::Vector3d p, v, a, j;
 };
@@ -78,8 +100,10 @@ Eval evaluate(const json& seg, double t) {
 }
 
 // Re-validates an exact result: continuity, start/goal, limits and collision every 1 ms.
-// `ends` holds the "start" and "goal" of the problem (a plan result).
-void expectValidTrajectory(const json& result, const json& scene, const json& ends) {
+// `ends` holds the "start" and "goal" of the problem (a plan result). If `min_clearance` is given,
+// it receives the minimum sampled clearance for the scene's (true) robot radius.
+void expectValidTrajectory(const json& result, const json& scene, const json& ends, double* min_clearance = nullptr) {
+  if (min_clearance) *min_clearance = -1e9;  // if a fatal check below returns early
   const auto& segs = result["trajectory"]["segments"];
   ASSERT_FALSE(segs.empty());
   const double r = scene["robot_radius"], vmax = result["limits"]["v_max"], amax = result["limits"]["a_max"],
@@ -90,6 +114,7 @@ void expectValidTrajectory(const json& result, const json& scene, const json& en
   const Eigen::Vector3d goal(ends["goal"][0], ends["goal"][1], ends["goal"][2]);
   EXPECT_LT((evaluate(segs.front(), 0.0).p - start).norm(), 1e-6);
   Eval prev = evaluate(segs.front(), 0.0);
+  const std::vector<Bounded> obstacles = boundedObstacles(scene);
   double worst = 1e9;
   for (const auto& s : segs) {
     const double T = s["duration"];
@@ -105,11 +130,14 @@ void expectValidTrajectory(const json& result, const json& scene, const json& en
       EXPECT_LE(e.a.norm(), amax + 1e-6);
       EXPECT_LE(e.j.norm(), jmax + 1e-6);
       EXPECT_TRUE((e.p.array() >= lo.array()).all() && (e.p.array() <= hi.array()).all());
-      for (const auto& ob : scene["obstacles"]) worst = std::min(worst, distanceTo(ob, e.p) - r);
+      for (const Bounded& ob : obstacles)
+        if ((e.p - ob.center).norm() - ob.bound - r < worst)  // else it cannot be the nearest
+          worst = std::min(worst, distanceTo(*ob.spec, e.p) - r);
     }
     prev = evaluate(s, T);
   }
   EXPECT_GT(worst, -1e-6) << "trajectory penetrates an obstacle by " << -worst << " m";
+  if (min_clearance) *min_clearance = worst;
   EXPECT_LT((prev.p - goal).norm(), 0.05);
 }
 
@@ -197,6 +225,78 @@ TEST(Pipeline, InvalidProblemsGetAClearErrorAndStatus) {
     const CliRun r = run("plan --scene " + scenePath.string() + " " + bad + " --out " + (d / "x").string());
     EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
   }
+}
+
+// --margin M: the planner keeps the robot sphere inflated by M clear, so the returned trajectory's
+// clearance for the true radius (re-checked here every 1 ms against the scene's primitives) is >= M.
+TEST(Pipeline, PlanWithSafetyMarginKeepsTheMarginInTheForest) {
+  const fs::path d = tempDir("margin_forest");
+  ASSERT_EQ(run("scene --type forest --seed 1 --out " + (d / "forest.json").string()).status, 0);
+  const json scene = readJson(d / "forest.json");
+  const CliRun r = run("plan --scene " + (d / "forest.json").string() + " --seed 1 --margin 0.1 --time 0.5 --out " +
+                       (d / "plan").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json plan = readJson(d / "plan" / "result.json");
+  ASSERT_EQ(plan["status"], "exact") << r.output;
+  EXPECT_DOUBLE_EQ(plan["safety_margin_m"].get<double>(), 0.1);
+  double clearance = 0.0;
+  expectValidTrajectory(plan, scene, plan, &clearance);
+  EXPECT_GE(clearance, 0.1 - 1e-6);
+  // The reported metric is for the true radius too (it is the exact minimum, <= the sampled one).
+  const double reported = plan["metrics"]["min_clearance_m"];
+  EXPECT_GE(reported, 0.1 - 1e-6);
+  EXPECT_LE(reported, clearance + 1e-6);
+}
+
+TEST(Pipeline, BadMarginsAreUsageErrors) {
+  const fs::path d = tempDir("margin_bad");
+  const fs::path scenePath = writeSmallScene(d);
+  for (const char* bad : {"-0.1", "nan", "inf", "abc", "0.1x", "1e6"}) {
+    for (const char* cmd : {"plan", "fly"}) {
+      const CliRun r = run(std::string(cmd) + " --scene " + scenePath.string() + " --margin " + bad + " --out " +
+                           (d / "out").string());
+      EXPECT_EQ(r.status, 2) << cmd << " --margin " << bad << ": " << r.output;
+      EXPECT_NE(r.output.find("--margin"), std::string::npos) << r.output;
+    }
+  }
+  const CliRun r = run("plan --scene " + scenePath.string() + " --margin --out " + (d / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+}
+
+TEST(Pipeline, MarginThatInvalidatesTheStartIsAClearError) {
+  const fs::path d = tempDir("margin_start");
+  const fs::path scenePath = writeSmallScene(d);
+  // 0.05 m from the sphere (centre (-2.5,-2.5,1.5), radius 0.5) for the robot radius 0.3: free,
+  // but within a 0.1 m margin.
+  const std::string start = " --start -1.65,-2.5,1.5";
+  const CliRun r =
+      run("plan --scene " + scenePath.string() + start + " --margin 0.1 --time 0.2 --out " + (d / "margin").string());
+  EXPECT_NE(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("start"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("safety margin 0.1 m"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one-line message: " << r.output;
+  ASSERT_TRUE(fs::exists(d / "margin" / "result.json"));
+  const json res = readJson(d / "margin" / "result.json");
+  EXPECT_EQ(res["status"], "invalid_start");
+  EXPECT_DOUBLE_EQ(res["safety_margin_m"].get<double>(), 0.1);
+  // Without the margin the same start is a valid problem.
+  const CliRun ok = run("plan --scene " + scenePath.string() + start + " --time 0.2 --out " + (d / "none").string());
+  EXPECT_EQ(ok.status, 0) << ok.output;
+}
+
+TEST(Pipeline, FlyPassesTheMarginToItsPlan) {
+  const fs::path d = tempDir("margin_fly");
+  const fs::path scenePath = writeSmallScene(d);
+  const CliRun r = run("fly --scene " + scenePath.string() + " --margin 0.1 --time 0.3 --out " + (d / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json plan = readJson(d / "out" / "plan" / "result.json");
+  EXPECT_DOUBLE_EQ(plan["safety_margin_m"].get<double>(), 0.1);
+  ASSERT_EQ(plan["status"], "exact");
+  EXPECT_GE(plan["metrics"]["min_clearance_m"].get<double>(), 0.1 - 1e-6);
+  // --margin is a planning option: with a given trajectory it is a usage error.
+  const CliRun both = run("fly --scene " + scenePath.string() + " --trajectory " +
+                          (d / "out" / "plan" / "result.json").string() + " --margin 0.1 --out " + (d / "x").string());
+  EXPECT_EQ(both.status, 2) << both.output;
 }
 
 TEST(Pipeline, MalformedSceneFilesNameTheFileAndTheProblem) {

@@ -3,6 +3,8 @@
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <cmath>
+#include <limits>
 
 #include "ompl_kino_ro/dynamics/bvp_steer.h"
 #include "ompl_kino_ro/ompl/kino_setup.h"
@@ -157,4 +159,51 @@ TEST(KinoSetup, ProblemErrorsNameTheCause) {
   o.rho = -1;
   EXPECT_THROW(adapters::KinoSetup(world, o), std::invalid_argument);
   EXPECT_THROW(adapters::KinoSetup(nullptr), std::invalid_argument);
+}
+
+// SetupOptions::safety_margin_m: the scene overloads plan in a world whose robot radius is
+// inflated by the margin, so a clearance there + the margin is the true-radius clearance.
+TEST(KinoSetup, SafetyMarginInflatesTheRobotRadius) {
+  world::Scene scene;
+  scene.bounds.min = {0, -5, 0};
+  scene.bounds.max = {20, 5, 3};
+  scene.robot_radius = 0.3;
+  scene.obstacles = {world::Obstacle::sphere({10, 0, 1.5}, 1.0)};
+  scene.start = {1, 0, 1.5};
+  scene.goal = {19, 0, 1.5};
+  scene.has_start_goal = true;
+  const auto truth = world::buildWorld(scene);
+
+  adapters::SetupOptions o;
+  o.safety_margin_m = 0.25;
+  auto ss = adapters::makeSetup(scene, o);
+  EXPECT_DOUBLE_EQ(ss->safetyMargin(), 0.25);
+  EXPECT_DOUBLE_EQ(ss->world()->robotRadius(), 0.55);
+  EXPECT_EQ(ss->problemError(), "");
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(8.0, 0, 1.5), Eigen::Vector3d(10, 1.6, 1.5), Eigen::Vector3d(3, 2, 1)})
+    EXPECT_NEAR(ss->world()->clearanceExact(p) + o.safety_margin_m, truth->clearanceExact(p), 1e-9);
+
+  // Free for the true radius (clearance 0.1 m) but within the margin: the message names the margin.
+  auto near = adapters::makeSetup(scene, dynamics::KinoState::atRest({8.6, 0, 1.5}),
+                                  dynamics::KinoState::atRest(scene.goal), o);
+  EXPECT_TRUE(truth->isFreeExact({8.6, 0, 1.5}));
+  EXPECT_FALSE(near->startValid());
+  EXPECT_NE(near->problemError().find("start"), std::string::npos) << near->problemError();
+  EXPECT_NE(near->problemError().find("safety margin"), std::string::npos) << near->problemError();
+  // Without the margin the same start is valid.
+  EXPECT_TRUE(
+      adapters::makeSetup(scene, dynamics::KinoState::atRest({8.6, 0, 1.5}), dynamics::KinoState::atRest(scene.goal))
+          ->startValid());
+
+  for (const double bad : {-0.1, std::nan(""), std::numeric_limits<double>::infinity(), 1e6}) {
+    o.safety_margin_m = bad;
+    EXPECT_THROW(adapters::makeSetup(scene, o), std::invalid_argument) << bad;
+    EXPECT_THROW(adapters::KinoSetup(truth, o), std::invalid_argument) << bad;
+  }
+  // A user's World cannot be inflated: a non-zero margin is rejected, not silently ignored.
+  o.safety_margin_m = 0.1;
+  EXPECT_THROW(
+      adapters::makeSetup(truth, dynamics::KinoState::atRest(scene.start), dynamics::KinoState::atRest(scene.goal), o),
+      std::invalid_argument);
 }

@@ -36,12 +36,27 @@ struct SetupOptions {
   /// the goal region native control planners must hit.
   double goal_threshold = 0.05;
   TripleIntegratorStateSpace::Weights weights;
+  /// Safety margin (m) kept between the robot sphere and every obstacle. makeSetup(scene, ...)
+  /// plans in a world whose robot radius is the scene's radius + this margin. Since clearance =
+  /// distance to the nearest obstacle - radius, a clearance c in that planning world is a clearance
+  /// c + safety_margin_m for the true radius: an exact solution keeps >= safety_margin_m from every
+  /// obstacle. Must be finite and in [0, kMaxSafetyMarginM]. A World cannot be inflated after it
+  /// is built: makeSetup(world, ...) rejects a non-zero margin, and the KinoSetup constructor
+  /// takes its world as the planning world (already inflated) and only records the margin.
+  double safety_margin_m = 0.0;
+  static constexpr double kMaxSafetyMarginM = 10.0;
 };
+
+/// Throws std::invalid_argument unless safety_margin_m is finite and in [0, kMaxSafetyMarginM].
+void validateSafetyMargin(double safety_margin_m);
 
 class KinoSetup : public ::ompl::control::SimpleSetup {
  public:
   /// Builds spaces, propagator, validity checker and objective. Throws std::invalid_argument for a
-  /// null world, invalid limits, ρ <= 0 or a non-positive step.
+  /// null world, invalid limits, ρ <= 0, a non-positive step or an invalid safety margin. `world`
+  /// is the planning world, used as given: with options.safety_margin_m > 0 it is expected to be
+  /// already inflated by the margin (as makeSetup(scene, ...) builds it); the margin is recorded
+  /// (safetyMargin(), problemError() messages), not applied.
   KinoSetup(std::shared_ptr<const world::World> world, const SetupOptions& options = {});
 
   /// Sets start and goal states (full states: p, v, a) with the options' goal threshold.
@@ -55,6 +70,9 @@ class KinoSetup : public ::ompl::control::SimpleSetup {
   const std::shared_ptr<const world::World>& world() const { return world_; }
   const dynamics::DynamicLimits& limits() const { return options_.limits; }
   double rho() const { return options_.rho; }
+  /// The safety margin the planning world's robot radius includes (m): add it to a clearance in
+  /// world() to get the clearance for the true robot radius.
+  double safetyMargin() const { return options_.safety_margin_m; }
   const SetupOptions& options() const { return options_; }
   const dynamics::KinoState& startState() const { return start_; }
   const dynamics::KinoState& goalState() const { return goal_; }
@@ -74,10 +92,20 @@ class KinoSetup : public ::ompl::control::SimpleSetup {
   dynamics::KinoState start_, goal_;
 };
 
-/// A setup for a user's world with the given start and goal states.
+/// A setup for a user's world with the given start and goal states. The world's robot radius is
+/// used as is: this overload cannot inflate it, and throws std::invalid_argument if
+/// options.safety_margin_m != 0 (use a scene overload, or build the world with the larger radius).
 std::shared_ptr<KinoSetup> makeSetup(std::shared_ptr<const world::World> world, const dynamics::KinoState& start,
                                      const dynamics::KinoState& goal, const SetupOptions& options = {});
-/// A setup for a scene: its world (world::buildWorld), its start and goal at rest.
+/// A setup for a scene with the given start and goal states, planning in buildPlanningWorld(scene,
+/// options.safety_margin_m).
+std::shared_ptr<KinoSetup> makeSetup(const world::Scene& scene, const dynamics::KinoState& start,
+                                     const dynamics::KinoState& goal, const SetupOptions& options = {});
+/// A setup for a scene: its (planning) world, its start and goal at rest.
 std::shared_ptr<KinoSetup> makeSetup(const world::Scene& scene, const SetupOptions& options = {});
+
+/// The scene's world (world::buildWorld) with the robot radius inflated by safety_margin_m
+/// (validated as SetupOptions::safety_margin_m). A margin of 0 gives buildWorld(scene).
+std::shared_ptr<world::World> buildPlanningWorld(const world::Scene& scene, double safety_margin_m);
 
 }  // namespace ompl_kino_ro::adapters
