@@ -10,8 +10,11 @@
 //                          [--scene-set key=value]...   (scene parameter overrides, e.g. gap_width=0.7)
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -110,7 +113,7 @@ Trial runTrial(const world::Scene& scene, const std::shared_ptr<world::World>& w
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   int trials = 50;
   double time_s = 1.0;
   unsigned long first_seed = 1;
@@ -152,7 +155,14 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "--scene-set expects key=value\n");
         return 2;
       }
-      scene_overrides[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
+      char* end = nullptr;
+      const std::string value = kv.substr(eq + 1);
+      const double x = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0' || !std::isfinite(x)) {
+        std::fprintf(stderr, "--scene-set %s: the value must be a finite number\n", kv.c_str());
+        return 2;
+      }
+      scene_overrides[kv.substr(0, eq)] = x;
     } else if (a == "--first-seed")
       first_seed = std::stoul(next());
     else {
@@ -236,4 +246,7 @@ int main(int argc, char** argv) {
     std::ofstream(json_path) << j.dump(1) << "\n";
   }
   return total_fail == 0 ? 0 : 1;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "eval_planners_ro_study: %s\n", e.what());
+  return 2;
 }
