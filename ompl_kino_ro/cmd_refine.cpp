@@ -1,11 +1,13 @@
 // `ompl_kino_ro refine`: refines the trajectory of a result.json with the back-end refiner (paper
 // §III-E) and writes DIR/result.json (docs/result-format.md). The output is independently
 // validated; status "exact" if the refined trajectory passes, "failed" (input kept) otherwise.
+// `--margin M` refines against obstacles inflated by M (as `plan --margin`).
 #include <chrono>
 #include <cstdio>
 
 #include "command.h"
 #include "fly_trajectory_io.h"
+#include "ompl_kino_ro/ompl/kino_setup.h"
 #include "ompl_kino_ro/ompl/trajectory_metrics.h"
 #include "ompl_kino_ro/ompl/trajectory_validator.h"
 #include "ompl_kino_ro/optimization/refiner.h"
@@ -18,11 +20,12 @@ namespace {
 using nlohmann::json;
 
 int runRefine(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "trajectory", "out", "rho"});
+  a.rejectUnknown({"scene", "seed", "trajectory", "out", "rho", "margin"});
   const std::string out = a.require("out");
   const long seed = a.getInt("seed", 1);
   const double rho = a.getDouble("rho", 50.0);
   if (!(rho > 0)) throw UsageError("--rho must be > 0");
+  const double margin = marginArg(a);
   world::Scene scene;
   core::PiecewiseTrajectory input;
   try {
@@ -31,7 +34,10 @@ int runRefine(const Args& a) {
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
-  auto world = world::buildWorld(scene);
+  // Refines and validates in the world inflated by the margin (as `plan --margin` plans); the
+  // metrics (min clearance) are for the true robot radius.
+  const std::shared_ptr<const world::World> world = adapters::buildPlanningWorld(scene, margin);
+  const std::shared_ptr<const world::World> true_world = margin > 0.0 ? world::buildWorld(scene) : world;
   const dynamics::DynamicLimits limits;
   const optimization::Refiner refiner(world, limits, rho);
   const auto t0 = std::chrono::steady_clock::now();
@@ -41,7 +47,7 @@ int runRefine(const Args& a) {
   const auto report = validator.validate(r.trajectory);
   const bool ok = r.success && report.valid;
   const core::PiecewiseTrajectory& t = ok ? r.trajectory : input;
-  json metrics = metricsToJson(adapters::computeMetrics(t, rho, world));
+  json metrics = metricsToJson(adapters::computeMetrics(t, rho, true_world));
   metrics["refine_time_s"] = refine_s;
   metrics["iterations"] = r.iterations;
   metrics["validated"] = ok;
@@ -51,6 +57,7 @@ int runRefine(const Args& a) {
                  {"scene", scene.name},
                  {"limits", limitsToJson(limits)},
                  {"rho", rho},
+                 {"safety_margin_m", margin},
                  {"refine_status", optimization::toString(r.status)},
                  {"trajectory", trajectoryToJson(t)},
                  {"input_trajectory", trajectoryToJson(input)},

@@ -246,13 +246,22 @@ TEST(Pipeline, PlanWithSafetyMarginKeepsTheMarginInTheForest) {
   const double reported = plan["metrics"]["min_clearance_m"];
   EXPECT_GE(reported, 0.1 - 1e-6);
   EXPECT_LE(reported, clearance + 1e-6);
+  // refine --margin keeps the margin as well (the refiner works in the same inflated world).
+  const CliRun rr = run("refine --scene " + (d / "forest.json").string() + " --trajectory " +
+                        (d / "plan" / "result.json").string() + " --margin 0.1 --out " + (d / "refined").string());
+  ASSERT_EQ(rr.status, 0) << rr.output;
+  const json refined = readJson(d / "refined" / "result.json");
+  EXPECT_DOUBLE_EQ(refined["safety_margin_m"].get<double>(), 0.1);
+  double refined_clearance = 0.0;
+  expectValidTrajectory(refined, scene, plan, &refined_clearance);
+  EXPECT_GE(refined_clearance, 0.1 - 1e-6);
 }
 
 TEST(Pipeline, BadMarginsAreUsageErrors) {
   const fs::path d = tempDir("margin_bad");
   const fs::path scenePath = writeSmallScene(d);
   for (const char* bad : {"-0.1", "nan", "inf", "abc", "0.1x", "1e6"}) {
-    for (const char* cmd : {"plan", "fly"}) {
+    for (const char* cmd : {"plan", "fly", "refine --trajectory x.json"}) {
       const CliRun r = run(std::string(cmd) + " --scene " + scenePath.string() + " --margin " + bad + " --out " +
                            (d / "out").string());
       EXPECT_EQ(r.status, 2) << cmd << " --margin " << bad << ": " << r.output;
