@@ -3,7 +3,9 @@
 // median / mean first-solution time, median cost/ρ (first and final), steer calls per sample, RO
 // calls, successes and time, and validation failures (every exact solution is re-checked here with
 // adapters::TrajectoryValidator); optionally writes every trial to JSON. Planner parameters can be
-// overridden with --set (e.g. --set ro_time_fraction=1). A program, not a unit test.
+// overridden with --set (e.g. --set ro_time_fraction=1), scene parameters with --scene-set. Also a
+// convergence table: trials solved and median best tree cost/ρ at checkpoints (from OMPL's
+// intermediate-solution callback). A program, not a unit test.
 //
 //   eval_planners_ro_study [--trials 50] [--time 1.0] [--scenes forest,corridor,walls]
 //                          [--refine] [--json FILE] [--first-seed 1] [--set name=value]...
@@ -47,7 +49,19 @@ struct Trial {
   unsigned long iterations = 0, ro_calls = 0, ro_successes = 0, ro_skipped = 0;
   double ro_time_s = 0;
   std::string message;
+  std::vector<std::pair<double, double>> improvements;  // (s since solve() began, tree cost/ρ)
 };
+
+// Convergence checkpoints (s): the best tree cost/ρ reached by then (paper Fig. 5's comparison).
+const std::vector<double> kCheckpoints = {0.02, 0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0};
+
+// The best cost/ρ a trial had reached at `t` (NaN before its first solution).
+double costAt(const Trial& tr, double t) {
+  double c = NAN;
+  for (const auto& [when, cost] : tr.improvements)
+    if (when <= t) c = cost;
+  return c;
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
@@ -84,6 +98,13 @@ Trial runTrial(const world::Scene& scene, const std::shared_ptr<world::World>& w
       std::exit(2);
     }
   ss->setPlanner(p);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double rho = ss->rho();
+  ss->getProblemDefinition()->setIntermediateSolutionCallback(
+      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
+        t.improvements.emplace_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                                    cost.value() / rho);
+      });
   const ob::PlannerStatus st = ss->solve(time_s);
   const auto& s = p->statistics();
   t.exact = st == ob::PlannerStatus::EXACT_SOLUTION;
@@ -222,6 +243,30 @@ int main(int argc, char** argv) try {
     all.insert(all.end(), rows.begin(), rows.end());
   }
   std::printf("validation failures in total: %d\n", total_fail);
+  // Convergence: per checkpoint within the time limit, trials with a tree solution by then and the
+  // median best cost/ρ over all trials (unsolved ones count as +inf, so "inf" = fewer than half).
+  std::printf("\nconvergence: solved trials / median best tree cost/rho at t\n%-9s %-4s", "scene", "RO");
+  std::vector<double> checks;
+  for (const double c : kCheckpoints)
+    if (c <= time_s + 1e-9) checks.push_back(c);
+  for (const double c : checks) std::printf(" %13.2fs", c);
+  std::printf("\n");
+  for (const std::string& type : split(scenes_arg))
+    for (const bool ro : {true, false}) {
+      std::printf("%-9s %-4s", type.c_str(), ro ? "on" : "off");
+      for (const double c : checks) {
+        std::vector<double> costs;
+        int solved = 0;
+        for (const Trial& t : all) {
+          if (t.scene != type || t.ro != ro) continue;
+          const double v = costAt(t, c);
+          solved += std::isnan(v) ? 0 : 1;
+          costs.push_back(std::isnan(v) ? INFINITY : v);
+        }
+        std::printf(" %5d / %6.2f", solved, median(costs));
+      }
+      std::printf("\n");
+    }
   if (!json_path.empty()) {
     nlohmann::json j = nlohmann::json::array();
     for (const Trial& t : all)
@@ -242,7 +287,8 @@ int main(int argc, char** argv) try {
                    {"ro_skipped_budget", t.ro_skipped},
                    {"ro_time_s", t.ro_time_s},
                    {"tree_solution", t.tree_solution},
-                   {"message", t.message}});
+                   {"message", t.message},
+                   {"improvements", t.improvements}});
     std::ofstream(json_path) << j.dump(1) << "\n";
   }
   return total_fail == 0 ? 0 : 1;

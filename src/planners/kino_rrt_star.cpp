@@ -357,6 +357,14 @@ void KinoRRTstar::publishIfImproved() {
     stats_.first_solution_cost = g->cost;
   }
   publish(tree_.trajectoryTo(g), g->cost, false, 0.0);
+  // OMPL's intermediate-solution report (specs_.canReportIntermediateSolutions): the tree states
+  // from the root to the goal, in that order, and the tree cost.
+  if (const auto& report = pdef_->getIntermediateSolutionCallback()) {
+    std::vector<const ob::State*> states;
+    for (const TreeNode* n = g; n; n = n->parent) states.push_back(n->state);
+    std::reverse(states.begin(), states.end());
+    report(this, states, ob::Cost(g->cost));
+  }
 }
 
 bool KinoRRTstar::validateAndPublish(const core::PiecewiseTrajectory& t, const TreeNode* goal) {

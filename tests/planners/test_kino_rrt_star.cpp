@@ -201,3 +201,26 @@ TEST(KinoRRTstar, RegionalEdgesEnterTheTreeAsJunctionNodes) {
   EXPECT_GT(p->statistics().ro_successes, 0u) << "no RO success: the junction-node path was not exercised";
   EXPECT_TRUE(p->treeIsConsistent());
 }
+
+// OMPL's intermediate-solution callback (the planner declares canReportIntermediateSolutions):
+// one report per published improvement, root -> goal states, strictly decreasing costs.
+TEST(KinoRRTstar, ReportsIntermediateSolutionsThroughOmplsCallback) {
+  auto ss = adapters::makeSetup(world::makeScene("forest", 2));
+  auto p = plannerFor(*ss, true, 2);
+  std::vector<double> costs;
+  bool ends_ok = true;
+  const auto pdef = ss->getProblemDefinition();
+  pdef->setIntermediateSolutionCallback(
+      [&](const ob::Planner* planner, const std::vector<const ob::State*>& states, const ob::Cost cost) {
+        ends_ok = ends_ok && planner == p.get() && states.size() >= 2 &&
+                  ss->getStateSpace()->distance(states.front(), pdef->getStartState(0)) < 1e-9 &&
+                  pdef->getGoal()->isSatisfied(states.back());
+        costs.push_back(cost.value());
+      });
+  ASSERT_EQ(ss->solve(0.5), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_FALSE(costs.empty());
+  EXPECT_TRUE(ends_ok);
+  EXPECT_EQ(costs.size(), p->statistics().improvements);
+  for (std::size_t k = 1; k < costs.size(); ++k) EXPECT_LT(costs[k], costs[k - 1]);
+  EXPECT_NEAR(costs.front(), p->statistics().first_solution_cost, 1e-9 * costs.front());
+}
