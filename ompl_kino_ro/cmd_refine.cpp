@@ -58,6 +58,8 @@ int runRefine(const Args& a) {
                  {"limits", limitsToJson(limits)},
                  {"rho", rho},
                  {"safety_margin_m", margin},
+                 {"start", vec3(input.position(0.0))},
+                 {"goal", vec3(input.position(input.duration()))},
                  {"refine_status", optimization::toString(r.status)},
                  {"trajectory", trajectoryToJson(t)},
                  {"input_trajectory", trajectoryToJson(input)},

@@ -179,6 +179,7 @@ TEST(Pipeline, PlanRefineFlyViewOnASmallScene) {
   const json refined = readJson(d / "refined" / "result.json");
   ASSERT_EQ(refined["status"], "exact") << r.output;
   expectValidTrajectory(refined, scene, plan);
+  expectValidTrajectory(refined, scene, refined);  // refine's own start/goal keys are the trajectory's ends
 
   r = run("fly --scene " + scenePath.string() + " --trajectory " + (d / "plan" / "result.json").string() + " --out " +
           (d / "flight").string());
