@@ -74,7 +74,8 @@ Scene makeForest(const ForestParams& params, unsigned long seed) {
   if (p.width <= 2.0 || p.forest_length <= 2.0)
     throw std::invalid_argument("forest: width and forest_length must exceed 2 m");
 
-  Scene s = detail::sceneFrame("forest", seed, p.width, p.length, p.height, p.robot_radius, p.resolution);
+  Scene s = detail::sceneFrame("forest", seed, p.width, p.length, p.height, p.robot_radius, p.resolution,
+                               p.floor_ceiling != 0);
   s.parameters = detail::asMap(bs);
   detail::SceneRng rng_sg(seed, 1), rng_rings(seed, 2), rng_pillars(seed, 3);
   const double b = rng_sg.uniform(-p.start_goal.offset_range, p.start_goal.offset_range);

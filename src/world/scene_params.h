@@ -43,6 +43,7 @@ inline void bindCommon(Bindings& b, double& width, double& length, double& heigh
 inline Bindings bind(ForestParams& p) {
   Bindings b;
   bindCommon(b, p.width, p.length, p.height, p.robot_radius, p.resolution);
+  b.push_back({"floor_ceiling", nullptr, &p.floor_ceiling, 0, 1});
   b.push_back({"forest_length", &p.forest_length, nullptr, 0.1, 1e4});
   b.push_back({"pillars", nullptr, &p.pillars, 0, 100000});
   b.push_back({"pillar_side_min", &p.pillar_side_min, nullptr, 0.01, 100});
@@ -84,6 +85,7 @@ inline void bindWallsCommon(Bindings& b, int& walls, double& thick, int& gaps, d
 inline Bindings bind(CorridorParams& p) {
   Bindings b;
   bindCommon(b, p.width, p.length, p.height, p.robot_radius, p.resolution);
+  b.push_back({"floor_ceiling", nullptr, &p.floor_ceiling, 0, 1});
   bindWallsCommon(b, p.walls, p.wall_thickness, p.gaps, p.gap_width, p.end_blank);
   bindStartGoal(b, p.start_goal);
   return b;
@@ -92,6 +94,7 @@ inline Bindings bind(CorridorParams& p) {
 inline Bindings bind(WallsParams& p) {
   Bindings b;
   bindCommon(b, p.width, p.length, p.height, p.robot_radius, p.resolution);
+  b.push_back({"floor_ceiling", nullptr, &p.floor_ceiling, 0, 1});
   bindWallsCommon(b, p.walls, p.wall_thickness, p.gaps, p.gap_width, p.end_blank);
   b.push_back({"start_x", &p.start_x, nullptr, -1e4, 1e4});
   b.push_back({"start_y", &p.start_y, nullptr, -1e4, 1e4});

@@ -64,7 +64,8 @@ std::vector<Obstacle> wallWithGaps(SceneRng& rng, double y, double thickness, do
   return out;
 }
 
-Scene sceneFrame(const std::string& name, unsigned long seed, double w, double l, double h, double r, double res) {
+Scene sceneFrame(const std::string& name, unsigned long seed, double w, double l, double h, double r, double res,
+                 bool floor_ceiling) {
   Scene s;
   s.name = s.generator = name;
   s.seed = seed;
@@ -72,6 +73,11 @@ Scene sceneFrame(const std::string& name, unsigned long seed, double w, double l
   s.resolution = res;
   s.bounds = Bounds{{-0.5 * w, -0.5 * l, 0.0}, {0.5 * w, 0.5 * l, h}};
   s.has_start_goal = true;
+  if (floor_ceiling) {
+    // 1 m slabs just outside the bounds, 1 m wider on every side.
+    s.obstacles.push_back(Obstacle::box({0.0, 0.0, -0.5}, {w + 2.0, l + 2.0, 1.0}));
+    s.obstacles.push_back(Obstacle::box({0.0, 0.0, h + 0.5}, {w + 2.0, l + 2.0, 1.0}));
+  }
   return s;
 }
 

@@ -23,7 +23,8 @@ std::vector<Zone> startGoalZones(const StartGoalParams& p);
 
 /// An empty generated scene: name and generator `name`, seed, robot radius r, resolution res and
 /// bounds x in [-w/2, w/2], y in [-l/2, l/2], z in [0, h]; has_start_goal set.
-Scene sceneFrame(const std::string& name, unsigned long seed, double w, double l, double h, double r, double res);
+Scene sceneFrame(const std::string& name, unsigned long seed, double w, double l, double h, double r, double res,
+                 bool floor_ceiling = false);
 
 /// Throws std::invalid_argument unless the scene's start and goal lie inside the bounds and the
 /// robot sphere there touches no obstacle (closed-form distances).

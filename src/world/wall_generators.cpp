@@ -29,7 +29,8 @@ Scene makeCorridor(const CorridorParams& params, unsigned long seed) {
   CorridorParams p = params;
   detail::Bindings bs = detail::bind(p);
   detail::checkRanges(bs, "corridor");
-  Scene s = detail::sceneFrame("corridor", seed, p.width, p.length, p.height, p.robot_radius, p.resolution);
+  Scene s = detail::sceneFrame("corridor", seed, p.width, p.length, p.height, p.robot_radius, p.resolution,
+                               p.floor_ceiling != 0);
   s.parameters = detail::asMap(bs);
   detail::SceneRng rng_sg(seed, 1), rng_walls(seed, 2);
   const double b = rng_sg.uniform(-p.start_goal.offset_range, p.start_goal.offset_range);
@@ -45,7 +46,8 @@ Scene makeWalls(const WallsParams& params, unsigned long seed) {
   WallsParams p = params;
   detail::Bindings bs = detail::bind(p);
   detail::checkRanges(bs, "walls");
-  Scene s = detail::sceneFrame("walls", seed, p.width, p.length, p.height, p.robot_radius, p.resolution);
+  Scene s = detail::sceneFrame("walls", seed, p.width, p.length, p.height, p.robot_radius, p.resolution,
+                               p.floor_ceiling != 0);
   s.parameters = detail::asMap(bs);
   s.start = {p.start_x, p.start_y, p.z};
   s.goal = {p.goal_x, p.goal_y, p.z};

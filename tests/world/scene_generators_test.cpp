@@ -158,3 +158,28 @@ TEST(SceneGenerators, DefaultCaveFillFraction) {
   EXPECT_NEAR(s.parameters.at("derived.occupied_voxels") / total, 0.12, 0.002);
   EXPECT_GT(s.obstacles.size(), 1000u);
 }
+
+// floor_ceiling = 1: the robot sphere keeps its radius from z = 0 and z = height (slabs outside
+// the bounds); without it only the centre must stay inside the bounds (the reference's rule).
+TEST(SceneGenerators, FloorAndCeilingSlabsKeepTheSphereInsideTheHeight) {
+  for (const std::string type : {"forest", "corridor", "walls"}) {
+    const Scene open = makeScene(type, 2);
+    const Scene closed = makeScene(type, 2, {{"floor_ceiling", 1}});
+    ASSERT_EQ(closed.obstacles.size(), open.obstacles.size() + 2) << type;
+    EXPECT_EQ(closed.parameters.at("floor_ceiling"), 1.0) << type;
+    const auto w_open = buildWorld(open), w_closed = buildWorld(closed);
+    const double r = closed.robot_radius, h = closed.bounds.max.z();
+    // A column at the start's (x, y): with the slabs, free only for z in (r, h - r).
+    const Eigen::Vector3d s = closed.start;
+    for (const double z : {0.05, r - 0.01, h - r + 0.01, h - 0.05}) {
+      EXPECT_FALSE(w_closed->isFreeExact({s.x(), s.y(), z})) << type << " z " << z;
+      EXPECT_FALSE(w_closed->isFree({s.x(), s.y(), z})) << type << " z " << z;
+    }
+    EXPECT_TRUE(w_closed->isFree(s)) << type;
+    EXPECT_NEAR(w_closed->clearance({s.x(), s.y(), r + 0.2}), std::min(0.2, w_open->clearance({s.x(), s.y(), r + 0.2})),
+                1e-6)
+        << type;
+  }
+  EXPECT_THROW(makeScene("forest", 1, {{"floor_ceiling", 2}}), std::invalid_argument);
+  EXPECT_THROW(makeScene("cave", 1, {{"floor_ceiling", 1}}), std::invalid_argument);  // 3-D noise: not offered
+}

@@ -46,6 +46,10 @@ struct ForestParams {
   double ring_z_min = 1.0, ring_z_max = 2.5;          ///< ring centre height (m)
   double ring_pillar_gap = 1.0;                       ///< pillars stay this far from rings (m)
   double robot_radius = 0.3, resolution = 0.1;
+  /// 1: solid slabs below z = 0 and above z = height, so the robot sphere keeps its radius from
+  /// the floor and the ceiling (0, the default as in the reference benchmark: only the sphere's
+  /// centre must stay inside the bounds).
+  int floor_ceiling = 0;
   StartGoalParams start_goal;
 };
 
@@ -76,6 +80,10 @@ struct CorridorParams {
   double gap_width = 0.75;
   double end_blank = 1.5;
   double robot_radius = 0.3, resolution = 0.1;
+  /// 1: solid slabs below z = 0 and above z = height, so the robot sphere keeps its radius from
+  /// the floor and the ceiling (0, the default as in the reference benchmark: only the sphere's
+  /// centre must stay inside the bounds).
+  int floor_ceiling = 0;
   StartGoalParams start_goal;
 };
 
@@ -90,6 +98,10 @@ struct WallsParams {
   double end_blank = 1.5;
   double start_x = 12.0, start_y = -12.0, goal_x = -12.0, goal_y = 12.0, z = 1.2;
   double robot_radius = 0.3, resolution = 0.1;
+  /// 1: solid slabs below z = 0 and above z = height, so the robot sphere keeps its radius from
+  /// the floor and the ceiling (0, the default as in the reference benchmark: only the sphere's
+  /// centre must stay inside the bounds).
+  int floor_ceiling = 0;
 };
 
 Scene makeForest(const ForestParams& p, unsigned long seed);
