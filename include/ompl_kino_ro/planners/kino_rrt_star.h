@@ -181,9 +181,9 @@ class KinoRRTstar : public ::ompl::base::Planner {
   /// The returned trajectory (refined or front-end); empty if none.
   const core::PiecewiseTrajectory& solutionTrajectory() const { return solution_; }
   const std::vector<Eigen::Vector3d>& guidePath() const { return guide_path_; }
-  /// Every node's cost equals its parent's plus its edge's stored cost (1e-9 relative), which is the
-  /// edge's own ρT + ½∫|j|² (1e-6 relative), every edge starts at
-  /// the parent's state and ends at the node's (1e-6), and parent/child links agree. For tests.
+  /// Every node's cost equals its parent's plus its edge's stored cost (1e-9 relative), which is
+  /// the edge's own ρT + ½∫|j|² (1e-6 relative); every edge starts at the parent's state and ends
+  /// at the node's (1e-6); parent/child links agree. For tests.
   bool treeIsConsistent() const;
 
  private:
