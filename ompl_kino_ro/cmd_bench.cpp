@@ -1,0 +1,362 @@
+// `ompl_kino_ro bench`: the paper's studies as ompl::tools::Benchmark experiments (docs/benchmark.md).
+//
+//   ompl_kino_ro bench --suite frontend|backend|convergence [--runs N] [--shard i/n] --out DIR
+//                      [--time S] [--scenes a,b] [--first-seed K] [--progress-period S]
+//                      [--no-report] [--python PATH] [--report-script FILE] [--statistics FILE]
+//
+// Every trial seed k in [K, K + N) whose (k - K) % n == i - 1 is one experiment ("<suite>-<scene>-seed-<k>",
+// one run per planner) on the scene generated with seed k, written to DIR/<experiment>.log. Then the
+// report step (scripts/bench_report.py) builds DIR/benchmark.db with ompl_benchmark_statistics from
+// every DIR/*.log and writes DIR/report.md and its figures.
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/planners/sst/SST.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/String.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "ompl_kino_ro/ompl/kino_benchmark.h"
+#include "ompl_kino_ro/ompl/refiner_planner.h"
+#include "ompl_kino_ro/ompl/trajectory_path.h"
+#include "ompl_kino_ro/optimization/base1_homotopy.h"
+#include "ompl_kino_ro/optimization/base2_fixed_waypoints.h"
+#include "ompl_kino_ro/optimization/refiner.h"
+#include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "ompl_kino_ro/world/scene_generators.h"
+
+namespace ompl_kino_ro::cli {
+namespace {
+
+namespace fs = std::filesystem;
+namespace ot = ::ompl::tools;
+
+struct BenchOptions {
+  std::string suite;
+  long runs = 10;
+  long shard_index = 1, shard_count = 1;  // 1-based index
+  long first_seed = 1;
+  double time_s = 1.0;
+  double progress_period_s = 0.05;
+  std::vector<std::string> scenes;
+  fs::path out;
+};
+
+long strictPositive(const std::string& what, const std::string& s) {
+  std::size_t pos = 0;
+  long v = 0;
+  try {
+    v = std::stol(s, &pos);
+  } catch (const std::exception&) {
+    pos = 0;
+  }
+  if (s.empty() || pos != s.size() || v < 1) throw UsageError(what + " expects a positive integer, got '" + s + "'");
+  return v;
+}
+
+/// "i/n" with 1 <= i <= n.
+void parseShard(const std::string& s, BenchOptions& o) {
+  const std::size_t slash = s.find('/');
+  if (slash == std::string::npos) throw UsageError("--shard expects i/n (1 <= i <= n), got '" + s + "'");
+  try {
+    o.shard_index = strictPositive("--shard", s.substr(0, slash));
+    o.shard_count = strictPositive("--shard", s.substr(slash + 1));
+  } catch (const UsageError&) {
+    throw UsageError("--shard expects i/n with integers 1 <= i <= n, got '" + s + "'");
+  }
+  if (o.shard_index > o.shard_count) throw UsageError("--shard expects i/n with 1 <= i <= n, got '" + s + "' (i > n)");
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+/// The trial seeds this shard runs.
+std::vector<long> shardSeeds(const BenchOptions& o) {
+  std::vector<long> seeds;
+  for (long k = o.first_seed; k < o.first_seed + o.runs; ++k)
+    if ((k - o.first_seed) % o.shard_count == o.shard_index - 1) seeds.push_back(k);
+  return seeds;
+}
+
+/// scoreRun() plus the arc length in metres (the control setup's "solution length" is a duration).
+void installScoring(adapters::KinoBenchmark& b, const adapters::KinoSetup& setup) {
+  b.setPostRunEvent([&setup](const ::ompl::base::PlannerPtr&, ot::Benchmark::RunProperties& run) {
+    adapters::scoreRun(setup, run);
+    const auto& pdef = setup.getProblemDefinition();
+    if (!pdef->hasSolution()) return;
+    const ::ompl::base::PathPtr path = pdef->getSolutionPath();
+    core::PiecewiseTrajectory traj;
+    if (auto* tp = dynamic_cast<const adapters::TrajectoryPath*>(path.get()))
+      traj = tp->trajectory();
+    else if (auto* pc = dynamic_cast<const ::ompl::control::PathControl*>(path.get()))
+      traj = adapters::toTrajectory(*pc);
+    if (!traj.empty()) run["trajectory length REAL"] = ::ompl::toString(traj.length());
+  });
+}
+
+void addCommonParameters(adapters::KinoBenchmark& b, const BenchOptions& o, const std::string& scene, long seed,
+                         const adapters::KinoSetup& ss) {
+  b.addExperimentParameter("suite", "TEXT", o.suite);
+  b.addExperimentParameter("scene", "TEXT", scene);
+  b.addExperimentParameter("scene_seed", "INTEGER", std::to_string(seed));
+  b.addExperimentParameter("rho", "REAL", ::ompl::toString(ss.rho()));
+}
+
+std::shared_ptr<planners::KinoRRTstar> makeKrrt(const ::ompl::control::SpaceInformationPtr& si, bool ro,
+                                                unsigned long seed) {
+  auto p = std::make_shared<planners::KinoRRTstar>(si);
+  p->setName(ro ? "kRRTstar_RO" : "kRRTstar_noRO");
+  p->setRegionalOptimization(ro);
+  p->setRefine(false);
+  p->setSeed(seed);
+  return p;
+}
+
+bool save(const adapters::KinoBenchmark& b, const fs::path& file) {
+  std::ofstream out(file);
+  return out && b.saveResultsToStream(out);
+}
+
+/// One experiment of the frontend or convergence suite. Returns false if the problem is invalid.
+bool runPlannerExperiment(const BenchOptions& o, const std::string& scene_name, long seed, const fs::path& log) {
+  const world::Scene scene = world::makeScene(scene_name, static_cast<unsigned long>(seed));
+  auto ss = adapters::makeSetup(scene);
+  if (const std::string err = ss->problemError(); !err.empty()) {
+    std::cerr << "ompl_kino_ro bench: skipping " << scene_name << " seed " << seed << ": " << err << "\n";
+    return false;
+  }
+  const std::string name = o.suite + "-" + scene_name + "-seed-" + std::to_string(seed);
+  adapters::KinoBenchmark b(*ss, name);
+  const auto& si = ss->getSpaceInformation();
+  auto ro = makeKrrt(si, true, static_cast<unsigned long>(seed));
+  b.addPlanner(ro);
+  b.addPlanner(makeKrrt(si, false, static_cast<unsigned long>(seed)));
+  if (o.suite == "frontend") {
+    b.addPlanner(std::make_shared<::ompl::control::RRT>(si));
+    b.addPlanner(std::make_shared<::ompl::control::SST>(si));
+  }
+  addCommonParameters(b, o, scene_name, seed, *ss);
+  installScoring(b, *ss);
+  ss->setPlanner(ro);
+  const double period = o.suite == "convergence" ? o.progress_period_s : 0.05;
+  b.benchmark(ot::Benchmark::Request(o.time_s, 4096.0, 1, period, false, false, false));
+  if (!save(b, log)) throw std::runtime_error("cannot write " + log.string());
+  return true;
+}
+
+/// One experiment of the backend suite: the front-end once, then the refiners on its trajectory.
+bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, long seed, const fs::path& log) {
+  const world::Scene scene = world::makeScene(scene_name, static_cast<unsigned long>(seed));
+  auto ss = adapters::makeSetup(scene);
+  const fs::path skipped = fs::path(log).replace_extension(".skipped");
+  if (const std::string err = ss->problemError(); !err.empty()) {
+    std::ofstream(skipped) << "invalid problem: " << err << "\n";
+    return false;
+  }
+  const auto& si = ss->getSpaceInformation();
+  auto front = makeKrrt(si, true, static_cast<unsigned long>(seed));
+  ss->setPlanner(front);
+  const auto t0 = std::chrono::steady_clock::now();
+  const ::ompl::base::PlannerStatus st = ss->solve(o.time_s);
+  const double front_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto path = ss->trajectoryPath();
+  if (st != ::ompl::base::PlannerStatus::EXACT_SOLUTION || !path || !front->statistics().validated) {
+    std::ofstream(skipped) << "front-end kRRTstar_RO found no validated exact solution in " << o.time_s << " s ("
+                           << st.asString() << ")\n";
+    return false;
+  }
+  const core::PiecewiseTrajectory input = path->trajectory();
+  const double input_cost_over_rho = input.duration() + 0.5 * input.jerkIntegral() / ss->rho();
+  ss->clear();
+
+  const std::string name = o.suite + "-" + scene_name + "-seed-" + std::to_string(seed);
+  adapters::KinoBenchmark b(*ss, name);
+  const auto world = ss->world();
+  const auto limits = ss->limits();
+  const double rho = ss->rho();
+  auto proposed = std::make_shared<optimization::Refiner>(world, limits, rho);
+  auto base1 = std::make_shared<optimization::Base1Refiner>(world, limits, rho);
+  auto base2 = std::make_shared<optimization::Base2Refiner>(world, limits, rho);
+  std::vector<std::shared_ptr<adapters::RefinerPlanner>> refiners = {
+      std::make_shared<adapters::RefinerPlanner>(
+          si, "Proposed", [proposed](const core::PiecewiseTrajectory& t) { return proposed->refine(t); }, world, limits,
+          rho),
+      std::make_shared<adapters::RefinerPlanner>(
+          si, "Base1", [base1](const core::PiecewiseTrajectory& t) { return base1->refine(t); }, world, limits, rho),
+      std::make_shared<adapters::RefinerPlanner>(
+          si, "Base2", [base2](const core::PiecewiseTrajectory& t) { return base2->refine(t); }, world, limits, rho)};
+  for (auto& r : refiners) {
+    r->setInput(input);
+    b.addPlanner(r);
+  }
+  addCommonParameters(b, o, scene_name, seed, *ss);
+  b.addExperimentParameter("front_end_time", "REAL", ::ompl::toString(front_s));
+  b.addExperimentParameter("front_end_first_solution_time", "REAL",
+                           ::ompl::toString(front->statistics().first_solution_time_s));
+  b.addExperimentParameter("front_end_length", "REAL", ::ompl::toString(input.length()));
+  b.addExperimentParameter("front_end_jerk_integral", "REAL", ::ompl::toString(input.jerkIntegral()));
+  b.addExperimentParameter("front_end_cost_over_rho", "REAL", ::ompl::toString(input_cost_over_rho));
+  b.addExperimentParameter("front_end_segments", "INTEGER", std::to_string(input.size()));
+  installScoring(b, *ss);
+  ss->setPlanner(refiners.front());
+  // The refiners do not poll the termination condition; they take milliseconds.
+  b.benchmark(ot::Benchmark::Request(std::max(1.0, o.time_s), 4096.0, 1, 0.05, false, false, false));
+  if (!save(b, log)) throw std::runtime_error("cannot write " + log.string());
+  return true;
+}
+
+/// Where scripts/bench_report.py is: --report-script, else next to the sources this file was
+/// compiled from (__FILE__ is absolute in CMake builds), else via the build tree's CMakeCache.txt
+/// next to the executable's bin/ folder, else an installed share/ompl_kino_ro copy.
+fs::path findReportScript(const Args& a) {
+  if (a.has("report-script")) return a.get("report-script", "");
+  std::vector<fs::path> candidates;
+  const fs::path here(__FILE__);
+  if (here.is_absolute()) candidates.push_back(here.parent_path().parent_path() / "scripts" / "bench_report.py");
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path build = exe.parent_path().parent_path();
+    std::ifstream cache(build / "CMakeCache.txt");
+    std::string line;
+    const std::string key = "ompl_kino_ro_SOURCE_DIR:STATIC=";
+    while (std::getline(cache, line))
+      if (line.compare(0, key.size(), key) == 0)
+        candidates.push_back(fs::path(line.substr(key.size())) / "scripts" / "bench_report.py");
+    candidates.push_back(build / "share" / "ompl_kino_ro" / "bench_report.py");
+  }
+  for (const auto& c : candidates)
+    if (fs::is_regular_file(c, ec)) return c;
+  return {};
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// Runs the report step. Returns the exit status of the bench command.
+int runReport(const Args& a, const BenchOptions& o) {
+  const std::string python = a.get("python", "/usr/bin/python3");
+  const std::string stats = a.get("statistics", "/usr/bin/ompl_benchmark_statistics");
+  if (access(python.c_str(), X_OK) != 0) {
+    std::cerr << "ompl_kino_ro bench: " << python << " not found: no database or report made; the .log files are in "
+              << o.out.string() << " (run scripts/bench_report.py " << o.out.string() << " later)\n";
+    return 0;
+  }
+  if (access(stats.c_str(), R_OK) != 0) {
+    std::cerr << "ompl_kino_ro bench: " << stats
+              << " not found (Debian package ompl-demos / libompl-dev): no database or report made; the .log "
+                 "files are in "
+              << o.out.string() << "\n";
+    return 0;
+  }
+  const fs::path script = findReportScript(a);
+  if (script.empty()) {
+    std::cerr << "ompl_kino_ro bench: scripts/bench_report.py not found (give --report-script FILE): no report made; "
+                 "the .log files are in "
+              << o.out.string() << "\n";
+    return 0;
+  }
+  const std::string cmd = quote(python) + " " + quote(script.string()) + " " + quote(o.out.string()) +
+                          " --statistics " + quote(stats) + " --python " + quote(python);
+  std::fflush(stdout);
+  const int st = std::system(cmd.c_str());
+  const int code = st == -1 ? -1 : WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  if (code == 3) {  // the script's "a tool is missing" status: it has said which on stderr
+    std::cerr << "ompl_kino_ro bench: report incomplete (see above); the .log files are in " << o.out.string() << "\n";
+    return 0;
+  }
+  if (code != 0) {
+    std::cerr << "ompl_kino_ro bench: the report step failed (" << script.string() << " exit " << code
+              << "); the .log files are in " << o.out.string() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+int runBench(const Args& a) {
+  a.rejectUnknown({"suite", "runs", "shard", "out", "time", "scenes", "first-seed", "progress-period", "no-report",
+                   "python", "report-script", "statistics"});
+  BenchOptions o;
+  o.suite = a.require("suite");
+  if (o.suite != "frontend" && o.suite != "backend" && o.suite != "convergence")
+    throw UsageError("unknown --suite '" + o.suite + "' (frontend, backend or convergence)");
+  if (a.has("runs")) o.runs = strictPositive("--runs", a.get("runs", ""));
+  if (a.has("shard")) parseShard(a.get("shard", ""), o);
+  if (a.has("first-seed")) {
+    o.first_seed = a.getInt("first-seed", 1);
+    if (o.first_seed < 0) throw UsageError("--first-seed must be >= 0");
+  }
+  o.time_s = a.getDouble("time", o.suite == "convergence" ? 10.0 : 1.0);
+  if (!(o.time_s > 0.0) || o.time_s > 3600.0) throw UsageError("--time must be in (0, 3600] seconds");
+  o.progress_period_s = a.getDouble("progress-period", 0.05);
+  if (!(o.progress_period_s >= 0.001) || o.progress_period_s > o.time_s)
+    throw UsageError("--progress-period must be in [0.001, --time] seconds");
+  o.scenes = splitList(a.get("scenes", o.suite == "convergence" ? "walls" : "forest,cave,corridor"));
+  if (o.scenes.empty()) throw UsageError("--scenes is empty");
+  for (const auto& s : o.scenes)
+    if (s != "forest" && s != "cave" && s != "corridor" && s != "walls")
+      throw UsageError("unknown scene '" + s + "' in --scenes (forest, cave, corridor, walls)");
+  o.out = a.require("out");
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (!fs::is_directory(o.out)) throw UsageError("cannot create the output folder " + o.out.string());
+
+  ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);  // no per-experiment "Info:" chatter
+  const std::vector<long> seeds = shardSeeds(o);
+  std::printf("bench %s: scenes %zu, seeds", o.suite.c_str(), o.scenes.size());
+  for (long k : seeds) std::printf(" %ld", k);
+  std::printf(" (shard %ld/%ld), %.3g s per run -> %s\n", o.shard_index, o.shard_count, o.time_s, o.out.c_str());
+  std::fflush(stdout);
+  int written = 0, skipped = 0;
+  for (const auto& scene : o.scenes) {
+    for (long k : seeds) {
+      const fs::path log = o.out / (o.suite + "-" + scene + "-seed-" + std::to_string(k) + ".log");
+      bool ok = false;
+      try {
+        ok = o.suite == "backend" ? runBackendExperiment(o, scene, k, log) : runPlannerExperiment(o, scene, k, log);
+      } catch (const std::exception& e) {  // a log that cannot be written, a failing experiment
+        std::cerr << "ompl_kino_ro bench: " << log.filename().string() << ": " << e.what() << "\n";
+        return 1;
+      }
+      if (ok) {
+        ++written;
+        std::printf("  %s\n", log.filename().c_str());
+      } else {
+        ++skipped;
+        std::printf("  %s-%s-seed-%ld: skipped\n", o.suite.c_str(), scene.c_str(), k);
+      }
+      std::fflush(stdout);
+    }
+  }
+  std::printf("bench %s: %d experiment log(s) written, %d skipped\n", o.suite.c_str(), written, skipped);
+  std::fflush(stdout);
+  if (a.has("no-report")) return 0;
+  return runReport(a, o);
+}
+
+const Registrar kRegistrar{{"bench",
+                            "run a benchmark suite (frontend, backend, convergence): OMPL logs, database, report.md",
+                            {"no-report"},
+                            runBench}};
+
+}  // namespace
+}  // namespace ompl_kino_ro::cli

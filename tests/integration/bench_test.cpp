@@ -1,0 +1,167 @@
+// `ompl_kino_ro bench` with tiny settings: logs, the ompl_benchmark_statistics database, report.md,
+// shards, and usage errors (CONTRACT.md "bench output"; docs/benchmark.md).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_runner.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using okr_test::CliRun;
+using okr_test::run;
+using okr_test::tempDir;
+
+CliRun shell(const std::string& cmd) {
+  CliRun r{-1, ""};
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  return r;
+}
+
+/// One value (first row, first column) of an SQL query on the database, via the sqlite3 CLI.
+std::string query(const fs::path& db, const std::string& sql) {
+  const CliRun r = shell("sqlite3 '" + db.string() + "' \"" + sql + "\"");
+  std::string out = r.output;
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+std::vector<std::string> logsIn(const fs::path& d) {
+  std::vector<std::string> logs;
+  for (const auto& e : fs::directory_iterator(d))
+    if (e.path().extension() == ".log") logs.push_back(e.path().filename().string());
+  std::sort(logs.begin(), logs.end());
+  return logs;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
+  const fs::path d = tempDir("bench_frontend");
+  const CliRun r = run("bench --suite frontend --scenes forest --runs 2 --time 0.2 --out " + d.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(logsIn(d), (std::vector<std::string>{"frontend-forest-seed-1.log", "frontend-forest-seed-2.log"}));
+  const fs::path db = d / "benchmark.db";
+  ASSERT_TRUE(fs::exists(db)) << r.output;
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM experiments"), "2");
+  EXPECT_EQ(query(db, "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT name FROM plannerConfigs ORDER BY name)"),
+            "control_RRT,control_SST,control_kRRTstar_RO,control_kRRTstar_noRO");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "8");
+  EXPECT_EQ(query(db, "SELECT MIN(version) FROM experiments"), "OMPL 1.5.2");
+  // Every kRRT* run finds the forest's easy solution within 0.2 s and it is validated.
+  EXPECT_EQ(query(db,
+                  "SELECT SUM(validated) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id "
+                  "WHERE p.name LIKE '%kRRTstar%'"),
+            "4");
+  const std::string report = readFile(d / "report.md");
+  EXPECT_NE(report.find("46.5"), std::string::npos) << report;
+  EXPECT_NE(report.find("kFMT"), std::string::npos);
+  EXPECT_NE(report.find("not implemented"), std::string::npos);
+  EXPECT_NE(report.find("i7-6700"), std::string::npos);
+  EXPECT_TRUE(fs::exists(d / "frontend_success.png"));
+  EXPECT_TRUE(fs::exists(d / "frontend_time.png"));
+}
+
+TEST(Bench, ShardsCoverEverySeedOnceAndMerge) {
+  const fs::path d1 = tempDir("bench_shard1"), d2 = tempDir("bench_shard2"), merged = tempDir("bench_merged");
+  const std::string common = "bench --suite frontend --scenes corridor --runs 3 --time 0.1 --no-report ";
+  const CliRun r1 = run(common + "--shard 1/2 --out " + d1.string());
+  const CliRun r2 = run(common + "--shard 2/2 --out " + d2.string());
+  ASSERT_EQ(r1.status, 0) << r1.output;
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  EXPECT_EQ(logsIn(d1), (std::vector<std::string>{"frontend-corridor-seed-1.log", "frontend-corridor-seed-3.log"}));
+  EXPECT_EQ(logsIn(d2), (std::vector<std::string>{"frontend-corridor-seed-2.log"}));
+  EXPECT_FALSE(fs::exists(d1 / "benchmark.db"));
+  for (const auto& d : {d1, d2})
+    for (const auto& l : logsIn(d)) fs::copy_file(d / l, merged / l);
+  const CliRun m =
+      shell("/usr/bin/python3 '" + std::string(OKR_SOURCE_DIR) + "/scripts/bench_report.py' '" + merged.string() + "'");
+  ASSERT_EQ(m.status, 0) << m.output;
+  const fs::path db = merged / "benchmark.db";
+  EXPECT_EQ(query(db, "SELECT GROUP_CONCAT(scene_seed) FROM (SELECT scene_seed FROM experiments ORDER BY scene_seed)"),
+            "1,2,3");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "12");
+  EXPECT_TRUE(fs::exists(merged / "report.md"));
+}
+
+TEST(Bench, BackendRefinesOneFrontEndPerTrial) {
+  const fs::path d = tempDir("bench_backend");
+  const CliRun r = run("bench --suite backend --scenes forest --runs 1 --time 0.3 --out " + d.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(logsIn(d), (std::vector<std::string>{"backend-forest-seed-1.log"})) << r.output;
+  const fs::path db = d / "benchmark.db";
+  EXPECT_EQ(query(db, "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT name FROM plannerConfigs ORDER BY name)"),
+            "control_Base1,control_Base2,control_Proposed");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "3");
+  // Exact only when the independent check passed.
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs WHERE solved = 1 AND independent_check = 0"), "0");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs WHERE refine_time IS NULL OR iterations IS NULL"), "0");
+  EXPECT_EQ(query(db,
+                  "SELECT solved FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id "
+                  "WHERE p.name = 'control_Proposed'"),
+            "1");
+  const std::string report = readFile(d / "report.md");
+  EXPECT_NE(report.find("Base 3"), std::string::npos);
+  EXPECT_NE(report.find("0.27"), std::string::npos);  // the paper's Proposed forest time
+  EXPECT_TRUE(fs::exists(d / "backend.png"));
+}
+
+TEST(Bench, ConvergenceRecordsBestCostProgress) {
+  const fs::path d = tempDir("bench_convergence");
+  const CliRun r = run("bench --suite convergence --runs 1 --time 0.5 --progress-period 0.05 --out " + d.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(logsIn(d), (std::vector<std::string>{"convergence-walls-seed-1.log"}));
+  const fs::path db = d / "benchmark.db";
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "2");
+  EXPECT_GE(std::stoi(query(db, "SELECT COUNT(*) FROM progress WHERE best_cost IS NOT NULL")), 2);
+  EXPECT_NE(readFile(d / "report.md").find("Convergence"), std::string::npos);
+  EXPECT_TRUE(fs::exists(d / "convergence.png"));
+}
+
+TEST(Bench, MissingPythonKeepsTheLogs) {
+  const fs::path d = tempDir("bench_nopython");
+  const CliRun r =
+      run("bench --suite frontend --scenes forest --runs 1 --time 0.1 --python /nonexistent/python3 "
+          "--out " +
+          d.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/python3 not found"), std::string::npos) << r.output;
+  EXPECT_EQ(logsIn(d).size(), 1u);
+  EXPECT_FALSE(fs::exists(d / "benchmark.db"));
+}
+
+TEST(Bench, BadArgumentsAreUsageErrors) {
+  const fs::path d = tempDir("bench_bad");
+  for (const char* bad :
+       {"--suite nope", "--suite frontend --shard 0/2", "--suite frontend --shard 3/2", "--suite frontend --shard x/y",
+        "--suite frontend --shard 1", "--suite frontend --runs 0", "--suite frontend --runs -3",
+        "--suite frontend --scenes moon", "--suite frontend --time 0", "--runs 2", "--suite frontend --bogus 1"}) {
+    const CliRun r = run(std::string("bench ") + bad + " --out " + d.string());
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+    EXPECT_EQ(r.output.rfind("ompl_kino_ro bench: ", 0), 0u) << bad << ": " << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << bad << ": " << r.output;
+  }
+  EXPECT_TRUE(logsIn(d).empty());
+}
+
+}  // namespace
