@@ -3,8 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -20,18 +18,8 @@ namespace fs = std::filesystem;
 
 using okr_test::CliRun;
 using okr_test::run;
+using okr_test::shell;
 using okr_test::tempDir;
-
-CliRun shell(const std::string& cmd) {
-  CliRun r{-1, ""};
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  return r;
-}
 
 /// One value (first row, first column) of an SQL query on the database, via the sqlite3 CLI.
 std::string query(const fs::path& db, const std::string& sql) {

@@ -13,8 +13,9 @@ struct CliRun {
   std::string output;  ///< stdout + stderr
 };
 
-inline CliRun run(const std::string& args) {
-  const std::string cmd = std::string(OKR_CLI) + " " + args + " 2>&1";
+/// Runs a shell command line; stdout and stderr together in `output`.
+inline CliRun shell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   CliRun r{-1, ""};
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -24,6 +25,9 @@ inline CliRun run(const std::string& args) {
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
   return r;
 }
+
+/// Runs the ompl_kino_ro tool with `args`.
+inline CliRun run(const std::string& args) { return shell(std::string(OKR_CLI) + " " + args); }
 
 inline std::filesystem::path tempDir(const std::string& name) {
   const std::filesystem::path d = std::filesystem::path(OKR_BINARY_DIR) / "integration_tmp" / name;
