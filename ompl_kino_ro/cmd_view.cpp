@@ -84,6 +84,15 @@ std::string svgView(const json& scene, const std::vector<Sample>& traj, bool top
   for (const auto& ob : scene.value("obstacles", json::array())) {
     const std::string type = ob.value("type", "");
     const auto& c = ob["center"];
+    if (top) {
+      // A floor or ceiling slab (floor_ceiling) lies outside the bounds' heights and would hide
+      // the whole top view.
+      const double half = type == "box"        ? ob["size"][2].get<double>() / 2
+                          : type == "cylinder" ? ob.value("height", 0.0) / 2
+                                               : ob.value("radius", 0.0);
+      const double cz = c[2].get<double>();
+      if (cz + half <= lo[2].get<double>() || cz - half >= hi[2].get<double>()) continue;
+    }
     if (type == "box") {
       const auto& sz = ob["size"];
       if (top) {

@@ -31,9 +31,24 @@ def sample_trajectory(result, dt=0.02):
     return pts
 
 
+def z_extent(ob):
+    c = ob["center"]
+    if ob["type"] == "box":
+        half = ob["size"][2] / 2
+    elif ob["type"] == "cylinder":
+        half = ob["height"] / 2
+    else:
+        half = ob["radius"]
+    return c[2] - half, c[2] + half
+
+
 def draw_obstacles(ax, scene, view):
+    z0, z1 = scene["bounds"]["min"][2], scene["bounds"]["max"][2]
     for ob in scene.get("obstacles", []):
         c = ob["center"]
+        lo, hi = z_extent(ob)
+        if view == "xy" and (hi <= z0 or lo >= z1):
+            continue  # a floor or ceiling slab (floor_ceiling) would hide the whole top view
         if ob["type"] == "box":
             sx, sy, sz = ob["size"]
             if view == "xy":

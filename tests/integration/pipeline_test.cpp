@@ -337,3 +337,24 @@ TEST(Pipeline, MalformedSceneFilesNameTheFileAndTheProblem) {
 }
 
 }  // namespace
+
+// floor_ceiling slabs lie outside the bounds' heights: the top view skips them (they would cover
+// the whole map), every other box is drawn.
+TEST(Pipeline, ViewSkipsFloorAndCeilingSlabsInTheTopView) {
+  const fs::path d = tempDir("view_slabs");
+  ASSERT_EQ(run("scene --type walls --seed 1 --set floor_ceiling=1 --out " + (d / "scene.json").string()).status, 0);
+  const CliRun r = run("plan --scene " + (d / "scene.json").string() + " --time 0.2 --out " + d.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(run("view " + d.string()).status, 0);
+  const json scene = readJson(d / "scene.json");
+  int boxes = 0;
+  for (const auto& o : scene["obstacles"]) boxes += o["type"] == "box" ? 1 : 0;
+  std::ifstream in(d / "view.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t a = html.find("<svg"), b = html.find("</svg>", a);
+  ASSERT_NE(a, std::string::npos);
+  const std::string top = html.substr(a, b - a);
+  int polygons = 0;
+  for (std::size_t p = top.find("<polygon"); p != std::string::npos; p = top.find("<polygon", p + 1)) ++polygons;
+  EXPECT_EQ(polygons, boxes - 2);
+}
