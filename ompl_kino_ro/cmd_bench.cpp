@@ -192,6 +192,11 @@ bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, 
   const double rho = ss->rho();
   auto proposed = std::make_shared<optimization::Refiner>(world, limits, rho);
   auto base1 = std::make_shared<optimization::Base1Refiner>(world, limits, rho);
+  // Base 1 also as the reference sweeps it, w = 90 … 100 (notes §8.4): its last weight returns the
+  // front-end unchanged, which the paper's Base 1 success rates count as a success.
+  optimization::Base1Options reference_sweep;
+  reference_sweep.include_identity = true;
+  auto base1_ref = std::make_shared<optimization::Base1Refiner>(world, limits, rho, reference_sweep);
   auto base2 = std::make_shared<optimization::Base2Refiner>(world, limits, rho);
   std::vector<std::shared_ptr<adapters::RefinerPlanner>> refiners = {
       std::make_shared<adapters::RefinerPlanner>(
@@ -199,6 +204,9 @@ bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, 
           rho),
       std::make_shared<adapters::RefinerPlanner>(
           si, "Base1", [base1](const core::PiecewiseTrajectory& t) { return base1->refine(t); }, world, limits, rho),
+      std::make_shared<adapters::RefinerPlanner>(
+          si, "Base1_ref", [base1_ref](const core::PiecewiseTrajectory& t) { return base1_ref->refine(t); }, world,
+          limits, rho),
       std::make_shared<adapters::RefinerPlanner>(
           si, "Base2", [base2](const core::PiecewiseTrajectory& t) { return base2->refine(t); }, world, limits, rho)};
   for (auto& r : refiners) {

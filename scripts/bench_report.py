@@ -39,8 +39,8 @@ PAPER_FRONTEND = [
 PAPER_BACKEND = [
     ("Proposed", "Proposed", [(0.27, 0.84, 0.79), (2.0, 5.1, 7.9), (64.1, 71.7, 66.8), (132.1, 187.9, 171.5),
                               (97.33, 94.00, 89.33)]),
-    ("Base 1", "Base1", [(0.47, 1.16, 0.69), (8.1, 10.9, 10.9), (64.3, 72.9, 67.4), (215.3, 584.8, 437.2),
-                         (94.67, 76.67, 55.33)]),
+    ("Base 1", [("Base 1", "Base1"), ("Base 1, w to 100 (reference sweep)", "Base1_ref")],
+     [(0.47, 1.16, 0.69), (8.1, 10.9, 10.9), (64.3, 72.9, 67.4), (215.3, 584.8, 437.2), (94.67, 76.67, 55.33)]),
     ("Base 2", "Base2", [(0.58, 1.71, 1.04), (2.9, 3.2, 3.5), (64.9, 72.9, 67.8), (171.5, 331.8, 237.4),
                          (97.00, 88.33, 95.67)]),
     ("Base 3", None, [(12.1, 20.1, 13.0), (8.2, 8.1, 8.9), (65.0, 72.4, 66.9), (573.7, 721.6, 930.4),
@@ -48,7 +48,7 @@ PAPER_BACKEND = [
 ]
 SCENE_COLUMN = {"forest": 0, "cave": 1, "corridor": 2}  # paper F. / C. / W.
 FRONTEND_PLANNERS = ["kRRTstar_RO", "kRRTstar_noRO", "RRT", "SST"]
-BACKEND_PLANNERS = ["Proposed", "Base1", "Base2"]
+BACKEND_PLANNERS = ["Proposed", "Base1", "Base1_ref", "Base2"]
 
 
 def fmt(v, digits=1):
@@ -255,16 +255,21 @@ def backend_section(runs, skipped, figs, plt, out_dir):
         lines += [f"Front-end inputs: {len(fe)}, mean length {fmt(mean([v[0] for v in fe.values()]))} m, "
                   f"mean ∫|j|² {fmt(mean([v[1] for v in fe.values()]))}.", "", hdr, sep]
         for label, ours, vals in PAPER_BACKEND:
-            if ours is not None:
-                rs = [r for r in runs if r["scene"] == scene and r["planner"] == ours]
+            # ours: a planner name, None (not implemented) or [(label, name), ...] (variants; a
+            # variant after the first is listed only if the database has runs of it).
+            variants = ours if isinstance(ours, list) else ([(label, ours)] if ours is not None else [])
+            for k, (vlabel, name) in enumerate(variants):
+                rs = [r for r in runs if r["scene"] == scene and r["planner"] == name]
+                if k > 0 and not rs:
+                    continue
                 ok = [r for r in rs if r.get("solved") and r.get("validated")]
                 t = [1e3 * r["refine_time"] for r in rs if r.get("refine_time") is not None]
-                lines.append(f"| {scene} | ours {label} | {len(rs)} | {fmt(median(t), 2)} | {fmt(mean(t), 2)} "
+                lines.append(f"| {scene} | ours {vlabel} | {len(rs)} | {fmt(median(t), 2)} | {fmt(mean(t), 2)} "
                              f"| {fmt(mean([r.get('iterations') for r in rs]))} "
                              f"| {fmt(mean([r.get('trajectory_length') for r in ok]))} "
                              f"| {fmt(mean([r.get('jerk_integral') for r in ok]))} "
                              f"| {fmt(rate([r.get('solved') and r.get('validated') for r in rs]))} |")
-            else:
+            if not variants:
                 lines.append(f"| {scene} | ours {label} | not implemented | | | | | | |")
             if col is not None:
                 lines.append(f"| {scene} | paper {label} | 300 | — | {vals[0][col]} | {vals[1][col]} | {vals[2][col]} "

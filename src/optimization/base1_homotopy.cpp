@@ -33,7 +33,8 @@ RefineResult Base1Refiner::refine(const core::PiecewiseTrajectory& front_end) co
     loop.max_enlargements = options_.max_enlargements;
     SplineQP qp;
     core::PiecewiseTrajectory candidate;
-    for (double w = options_.w_first; w < 100.0 - 1e-9; w += options_.w_step) {
+    const double w_end = options_.include_identity ? 100.0 + 1e-9 : 100.0 - 1e-9;
+    for (double w = options_.w_first; w < w_end; w += options_.w_step) {
       qp.reset(front_end);
       qp.setWeights({100.0 - w, w, 0.0});
       const SolveLoopResult r =

@@ -99,8 +99,13 @@ TEST(Bench, BackendRefinesOneFrontEndPerTrial) {
   ASSERT_EQ(logsIn(d), (std::vector<std::string>{"backend-forest-seed-1.log"})) << r.output;
   const fs::path db = d / "benchmark.db";
   EXPECT_EQ(query(db, "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT name FROM plannerConfigs ORDER BY name)"),
-            "control_Base1,control_Base2,control_Proposed");
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "3");
+            "control_Base1,control_Base1_ref,control_Base2,control_Proposed");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "4");
+  // The reference sweep (w up to 100) succeeds on every validated front-end.
+  EXPECT_EQ(query(db,
+                  "SELECT solved FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id "
+                  "WHERE p.name = 'control_Base1_ref'"),
+            "1");
   // Exact only when the independent check passed.
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs WHERE solved = 1 AND independent_check = 0"), "0");
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs WHERE refine_time IS NULL OR iterations IS NULL"), "0");

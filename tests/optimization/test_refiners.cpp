@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 #include <thread>
@@ -154,3 +155,46 @@ TEST(Refiners, ConcurrentRefinesGiveTheSameResults) {
 }
 
 }  // namespace
+
+// Base 1 with the reference's last weight w = 100 (include_identity): every feasible input then
+// succeeds, and where the w < 100 sweep failed, the result reproduces the input.
+TEST(Refiners, Base1IncludeIdentityIsTheReferenceSweep) {
+  // A 0.5 m wall across the box with one 0.75 m gap far from the straight line: smoothing the
+  // detour without obstacle information cuts into the wall, so the w < 100 sweep often fails.
+  world::Bounds bounds;
+  bounds.min = Eigen::Vector3d(0, 0, 0);
+  bounds.max = Eigen::Vector3d(30, 10, 3);
+  const std::vector<world::Obstacle> wall = {
+      world::Obstacle::box(Eigen::Vector3d(15, 1.0, 1.5), Eigen::Vector3d(0.5, 2.0, 3.0)),      // y in [0, 2]
+      world::Obstacle::box(Eigen::Vector3d(15, 6.375, 1.5), Eigen::Vector3d(0.5, 7.25, 3.0))};  // y in [2.75, 10]
+  const auto w = std::make_shared<const world::World>(bounds, wall);
+  const dynamics::DynamicLimits limits;
+  std::mt19937_64 rng(3);
+  std::vector<core::PiecewiseTrajectory> inputs;
+  for (int attempt = 0; attempt < 40 && inputs.size() < 8; ++attempt) {
+    const auto t = okr_test::makeFrontEnd(w, Eigen::Vector3d(2.0, 8.0, 1.5), Eigen::Vector3d(28.0, 8.0, 1.5), rng);
+    if (t && t->size() >= 2) inputs.push_back(*t);
+  }
+  ASSERT_GE(inputs.size(), 4u);
+  optimization::Base1Options with;
+  with.include_identity = true;
+  const optimization::Base1Refiner plain(w, limits, 50.0), reference(w, limits, 50.0, with);
+  int plain_failures = 0;
+  for (const auto& in : inputs) {
+    const optimization::RefineResult a = plain.refine(in), b = reference.refine(in);
+    ASSERT_TRUE(b.success) << toString(b.status);
+    if (a.success) {
+      EXPECT_TRUE(identical(a.trajectory, b.trajectory));  // the same first feasible weight
+      continue;
+    }
+    ++plain_failures;
+    EXPECT_EQ(b.iterations, a.iterations + 1);  // w = 100 solved once more
+    ASSERT_NEAR(b.trajectory.duration(), in.duration(), 1e-9);
+    double dev = 0.0;
+    for (double t = 0.0; t <= in.duration(); t += 1e-3)
+      dev = std::max(dev, (b.trajectory.position(t) - in.position(t)).norm());
+    EXPECT_LT(dev, 1e-6);
+    EXPECT_TRUE(okr_test::independentCheck(*w, b.trajectory, limits).ok());
+  }
+  EXPECT_GT(plain_failures, 0) << "no input exercised w = 100";
+}

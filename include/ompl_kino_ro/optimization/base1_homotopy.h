@@ -22,6 +22,11 @@ namespace ompl_kino_ro::optimization {
 struct Base1Options {
   double w_first = 90.0;  ///< first resemblance weight of the sweep (notes §8.4: 90)
   double w_step = 1.0;    ///< sweep step (notes §8.4: 1): 10 QPs before enlargements
+  /// Also try w = 100 last, as the reference does (notes §8.4: w = 90 … 100). With λs = 0 that QP
+  /// reproduces the input, so a feasible input then always "succeeds" unchanged: the paper's Base 1
+  /// success rates count these. Off by default (a refinement that changes nothing is a failure
+  /// here); `ompl_kino_ro bench` turns it on to compare with the paper's table.
+  bool include_identity = false;
   double enlarge_factor = 1.0 / 0.9;
   int max_enlargements = 8;
 };
