@@ -80,10 +80,7 @@ struct CorridorParams {
   double gap_width = 0.75;
   double end_blank = 1.5;
   double robot_radius = 0.3, resolution = 0.1;
-  /// 1: solid slabs below z = 0 and above z = height, so the robot sphere keeps its radius from
-  /// the floor and the ceiling (0, the default as in the reference benchmark: only the sphere's
-  /// centre must stay inside the bounds).
-  int floor_ceiling = 0;
+  int floor_ceiling = 0;  ///< as ForestParams::floor_ceiling
   StartGoalParams start_goal;
 };
 
@@ -98,10 +95,7 @@ struct WallsParams {
   double end_blank = 1.5;
   double start_x = 12.0, start_y = -12.0, goal_x = -12.0, goal_y = 12.0, z = 1.2;
   double robot_radius = 0.3, resolution = 0.1;
-  /// 1: solid slabs below z = 0 and above z = height, so the robot sphere keeps its radius from
-  /// the floor and the ceiling (0, the default as in the reference benchmark: only the sphere's
-  /// centre must stay inside the bounds).
-  int floor_ceiling = 0;
+  int floor_ceiling = 0;  ///< as ForestParams::floor_ceiling
 };
 
 Scene makeForest(const ForestParams& p, unsigned long seed);
