@@ -138,6 +138,14 @@ def rate(xs):
     return 100.0 * sum(1 for x in xs if x) / len(xs) if xs else None
 
 
+def save_figure(plt, fig, figs, out_dir, name, caption):
+    """Writes `fig` to out_dir/name, closes it and lists it (with its caption) for the report."""
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, name), dpi=110)
+    plt.close(fig)
+    figs.append((name, caption))
+
+
 def frontend_section(runs, figs, plt, out_dir):
     lines = ["## Front-end (`--suite frontend`)", "",
              "One experiment per scene and trial seed (the seed draws the obstacles and the start/goal offset; the paper "
@@ -205,10 +213,7 @@ def frontend_section(runs, figs, plt, out_dir):
         ax.set_ylim(0, 105)
         ax.legend(fontsize=8)
         ax.set_title("Front-end: validated success rate")
-        fig.tight_layout()
-        fig.savefig(os.path.join(out_dir, "frontend_success.png"), dpi=110)
-        plt.close(fig)
-        figs.append(("frontend_success.png", "Front-end validated success rate per scene"))
+        save_figure(plt, fig, figs, out_dir, "frontend_success.png", "Front-end validated success rate per scene")
         fig, axes = plt.subplots(1, len(scenes), figsize=(3.5 * len(scenes), 3.5), squeeze=False)
         for ax, s in zip(axes[0], scenes):
             data, labels = [], []
@@ -226,10 +231,8 @@ def frontend_section(runs, figs, plt, out_dir):
             ax.set_yscale("log")
             ax.set_title(s)
             ax.set_ylabel("time to solution (ms)")
-        fig.tight_layout()
-        fig.savefig(os.path.join(out_dir, "frontend_time.png"), dpi=110)
-        plt.close(fig)
-        figs.append(("frontend_time.png", "Front-end time to first solution (solved runs; SST: run time)"))
+        save_figure(plt, fig, figs, out_dir, "frontend_time.png",
+                    "Front-end time to first solution (solved runs; SST: run time)")
     return lines
 
 
@@ -301,10 +304,7 @@ def backend_section(runs, skipped, figs, plt, out_dir):
         axes[1].set_yscale("log")
         axes[1].set_ylabel("refine time (ms)")
         fig.suptitle("Back-end refiners on the same front-end trajectories")
-        fig.tight_layout()
-        fig.savefig(os.path.join(out_dir, "backend.png"), dpi=110)
-        plt.close(fig)
-        figs.append(("backend.png", "Back-end success rate and refine time"))
+        save_figure(plt, fig, figs, out_dir, "backend.png", "Back-end success rate and refine time")
     return lines
 
 
@@ -372,10 +372,7 @@ def convergence_section(conn, runs, figs, plt, np, out_dir):
         ax.set_ylabel("best cost J/ρ")
         ax.set_title("Convergence in the walls scene")
         ax.legend()
-        fig.tight_layout()
-        fig.savefig(os.path.join(out_dir, "convergence.png"), dpi=110)
-        plt.close(fig)
-        figs.append(("convergence.png", "Median best J/ρ over time"))
+        save_figure(plt, fig, figs, out_dir, "convergence.png", "Median best J/ρ over time")
     return lines
 
 

@@ -313,7 +313,7 @@ bool KinoRRTstar::treeIsConsistent() const {
     }
     if (std::abs(n.cost - (n.parent->cost + n.edge.cost)) > 1e-9 * std::max(1.0, n.cost)) return false;
     // The stored edge cost is the edge's own J = ρT + ½∫|j|².
-    const double J = rho_ * n.edge.trajectory.duration() + 0.5 * n.edge.trajectory.jerkIntegral();
+    const double J = adapters::trajectoryCost(n.edge.trajectory, rho_);
     if (std::abs(n.edge.cost - J) > 1e-6 * std::max(1.0, J)) return false;
     const auto& segs = n.edge.trajectory.segments();
     if (segs.empty() || !same(dynamics::stateAt(segs.front(), 0.0), n.parent->x) ||

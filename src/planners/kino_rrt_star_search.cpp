@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "ompl_kino_ro/ompl/time_jerk_objective.h"
 #include "ompl_kino_ro/ompl/triple_integrator_state_space.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 
@@ -231,19 +232,17 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
 
 TreeNode* KinoRRTstar::insertJunctionNodes(TreeNode* parent, Edge& edge) {
   if (!edge.regional || !ro_junction_nodes_ || edge.trajectory.size() < 2) return parent;
-  const std::vector<core::PolySegment>& pieces = edge.trajectory.segments();
-  for (std::size_t k = 0; k + 1 < pieces.size(); ++k) {
+  const std::vector<core::PolySegment> pieces = edge.trajectory.segments();
+  const auto pieceEdge = [this](const core::PolySegment& s) {
     Edge e;
-    e.trajectory = core::PiecewiseTrajectory({pieces[k]});
-    e.cost = rho_ * pieces[k].duration + 0.5 * pieces[k].jerkIntegral();
+    e.trajectory = core::PiecewiseTrajectory({s});
+    e.cost = adapters::trajectoryCost(e.trajectory, rho_);
     e.regional = true;
-    parent = insert(dynamics::stateAt(pieces[k], pieces[k].duration), parent, std::move(e));
-  }
-  Edge last;
-  last.trajectory = core::PiecewiseTrajectory({pieces.back()});
-  last.cost = rho_ * pieces.back().duration + 0.5 * pieces.back().jerkIntegral();
-  last.regional = true;
-  edge = std::move(last);
+    return e;
+  };
+  for (std::size_t k = 0; k + 1 < pieces.size(); ++k)
+    parent = insert(dynamics::stateAt(pieces[k], pieces[k].duration), parent, pieceEdge(pieces[k]));
+  edge = pieceEdge(pieces.back());
   return parent;
 }
 

@@ -29,6 +29,12 @@ std::string query(const fs::path& db, const std::string& sql) {
   return out;
 }
 
+/// query() of the `solved` column of the (first) run of the planner named `name` in plannerConfigs.
+std::string solvedOf(const fs::path& db, const std::string& name) {
+  return query(db,
+               "SELECT solved FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id WHERE p.name = '" + name + "'");
+}
+
 std::vector<std::string> logsIn(const fs::path& d) {
   std::vector<std::string> logs;
   for (const auto& e : fs::directory_iterator(d))
@@ -102,17 +108,11 @@ TEST(Bench, BackendRefinesOneFrontEndPerTrial) {
             "control_Base1,control_Base1_ref,control_Base2,control_Proposed");
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "4");
   // The reference sweep (w up to 100) succeeds on every validated front-end.
-  EXPECT_EQ(query(db,
-                  "SELECT solved FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id "
-                  "WHERE p.name = 'control_Base1_ref'"),
-            "1");
+  EXPECT_EQ(solvedOf(db, "control_Base1_ref"), "1");
   // Exact only when the independent check passed.
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs WHERE solved = 1 AND independent_check = 0"), "0");
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs WHERE refine_time IS NULL OR iterations IS NULL"), "0");
-  EXPECT_EQ(query(db,
-                  "SELECT solved FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id "
-                  "WHERE p.name = 'control_Proposed'"),
-            "1");
+  EXPECT_EQ(solvedOf(db, "control_Proposed"), "1");
   const std::string report = readFile(d / "report.md");
   EXPECT_NE(report.find("Base 3"), std::string::npos);
   EXPECT_NE(report.find("0.27"), std::string::npos);  // the paper's Proposed forest time
