@@ -13,6 +13,12 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Reuse compiled objects across builds and checkouts when ccache is installed (optional).
+find_program(OKR_CCACHE ccache)
+if(OKR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${OKR_CCACHE})
+endif()
+
 option(OKR_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(OKR_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(OKR_BUILD_TESTS "Build the GoogleTest suite" ON)
