@@ -12,7 +12,7 @@ namespace ompl_kino_ro::dynamics {
 namespace {
 
 // Minimum jerk energy at fixed T as a Laurent polynomial: E(T) = sum_{k=1..5} e[k] T^-k.
-// Formulas of algorithm-notes §1.2 (variant 1), §1.3 (variant 2), §1.4 (variant 3), with
+// Formulas of docs/reference.md §1.2 (variant 1), §1.3 (variant 2), §1.4 (variant 3), with
 // Δ = p0 - p1, re-derived from min ∫|j|² under the stated boundary conditions.
 struct EnergyLaurent {
   double e[6] = {0, 0, 0, 0, 0, 0};
@@ -200,19 +200,19 @@ core::PolySegment minimumJerkSegment(const KinoState& x0, const KinoState& x1, d
   s.coeffs.col(0) = x0.p;
   s.coeffs.col(1) = v0;
   switch (variant) {
-    case BoundaryVariant::kFullyConstrained:  // notes §1.2
+    case BoundaryVariant::kFullyConstrained:  // docs/reference.md §1.2
       s.coeffs.col(2) = 0.5 * a0;
       s.coeffs.col(3) = -(20.0 * d + T * (12.0 * v0 + 8.0 * v1) + T2 * (3.0 * a0 - a1)) * (0.5 * u3);
       s.coeffs.col(4) = (30.0 * d + T * (16.0 * v0 + 14.0 * v1) + T2 * (3.0 * a0 - 2.0 * a1)) * (0.5 * u4);
       s.coeffs.col(5) = -(12.0 * d + 6.0 * T * (v0 + v1) + T2 * (a0 - a1)) * (0.5 * u5);
       break;
-    case BoundaryVariant::kEndAccelerationFree:  // notes §1.3, j(T) = 0
+    case BoundaryVariant::kEndAccelerationFree:  // docs/reference.md §1.3, j(T) = 0
       s.coeffs.col(2) = 0.5 * a0;
       s.coeffs.col(3) = -(20.0 * d + T * (14.0 * v0 + 6.0 * v1) + 4.0 * T2 * a0) * (u3 / 3.0);
       s.coeffs.col(4) = (50.0 * d + T * (32.0 * v0 + 18.0 * v1) + 7.0 * T2 * a0) * (u4 / 6.0);
       s.coeffs.col(5) = -(8.0 * d + T * (5.0 * v0 + 3.0 * v1) + T2 * a0) * (u5 / 3.0);
       break;
-    case BoundaryVariant::kStartAccelerationFree:  // notes §1.4, j(0) = 0
+    case BoundaryVariant::kStartAccelerationFree:  // docs/reference.md §1.4, j(0) = 0
       s.coeffs.col(2) = -(20.0 * d + T * (12.0 * v0 + 8.0 * v1) - T2 * a1) * (u2 / 6.0);
       s.coeffs.col(3).setZero();
       s.coeffs.col(4) = (10.0 * d + T * (4.0 * v0 + 6.0 * v1) - T2 * a1) * (0.5 * u4);

@@ -4,7 +4,7 @@
 // Cost  J = ∫_0^T (ρ + ½|j(t)|²) dt = ρT + ½E(T),  E = min jerk energy at fixed T.
 // For fixed T the minimiser is a quintic per axis; J(T) is a Laurent polynomial in T and the
 // optimal duration τ* is a root of  T⁶ J'(T)/ρ = 0, a degree-6 polynomial with no T⁵ term
-// (algorithm-notes §1.2-§1.4; coefficient 2880, not the reference code's 2800).
+// (docs/reference.md §1.1-§1.4; coefficient 2880, not the authors' 2800).
 // The paper's "cost/100" column equals J/ρ with ρ = 50 (= T + 0.01 E).
 //
 // Solving for τ*: J(T) >= ρT (E >= 0), so only T <= J(r)/ρ can beat a stationary point r. The

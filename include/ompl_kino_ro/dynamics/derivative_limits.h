@@ -10,8 +10,8 @@
 // is tested too -- at most 6 levels deep, and only a piece still undecided then (its maximum
 // within ~1e-3 of the limit) gets the exact maximum. The answer is therefore the exact one,
 // withinLimits(s, l) == (maxDerivativeNorm(s, k) <= limit_k for k = 1, 2, 3), up to rounding at
-// exact ties. A value on the limit counts as within (the reference code's `>=` check counts it
-// as a violation; algorithm-notes §0.2).
+// exact ties. A value on the limit counts as within (the authors' code counts it as a
+// violation: docs/reference.md §0.3).
 //
 // Input: a segment duration must be >= 0 and a limit >= 0 (+inf disables that limit); otherwise
 // std::invalid_argument. A segment with a non-finite coefficient is never within limits, and

@@ -1,8 +1,8 @@
 #pragma once
-// Time enlargement on a limit violation (paper §III-A: "we increase τ* and recompute the
+// Time enlargement on a limit violation (paper §III-B: "we increase τ* and recompute the
 // polynomial coefficients"). The BVP is re-solved at a longer fixed duration with the same
 // boundary states (never plain time scaling, which changes the boundary derivatives:
-// algorithm-notes §1.6, §7.8).
+// docs/reference.md §1.6, §7.8).
 
 #include "ompl_kino_ro/dynamics/bvp_steer.h"
 #include "ompl_kino_ro/dynamics/derivative_limits.h"
