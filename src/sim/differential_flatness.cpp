@@ -35,7 +35,7 @@ FlatState flatState(const Eigen::Vector3d& acc_mps2, const Eigen::Vector3d& jerk
   // Roll and pitch rates from ż_b = ω_y x_b − ω_x y_b (§12.5 step 4).
   s.body_rate.x() = -h.dot(yb);
   s.body_rate.y() = h.dot(xb);
-  // Yaw rate. The notes' ψ̇ (e3·z_b) is exact for Mellinger–Kumar's construction from y_c =
+  // Yaw rate. The usual ψ̇ (e3·z_b) is exact for Mellinger–Kumar's construction from y_c =
   // (−sin ψ, cos ψ, 0); ours builds y_b = unit(z_b × c), c = (cos ψ, sin ψ, 0) (§12.3), for which
   // ω_z = ẋ_b·y_b = −x_b·ṅ/|n| with n = z_b × c, ṅ = ż_b × c + z_b × ċ, ċ = ψ̇ (−sin ψ, cos ψ, 0).
   const Eigen::Vector3d c(std::cos(yaw_rad), std::sin(yaw_rad), 0.0);

@@ -87,7 +87,7 @@ QuadrotorStateDot derivative(const QuadrotorState& x, const Eigen::Vector4d& rpm
   const Wrench w = motorWrench(x.motor_rpm, params);
   const Eigen::Vector3d e3 = Eigen::Vector3d::UnitZ();
 
-  // Quadratic drag on the air-relative velocity (notes §12.1, with wind: see Environment).
+  // Quadratic drag on the air-relative velocity (docs/reference.md §12.1, with wind: see Environment).
   const Eigen::Vector3d v_air = x.velocity - env.wind_velocity_mps;
   const Eigen::Vector3d f_drag = -params.drag_coefficient * v_air.norm() * v_air;
   const double g = env.gravity ? params.gravity_mps2 : 0.0;
@@ -104,7 +104,7 @@ QuadrotorStateDot derivative(const QuadrotorState& x, const Eigen::Vector4d& rpm
 
 Eigen::Matrix3d nearestRotation(const Eigen::Matrix3d& m) {
   // Polar decomposition M = U S Vᵀ -> U Vᵀ (the orthogonal factor), with the sign fixed so that
-  // det = +1. The notes' simulator does the same projection via an LLT of MᵀM (§12.1).
+  // det = +1. The authors' simulator does the same projection via an LLT of MᵀM (docs/reference.md §12.1).
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d u = svd.matrixU();
   const Eigen::Matrix3d& v = svd.matrixV();

@@ -17,7 +17,7 @@ FlatReference sampleTrajectory(const core::PiecewiseTrajectory& traj, double t) 
   FlatReference r;
   const double T = traj.duration();
   if (t >= T) {
-    r.position = traj.position(T);  // HOVER at the end (notes §12.4); v, a, j stay 0
+    r.position = traj.position(T);  // hover at the end (docs/reference.md §12.4); v, a, j stay 0
     return r;
   }
   t = std::max(t, 0.0);

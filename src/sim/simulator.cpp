@@ -146,7 +146,7 @@ FlightResult fly(const core::PiecewiseTrajectory& ref, const SimOptions& o) {
     const double t = static_cast<double>(k) * dt;
     const bool control_tick = k % control_every == 0;
     if (control_tick) {
-      // Position loop at the control rate (notes §12.3), on the (optionally noisy) estimate.
+      // Position loop at the control rate (docs/reference.md §12.3), on the (optionally noisy) estimate.
       r = generator.next(t, dt_control);
       if (!r.position.allFinite() || !r.velocity.allFinite() || !r.acceleration.allFinite() || !r.jerk.allFinite()) {
         std::ostringstream os;
@@ -156,7 +156,7 @@ FlightResult fly(const core::PiecewiseTrajectory& ref, const SimOptions& o) {
       command = controller.positionLoop(r, x.position + noise(o.position_noise_std_m),
                                         x.velocity + noise(o.velocity_noise_std_mps));
     }
-    // Attitude loop and mixer at the physics rate (notes §12.2), then one RK4 step (§12.5).
+    // Attitude loop and mixer at the physics rate (docs/reference.md §12.2), then one RK4 step (§12.5 there).
     const MotorCommand motors = controller.attitudeLoop(command, x.rotation, x.body_rate);
     if (control_tick) {
       observe(t, motors.anySaturated());

@@ -1,6 +1,6 @@
 #pragma once
 // The mixer: collective thrust and body moment -> four motor speeds, clamped to the motors' range,
-// with the saturation that clamping implies (reference/algorithm-notes.md §12.2).
+// with the saturation that clamping implies (docs/reference.md §12.2).
 // Units: N, N·m, rpm. Rotor order: 1 front, 2 back, 3 left, 4 right (quadrotor_model.h).
 
 #include <Eigen/Core>

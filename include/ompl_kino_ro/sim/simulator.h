@@ -1,7 +1,7 @@
 #pragma once
 // Flies a planned trajectory: the quadrotor plant (quadrotor_model.h) integrated with RK4 at the
 // physics rate, the SE(3) controller's position loop at the control rate and its attitude loop and
-// mixer at the physics rate (reference/algorithm-notes.md §12.5), and the reference generator
+// mixer at the physics rate (docs/reference.md §12.5), and the reference generator
 // (§12.4). One entry point, fly(); the rest are plain structs.
 //
 // Units: s, m, m/s, rad, deg (tilt), rpm, N. Frame: world (z up).
@@ -26,8 +26,8 @@ struct SimOptions {
   Environment environment;  ///< wind (constant force and/or wind velocity), gravity switch
   YawOptions yaw;
 
-  double physics_rate_hz = 1000.0;  ///< plant integration and attitude loop (notes §12.2: 1 kHz)
-  double control_rate_hz = 200.0;   ///< position loop; must divide physics_rate_hz (notes §12.3: 200 Hz)
+  double physics_rate_hz = 1000.0;  ///< plant integration and attitude loop (docs/reference.md §12.2: 1 kHz)
+  double control_rate_hz = 200.0;   ///< position loop; must divide physics_rate_hz (§12.3 there: 200 Hz)
   /// Flight-log rate; rounded to control_rate_hz / n for an integer n >= 1. 0 records no log.
   double log_rate_hz = 200.0;
   /// Time flown after the reference ends, holding its final position (s).
@@ -45,7 +45,8 @@ struct SimOptions {
   void validate() const;
 };
 
-/// Summary of a flight (CONTRACT.md `fly` keys, except min_clearance_m, which needs the world).
+/// Summary of a flight (the `fly` summary.json keys of docs/simulator.md, except min_clearance_m, which
+/// needs the world).
 struct FlightMetrics {
   /// RMS and max of |p − p_ref| over every position-loop update, from t = 0 to the end of the
   /// settle time (after the reference ends, p_ref is its final point).
