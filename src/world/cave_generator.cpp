@@ -1,5 +1,6 @@
-// Cave (C.), after notes §10.1 (mockamap type 1): 3-D Perlin noise thresholded at the (1 - fill)
-// quantile, so `fill` is the occupied fraction; voxels merged into boxes. Our own generator.
+// Cave (C.), after the authors' cave (docs/reference.md §10.1: mockamap's noise): 3-D Perlin noise
+// thresholded at the (1 - fill) quantile, so `fill` is the occupied fraction; voxels merged into
+// boxes. Our own generator.
 //
 // Connectivity guarantee. On the voxel grid (edge h, half diagonal delta), e_c = distance from
 // voxel centre x_c to the nearest occupied voxel centre (exact EDT) gives d(x_c) >= e_c - delta.

@@ -1,7 +1,7 @@
 // FCL ground truth: obstacles as fcl::Box/Cylinder/Sphere in a DynamicAABBTree manager.
-// Headers: ompl-fcl-notes.md §7.1 (specific headers, not <fcl/fcl.h>). Distances use GST_INDEP
-// (notes §9.11: GST_LIBCCD gets box-box distances wrong); sphere-primitive pairs are closed form
-// in both solvers.
+// Headers: the specific ones, not <fcl/fcl.h> (compile time; docs/reference.md §14.9). Distances
+// use GST_INDEP (FCL 0.7.0's default GST_LIBCCD gets box-box distances wrong, §14.9 there);
+// sphere-primitive pairs are closed form in both solvers.
 #include "fcl_scene.h"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>

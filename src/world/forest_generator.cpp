@@ -1,4 +1,4 @@
-// Forest (F.), after notes §10.1 (random_forest_sensing.cpp): Halton-placed square pillars with a
+// Forest (F.), after the authors' forest (docs/reference.md §10.1): Halton-placed square pillars with a
 // random yaw, and elliptic rings as chains of small spheres. Our own generator.
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -1,4 +1,4 @@
-// loadSceneFile (dispatch on the extension) and loadOrGenerateScene (CONTRACT.md --scene).
+// loadSceneFile (dispatch on the extension) and loadOrGenerateScene (the CLI's --scene, docs/cli.md).
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>

@@ -31,7 +31,7 @@ Scene sceneFrame(const std::string& name, unsigned long seed, double w, double l
 void requireFreeStartGoal(const Scene& s);
 
 /// Blocks of one wall across y at `y`: the x range [x0, x1] split by `gaps` gaps of `gap_width`
-/// at random positions (notes §10.1: block lengths min + allo r_i, r ~ Dirichlet(1, ..., 1),
+/// at random positions (docs/reference.md §10.1: block lengths min + allo r_i, r ~ Dirichlet(1, ..., 1),
 /// min = solid / (gaps + 1) / 6, allo = solid 5 / 6). The end blocks are extended by `overrun`
 /// past x0 and x1; the wall spans z in [z0, z1].
 class SceneRng;

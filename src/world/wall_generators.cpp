@@ -1,5 +1,5 @@
-// Corridor with walls (W.) and the two-wall convergence box, after notes §10.1
-// (map_generator_high.py, make_custom_corridor). Our own generators.
+// Corridor with walls (W.) and the two-wall convergence box, after the authors' corridor generator
+// (docs/reference.md §10.1). Our own generators.
 #include <stdexcept>
 
 #include "ompl_kino_ro/world/scene_generators.h"

@@ -1,6 +1,6 @@
 #pragma once
 // A scene: bounds, obstacles, robot radius, resolution, default start and goal, and the seed and
-// parameters that generated it (CONTRACT.md "Scene JSON"; docs/scene-format.md).
+// parameters that generated it (the scene JSON of docs/scene-format.md).
 
 #include <map>
 #include <memory>

@@ -1,6 +1,7 @@
 #pragma once
-// Seeded, reproducible generators of the paper's environments (reference/algorithm-notes.md
-// §10.1), written for this project: forest, cave, corridor and the two-wall convergence box.
+// Seeded, reproducible generators of the paper's environments (after the authors' generators,
+// docs/reference.md §10.1), written for this project: forest, cave, corridor and the two-wall
+// convergence box.
 // Every scene carries its bounds, obstacles, a default start and goal (free for the robot
 // sphere), the seed, and the parameters that made it (Scene::parameters, same keys as below).
 // Units: m, rad. Frame: world, z up; the floor of the bounds is z = 0.
@@ -16,7 +17,7 @@
 
 namespace ompl_kino_ro::world {
 
-/// Start/goal rule of the front-end benchmark (notes §10.2): start (start_x + b, start_y, z),
+/// Start/goal rule of the front-end benchmark (docs/reference.md §10.2): start (start_x + b, start_y, z),
 /// goal (goal_x + b, goal_y, z), b ~ U(-offset_range, offset_range) drawn from the seed.
 /// Obstacles keep `clear_radius` (plus the robot radius) away from every start/goal that any b
 /// could give, so a benchmark may redraw b freely.
@@ -31,7 +32,7 @@ struct StartGoalParams {
 /// Forest (F.): pillars (square cross-section, random yaw, Halton-placed) and elliptic rings
 /// (chains of small spheres spaced 1.5 radii apart, so the tube is 0.10-0.15 m thick). Bounds x in [-width/2, width/2],
 /// y in [-length/2, length/2], z in [0, height]; obstacles fill the central forest_length of y (docs/scene-format.md:
-/// the notes' 55 m forest does not hold the +-30 m starts, so the bounds are the authors' 70 m planning map around the
+/// the authors' 55 m forest does not hold the +-30 m starts, so the bounds are their 70 m planning map around the
 /// 55 m forest).
 struct ForestParams {
   double width = 18.0, length = 70.0, height = 3.5;
@@ -70,8 +71,8 @@ struct CaveParams {
 };
 
 /// Corridor with walls (W.): `walls` walls across y, `wall_thickness` thick, each split by `gaps`
-/// gaps of `gap_width` at random positions (block lengths min + allo Dirichlet(1..1), notes
-/// §10.1). Walls span the full height; the end blocks run past the side bounds.
+/// gaps of `gap_width` at random positions (block lengths min + allo Dirichlet(1..1),
+/// docs/reference.md §10.1). Walls span the full height; the end blocks run past the side bounds.
 struct CorridorParams {
   double width = 16.0, length = 70.0, height = 3.5;
   int walls = 3;
@@ -84,7 +85,7 @@ struct CorridorParams {
   StartGoalParams start_goal;
 };
 
-/// The convergence box (notes §10.1): 30 x 30 x 3.5 m, 2 walls 0.5 m thick with 20 gaps of
+/// The convergence box (docs/reference.md §10.1): 30 x 30 x 3.5 m, 2 walls 0.5 m thick with 20 gaps of
 /// 0.75 m; start (12, -12, z) -> goal (-12, 12, z).
 struct WallsParams {
   double width = 30.0, length = 30.0, height = 3.5;

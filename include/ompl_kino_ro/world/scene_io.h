@@ -1,5 +1,5 @@
 #pragma once
-// Scene files: our JSON format (docs/scene-format.md; CONTRACT.md "Scene JSON"), OctoMap .bt/.ot
+// Scene files: our JSON format (docs/scene-format.md), OctoMap .bt/.ot
 // and PCD point clouds (ASCII and binary). Maps load as voxel obstacles at their own resolution
 // (merged exactly into boxes, voxel_map.h).
 //
@@ -40,7 +40,7 @@ Scene loadPcd(const std::string& path, const MapLoadOptions& options = {});
 /// By extension (case-insensitive): .json, .bt, .ot, .pcd.
 Scene loadSceneFile(const std::string& path, const MapLoadOptions& options = {});
 
-/// CONTRACT.md `--scene NAME|FILE`: a built-in scene type (scene_generators.h) generated with
+/// The CLI's `--scene NAME|FILE` (docs/cli.md): a built-in scene type (scene_generators.h) generated with
 /// `seed`, or else a file loaded by its extension.
 Scene loadOrGenerateScene(const std::string& name_or_path, unsigned long seed);
 

@@ -24,7 +24,7 @@ struct Bounds {
   Eigen::Vector3d size() const { return max - min; }
 };
 
-/// One obstacle primitive (CONTRACT.md scene JSON).
+/// One obstacle primitive (the scene JSON's `obstacles`, docs/scene-format.md).
 struct Obstacle {
   enum class Type { kBox, kCylinder, kSphere };
   Type type = Type::kBox;
