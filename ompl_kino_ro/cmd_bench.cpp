@@ -192,7 +192,7 @@ bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, 
   const double rho = ss->rho();
   auto proposed = std::make_shared<optimization::Refiner>(world, limits, rho);
   auto base1 = std::make_shared<optimization::Base1Refiner>(world, limits, rho);
-  // Base 1 also as the reference sweeps it, w = 90 … 100 (notes §8.4): its last weight returns the
+  // Base 1 also as the authors sweep it, w = 90 … 100 (docs/reference.md §8.4): its last weight returns the
   // front-end unchanged, which the paper's Base 1 success rates count as a success.
   optimization::Base1Options reference_sweep;
   reference_sweep.include_identity = true;

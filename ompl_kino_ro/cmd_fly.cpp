@@ -1,5 +1,5 @@
 // `ompl_kino_ro fly`: flies a planned trajectory in the quadrotor simulator (docs/simulator.md) and
-// writes DIR/summary.json (CONTRACT.md keys) and the flight log DIR/flight_log.csv.
+// writes DIR/summary.json (keys in docs/cli.md and docs/simulator.md) and the flight log DIR/flight_log.csv.
 #include <nlohmann/json.hpp>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // `ompl_kino_ro plan`: plans in a scene with kRRT* (regional optimization on unless --no-ro,
-// optionally refined) and writes DIR/result.json (CONTRACT.md; docs/result-format.md).
+// optionally refined) and writes DIR/result.json (docs/result-format.md).
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 // The `ompl_kino_ro` command-line tool: one file per subcommand, each registering itself here.
-// Contract: ../shared/CONTRACT.md (documented in docs/cli.md). Exit status 0 when the command
+// Names and behaviour are a stable interface, documented in docs/cli.md. Exit status 0 when the command
 // ran; 2 with a one-line message on stderr for a usage error or an invalid input.
 
 #include <functional>

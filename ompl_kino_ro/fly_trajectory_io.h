@@ -1,5 +1,5 @@
 #pragma once
-// Reads the trajectory of a `plan` / `refine` result.json (CONTRACT.md): {"trajectory": {"segments":
+// Reads the trajectory of a `plan` / `refine` result.json (docs/result-format.md): {"trajectory": {"segments":
 // [{"duration": T, "coefficients": [[c0..c5] x, [..] y, [..] z]}, ...]}}, coefficients in ascending
 // powers of local time t in [0, T]. Units: s, m.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Writing `plan` / `refine` results: DIR/result.json (CONTRACT.md; docs/result-format.md). Reading
+// Writing `plan` / `refine` results: DIR/result.json (docs/result-format.md). Reading
 // the trajectory back is fly_trajectory_io.h's trajectoryFromJson().
 
 #include <nlohmann/json.hpp>
@@ -14,8 +14,8 @@ namespace ompl_kino_ro::cli {
 /// {"segments": [{"duration": T, "coefficients": [[c0..c5] x, y, z]}]}, ascending powers.
 nlohmann::json trajectoryToJson(const core::PiecewiseTrajectory& t);
 
-/// The CONTRACT.md metric keys of a trajectory (cost, cost_over_rho, duration_s, length_m,
-/// jerk_integral, max_speed, max_acc, max_jerk, min_clearance_m).
+/// The stable metric keys of a trajectory (docs/result-format.md): cost, cost_over_rho, duration_s,
+/// length_m, jerk_integral, max_speed, max_acc, max_jerk, min_clearance_m.
 nlohmann::json metricsToJson(const adapters::TrajectoryMetrics& m);
 
 nlohmann::json limitsToJson(const dynamics::DynamicLimits& l);
