@@ -6,7 +6,7 @@
 namespace ompl_kino_ro::sim {
 
 Eigen::Matrix3d attitudeFromThrustAndYaw(const Eigen::Vector3d& thrust_dir, double yaw_rad) {
-  // Notes §12.3: b3 = F/|F| (e3 if |F| < 1e-6), b1d = (cos ψ, sin ψ, 0), b2 = unit(b3 × b1d), b1 = b2 × b3.
+  // docs/reference.md §12.3: b3 = F/|F| (e3 if |F| < 1e-6), b1d = (cos ψ, sin ψ, 0), b2 = unit(b3 × b1d), b1 = b2 × b3.
   const double n = thrust_dir.norm();
   const Eigen::Vector3d b3 = n < 1e-6 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(thrust_dir / n);
   const Eigen::Vector3d b1d(std::cos(yaw_rad), std::sin(yaw_rad), 0.0);

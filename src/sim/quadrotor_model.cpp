@@ -70,7 +70,7 @@ bool QuadrotorState::isFinite() const {
 }
 
 Wrench motorWrench(const Eigen::Vector4d& rpm, const QuadrotorParams& params) {
-  // Notes §12.1: rotors 1 front (+x), 2 back (-x), 3 left (+y), 4 right (-y); 1, 2 spin CW and
+  // docs/reference.md §12.1: rotors 1 front (+x), 2 back (-x), 3 left (+y), 4 right (-y); 1, 2 spin CW and
   // 3, 4 CCW. A rotor at +y lifting pushes roll positive: r × f = (d, 0, 0)·f.
   const Eigen::Vector4d w2 = rpm.array().square();
   Wrench out;

@@ -35,7 +35,8 @@ ReferenceGenerator::ReferenceGenerator(const core::PiecewiseTrajectory& traj, co
 }
 
 double ReferenceGenerator::lookAheadHeading(double t, double fallback) const {
-  // Notes §12.4: Δ = min(1/|v|, remaining − 0.02 s), here also <= max_lookahead; ψ* = atan2 of p(t + Δ) − p(t).
+  // docs/reference.md §12.4: Δ = min(1/|v|, remaining − 0.02 s), here also <= max_lookahead;
+  // ψ* = atan2 of p(t + Δ) − p(t).
   const double remaining = traj_.duration() - t - options_.end_margin_s;
   const double speed = traj_.velocity(std::max(t, 0.0)).norm();
   const double dt = std::min(

@@ -46,7 +46,8 @@ AttitudeCommand Se3Controller::positionLoop(const FlatReference& ref, const Eige
     jerk += k * (speed * ref.acceleration + (ref.velocity.dot(ref.acceleration) / speed) * ref.velocity);
   }
   AttitudeCommand cmd;
-  // Notes §12.3 (the ka·(a_d − a) term dropped, as §12.3 advises; the 45° tilt block is inactive there).
+  // docs/reference.md §12.3, without the ka·(a_d − a) term, whose input the authors never connect
+  // (their 45° tilt block is inactive).
   cmd.force_N = gains_.k_position.cwiseProduct(ref.position - p) + gains_.k_velocity.cwiseProduct(ref.velocity - v) +
                 m * acc + m * g * Eigen::Vector3d::UnitZ();
   cmd.rotation = attitudeFromThrustAndYaw(cmd.force_N, ref.yaw_rad);

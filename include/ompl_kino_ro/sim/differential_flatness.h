@@ -19,7 +19,7 @@ struct FlatState {
   Eigen::Vector3d body_rate = Eigen::Vector3d::Zero();  ///< rad/s, body frame of `rotation`
 };
 
-/// Notes §12.5 step 4, with f = m|a + g e3| and z_b = (a + g e3)/|a + g e3|:
+/// docs/reference.md §12.5 step 4, with f = m|a + g e3| and z_b = (a + g e3)/|a + g e3|:
 ///   h = (m/f)(j − (z_b·j) z_b),   ω = (−h·y_b, h·x_b, ω_z).
 /// The usual ω_z = ψ̇ (e3·z_b) belongs to Mellinger–Kumar's attitude construction; for the §12.3
 /// construction used here the exact rate is ω_z = −x_b·(h × c + z_b × ċ)/|z_b × c| with
