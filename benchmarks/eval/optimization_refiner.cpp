@@ -29,7 +29,7 @@ namespace {
 
 using namespace ompl_kino_ro;
 
-// Paper Table II (reference/paper_tables.json), F. / C. / W.: time ms, iterations, length m, ∫j², success %.
+// Paper Table II ("Back-end comparison results"), F. / C. / W.: time ms, iterations, length m, ∫j², success %.
 struct PaperRow {
   const char* method;
   double f[5], c[5], w[5];
@@ -112,7 +112,7 @@ int main(int argc, char** argv) try {
     const RefineFn fns[3] = {[&](const core::PiecewiseTrajectory& t) { return proposed.refine(t); },
                              [&](const core::PiecewiseTrajectory& t) { return base1.refine(t); },
                              [&](const core::PiecewiseTrajectory& t) { return base2.refine(t); }};
-    // Starts and goals as in the front-end benchmark (notes §10.2): b ~ U(-range, range) shifts both in x.
+    // Starts and goals as in the front-end benchmark (docs/reference.md §10.2): b ~ U(-range, range) shifts both in x.
     const double range = paramOr(scene, "start_goal.offset_range", 1.0);
     const Eigen::Vector3d s0(paramOr(scene, "start_goal.start_x", scene.start.x()),
                              paramOr(scene, "start_goal.start_y", scene.start.y()),

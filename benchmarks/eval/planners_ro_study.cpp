@@ -52,7 +52,7 @@ struct Trial {
   std::vector<std::pair<double, double>> improvements;  // (s since solve() began, tree cost/ρ)
 };
 
-// Convergence checkpoints (s): the best tree cost/ρ reached by then (the paper's §V-B w/ vs w/o
+// Convergence checkpoints (s): the best tree cost/ρ reached by then (the paper's §IV-B w/ vs w/o
 // convergence comparison).
 const std::vector<double> kCheckpoints = {0.02, 0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0};
 

@@ -1,5 +1,5 @@
 // `ompl_kino_ro bench` with tiny settings: logs, the ompl_benchmark_statistics database, report.md,
-// shards, and usage errors (CONTRACT.md "bench output"; docs/benchmark.md).
+// shards, and usage errors (docs/cli.md § bench; docs/benchmark.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The command-line tool as a user runs it: exit statuses, messages, output files (CONTRACT.md).
+// The command-line tool as a user runs it: exit statuses, messages, output files (docs/cli.md).
 #include <gtest/gtest.h>
 
 #include "cli_runner.h"

@@ -1,5 +1,5 @@
 // The tool's main pipeline as a user runs it: scene -> plan -> refine -> fly -> view, and the
-// clear errors for bad input (CONTRACT.md). Every returned trajectory is re-checked here against
+// clear errors for bad input (docs/cli.md). Every returned trajectory is re-checked here against
 // the scene's primitives with our own analytic distances, sampled every 1 ms: a check that shares
 // nothing with the library's collision code.
 #include <gtest/gtest.h>

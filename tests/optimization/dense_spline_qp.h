@@ -1,5 +1,5 @@
 #pragma once
-// Test oracle: the spline QP solved the way the reference code does it (notes §7.2-§7.3), densely.
+// Test oracle: the spline QP solved the way the authors' code does it (docs/reference.md §7.2-§7.3), densely.
 //
 // Coefficients c (6 per piece per axis, ascending in t), boundary-derivative matrix A (6m x 6m,
 // rows [p(0), p(T), v(0), v(T), a(0), a(T)] per piece) inverted densely, selection C with d = C D,

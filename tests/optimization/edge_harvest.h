@@ -1,12 +1,12 @@
 #pragma once
 // Colliding tree-like edges for the regional optimizer studies (tests and eval programs).
 //
-// An edge imitates a kRRT* ChooseParent candidate (notes §3.3, §5): a free parent position, a free
+// An edge imitates a kRRT* ChooseParent candidate (docs/reference.md §3.3, §5): a free parent position, a free
 // sample 2-5 m away (horizontal direction uniform, height within the scene), velocities of a
 // speed ~ |N(mean, sigma)| pointing roughly from parent to sample (direction noise sigma_dir rad),
 // zero acceleration at both ends (ACC_KNOWN); the optimal-time steer, time-enlarged if it breaks
 // the limits, as the planner's edge connector does. Kept if it collides; classified by
-// worthOptimizing (notes §3.6).
+// worthOptimizing (docs/reference.md §3.6).
 //
 // Also the "time enlargement only" baseline: the same two states joined at T·f^k, k = 1..K.
 
@@ -30,7 +30,7 @@ struct HarvestedEdge {
 
 struct HarvestOptions {
   double min_distance_m = 2.0, max_distance_m = 5.0;
-  double mean_speed = 4.0, sigma_speed = 1.5, sigma_dir_rad = 0.3;  // notes §3.8 sampler values
+  double mean_speed = 4.0, sigma_speed = 1.5, sigma_dir_rad = 0.3;  // the authors' sampler (docs/reference.md §3.8)
   double z_margin_m = 0.5;  ///< keep positions this far from the floor and ceiling
   double rho = 50.0;
   ompl_kino_ro::dynamics::DynamicLimits limits;

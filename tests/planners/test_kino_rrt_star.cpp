@@ -188,7 +188,7 @@ TEST(KinoRRTstar, SampleableGoalRegionsAreAccepted) {
   EXPECT_LT((t.position(t.duration()) - Eigen::Vector3d(6, -1, 1)).norm(), 1e-6);
 }
 
-// A successful RO edge enters the tree as one node per junction (notes §7.7): the tree stays
+// A successful RO edge enters the tree as one node per junction (docs/reference.md §7.7): the tree stays
 // consistent (costs and joined states) with the junction nodes on, and RO did succeed (forest:
 // ~10 RO successes per 0.5 s).
 TEST(KinoRRTstar, RegionalEdgesEnterTheTreeAsJunctionNodes) {

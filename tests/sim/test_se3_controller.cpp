@@ -41,7 +41,7 @@ TEST(Se3Controller, PositionLoopIsThePdLawWithFeedForward) {
   ref.acceleration = Eigen::Vector3d(0.5, 0, -1);
   const Eigen::Vector3d pos(0.9, 0.1, 2.2), vel(0.2, 0.7, 0.0);
   const AttitudeCommand cmd = c.positionLoop(ref, pos, vel);
-  // §12.3: F = K_x e_p + K_v e_v + m a_d + m g e3.
+  // docs/reference.md §12.3: F = K_x e_p + K_v e_v + m a_d + m g e3.
   const Eigen::Vector3d expected = g.k_position.cwiseProduct(ref.position - pos) +
                                    g.k_velocity.cwiseProduct(ref.velocity - vel) + p.mass_kg * ref.acceleration +
                                    p.mass_kg * p.gravity_mps2 * kE3;

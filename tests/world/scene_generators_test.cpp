@@ -1,5 +1,5 @@
 // Scene generators: reproducible, parameters recorded and overridable, start/goal free, the
-// cave connected for the sphere, and the notes' counts and sizes.
+// cave connected for the sphere, and the authors' counts and sizes (docs/reference.md §10.1).
 #include "ompl_kino_ro/world/scene_generators.h"
 
 #include <gtest/gtest.h>
