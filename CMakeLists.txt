@@ -35,21 +35,22 @@ include(CMakePackageConfigHelpers)
 find_package(ompl 1.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl 0.7 REQUIRED)
-find_package(octomap REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.71 REQUIRED COMPONENTS serialization filesystem system)
 find_package(Threads REQUIRED)
 include(cmake/ompl_kino_ro_ompl_target.cmake)
 include(cmake/layers.cmake)
 
-# Layers, lowest first (DESIGN.md). Only world/ sees FCL; only ompl/ and planners/ see OMPL.
+# Layers, lowest first (docs/architecture.md). Only collision/ sees FCL; only adapters/ and planners/ see OMPL.
 okr_add_layer(NAME core         LIBS Eigen3::Eigen)
 okr_add_layer(NAME dynamics     DEPENDS core)
 okr_add_layer(NAME sim          DEPENDS core)
-okr_add_layer(NAME world        DEPENDS core LIBS fcl octomap nlohmann_json::nlohmann_json)
-okr_add_layer(NAME optimization DEPENDS core dynamics world)
-okr_add_layer(NAME ompl         DEPENDS core dynamics world optimization LIBS ompl::ompl Boost::serialization Threads::Threads)
-okr_add_layer(NAME planners     DEPENDS core dynamics world optimization ompl)
+okr_add_layer(NAME collision    DEPENDS core LIBS fcl)
+okr_add_layer(NAME scenes       DEPENDS core collision LIBS nlohmann_json::nlohmann_json)
+okr_add_layer(NAME optimization DEPENDS core dynamics collision)
+okr_add_layer(NAME evaluation   DEPENDS core dynamics collision)
+okr_add_layer(NAME adapters     DEPENDS core dynamics collision scenes optimization evaluation LIBS ompl::ompl Boost::serialization Threads::Threads)
+okr_add_layer(NAME planners     DEPENDS core dynamics collision scenes optimization evaluation adapters)
 
 # The installed library: every layer's objects in one shared library.
 get_property(_all_layers GLOBAL PROPERTY OKR_ALL_LAYERS)
@@ -62,7 +63,7 @@ target_include_directories(ompl_kino_ro PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_kino_ro PUBLIC ompl::ompl Eigen3::Eigen Boost::serialization Threads::Threads
-                                   PRIVATE fcl octomap nlohmann_json::nlohmann_json)
+                                   PRIVATE fcl nlohmann_json::nlohmann_json)
 target_compile_features(ompl_kino_ro PUBLIC cxx_std_17)
 set_target_properties(ompl_kino_ro PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

@@ -1,6 +1,8 @@
 find_package(benchmark REQUIRED)
+find_package(octomap REQUIRED)
 
-# Micro benchmarks (Google Benchmark): benchmarks/micro/<layer>_<what>.cpp links <layer> and below.
+# Micro benchmarks (Google Benchmark): benchmarks/micro/<layer>_<what>.cpp links <layer> and below,
+# plus the scenes layer that generates their inputs.
 file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)
 foreach(_src ${_srcs})
   get_filename_component(_name ${_src} NAME_WE)
@@ -8,7 +10,11 @@ foreach(_src ${_srcs})
   add_executable(bench_${_name} ${_src})
   set_target_properties(bench_${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   okr_link_layers(bench_${_name} ${_layer})
+  okr_link_layers(bench_${_name} scenes)
   target_link_libraries(bench_${_name} PRIVATE benchmark::benchmark)
+  if(_name STREQUAL "scenes_build")
+    target_link_libraries(bench_${_name} PRIVATE octomap)  # writes the OctoMap files it loads
+  endif()
   okr_apply_warnings(bench_${_name})
 endforeach()
 
@@ -23,7 +29,7 @@ foreach(_src ${_srcs})
 endforeach()
 
 # Evaluation programs (success rates, iterations, paper-style comparisons; not unit tests):
-# benchmarks/eval/<layer>_<what>.cpp links <layer> and below.
+# benchmarks/eval/<layer>_<what>.cpp links <layer> and below, plus the scenes layer (their inputs).
 file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp)
 foreach(_src ${_srcs})
   get_filename_component(_name ${_src} NAME_WE)
@@ -31,6 +37,7 @@ foreach(_src ${_srcs})
   add_executable(eval_${_name} ${_src})
   set_target_properties(eval_${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   okr_link_layers(eval_${_name} ${_layer})
+  okr_link_layers(eval_${_name} scenes)
   target_link_libraries(eval_${_name} PRIVATE nlohmann_json::nlohmann_json)
   okr_apply_warnings(eval_${_name})
 endforeach()

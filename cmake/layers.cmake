@@ -23,6 +23,9 @@ function(okr_add_layer)
   add_library(okr_${L_NAME} OBJECT ${_srcs})
   target_include_directories(okr_${L_NAME} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+  # Internal headers (not installed): src/<layer>/x.h, included as "<layer>/x.h" by the layers above
+  # and by the tests.
+  target_include_directories(okr_${L_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(okr_${L_NAME} PUBLIC ${L_LIBS})
   foreach(_d ${L_DEPENDS})
     if(TARGET okr_${_d})
@@ -40,7 +43,7 @@ endfunction()
 
 function(okr_link_layers target layer)
   get_property(_closure GLOBAL PROPERTY OKR_CLOSURE_${layer})
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
   foreach(_l ${_closure})
     if(TARGET okr_${_l})
       target_link_libraries(${target} PRIVATE okr_${_l})

@@ -4,15 +4,15 @@
 #include <ompl/util/Console.h>
 #include <cstdio>
 
-#include "ompl_kino_ro/ompl/kino_setup.h"
-#include "ompl_kino_ro/ompl/trajectory_path.h"
+#include "ompl_kino_ro/adapters/kino_setup.h"
+#include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
-#include "ompl_kino_ro/world/scene_generators.h"
+#include "ompl_kino_ro/scenes/scene_generators.h"
 
 int main() {
   using namespace ompl_kino_ro;
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  auto ss = adapters::makeSetup(world::makeScene("forest", 1));  // a ready control::SimpleSetup
+  auto ss = adapters::makeSetup(scenes::makeScene("forest", 1));  // a ready control::SimpleSetup
   auto planner = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
   planner->params().setParam("regional_optimization", "1");  // OMPL parameters, as Benchmark sets them
   ss->setPlanner(planner);

@@ -26,14 +26,12 @@
 #include <vector>
 
 #include "command.h"
-#include "ompl_kino_ro/ompl/kino_benchmark.h"
-#include "ompl_kino_ro/ompl/refiner_planner.h"
-#include "ompl_kino_ro/ompl/trajectory_path.h"
-#include "ompl_kino_ro/optimization/base1_homotopy.h"
-#include "ompl_kino_ro/optimization/base2_fixed_waypoints.h"
-#include "ompl_kino_ro/optimization/refiner.h"
+#include "ompl_kino_ro/adapters/kino_benchmark.h"
+#include "ompl_kino_ro/adapters/refiner_planner.h"
+#include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/optimization/trajectory_refiner.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
-#include "ompl_kino_ro/world/scene_generators.h"
+#include "ompl_kino_ro/scenes/scene_generators.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
@@ -135,7 +133,7 @@ bool save(const adapters::KinoBenchmark& b, const fs::path& file) {
 
 /// One experiment of the frontend or convergence suite. Returns false if the problem is invalid.
 bool runPlannerExperiment(const BenchOptions& o, const std::string& scene_name, long seed, const fs::path& log) {
-  const world::Scene scene = world::makeScene(scene_name, static_cast<unsigned long>(seed));
+  const scenes::Scene scene = scenes::makeScene(scene_name, static_cast<unsigned long>(seed));
   auto ss = adapters::makeSetup(scene);
   if (const std::string err = ss->problemError(); !err.empty()) {
     std::cerr << "ompl_kino_ro bench: skipping " << scene_name << " seed " << seed << ": " << err << "\n";
@@ -162,7 +160,7 @@ bool runPlannerExperiment(const BenchOptions& o, const std::string& scene_name, 
 
 /// One experiment of the backend suite: the front-end once, then the refiners on its trajectory.
 bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, long seed, const fs::path& log) {
-  const world::Scene scene = world::makeScene(scene_name, static_cast<unsigned long>(seed));
+  const scenes::Scene scene = scenes::makeScene(scene_name, static_cast<unsigned long>(seed));
   auto ss = adapters::makeSetup(scene);
   const fs::path skipped = fs::path(log).replace_extension(".skipped");
   if (const std::string err = ss->problemError(); !err.empty()) {
@@ -182,7 +180,7 @@ bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, 
     return false;
   }
   const core::PiecewiseTrajectory input = path->trajectory();
-  const double input_cost_over_rho = input.duration() + 0.5 * input.jerkIntegral() / ss->rho();
+  const double input_cost_over_rho = dynamics::trajectoryCost(input, ss->rho()) / ss->rho();
   ss->clear();
 
   const std::string name = o.suite + "-" + scene_name + "-seed-" + std::to_string(seed);
@@ -190,25 +188,12 @@ bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, 
   const auto world = ss->world();
   const auto limits = ss->limits();
   const double rho = ss->rho();
-  auto proposed = std::make_shared<optimization::Refiner>(world, limits, rho);
-  auto base1 = std::make_shared<optimization::Base1Refiner>(world, limits, rho);
-  // Base 1 also as the reference sweeps it, w = 90 … 100 (notes §8.4): its last weight returns the
+  // Base1_ref is Base 1 as the paper's table counts it, w = 90 … 100: its last weight returns the
   // front-end unchanged, which the paper's Base 1 success rates count as a success.
-  optimization::Base1Options reference_sweep;
-  reference_sweep.include_identity = true;
-  auto base1_ref = std::make_shared<optimization::Base1Refiner>(world, limits, rho, reference_sweep);
-  auto base2 = std::make_shared<optimization::Base2Refiner>(world, limits, rho);
-  std::vector<std::shared_ptr<adapters::RefinerPlanner>> refiners = {
-      std::make_shared<adapters::RefinerPlanner>(
-          si, "Proposed", [proposed](const core::PiecewiseTrajectory& t) { return proposed->refine(t); }, world, limits,
-          rho),
-      std::make_shared<adapters::RefinerPlanner>(
-          si, "Base1", [base1](const core::PiecewiseTrajectory& t) { return base1->refine(t); }, world, limits, rho),
-      std::make_shared<adapters::RefinerPlanner>(
-          si, "Base1_ref", [base1_ref](const core::PiecewiseTrajectory& t) { return base1_ref->refine(t); }, world,
-          limits, rho),
-      std::make_shared<adapters::RefinerPlanner>(
-          si, "Base2", [base2](const core::PiecewiseTrajectory& t) { return base2->refine(t); }, world, limits, rho)};
+  std::vector<std::shared_ptr<adapters::RefinerPlanner>> refiners;
+  for (const std::string& refiner : optimization::refinerNames())
+    refiners.push_back(std::make_shared<adapters::RefinerPlanner>(
+        si, optimization::makeRefiner(refiner, world, limits, rho), world, limits, rho));
   for (auto& r : refiners) {
     r->setInput(input);
     b.addPlanner(r);

@@ -13,8 +13,8 @@
 
 #include "command.h"
 #include "fly_trajectory_io.h"
+#include "ompl_kino_ro/scenes/scene_io.h"
 #include "ompl_kino_ro/sim/simulator.h"
-#include "ompl_kino_ro/world/scene_io.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
@@ -92,8 +92,8 @@ int runFly(const Args& a) {
   json min_clearance = nullptr;
   std::string clearance_note = "not computed: no --scene given";
   if (a.has("scene")) {
-    const world::Scene scene = world::loadOrGenerateScene(a.get("scene", ""), options.seed);
-    const auto w = world::buildWorld(scene);
+    const scenes::Scene scene = scenes::loadOrGenerateScene(a.get("scene", ""), options.seed);
+    const auto w = scenes::buildWorld(scene);
     double c = std::numeric_limits<double>::infinity();
     for (const auto& s : flight.log) c = std::min(c, w->clearanceExact(s.position));
     min_clearance = number(c);

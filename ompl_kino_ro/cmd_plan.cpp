@@ -6,11 +6,11 @@
 #include <cstdio>
 
 #include "command.h"
-#include "ompl_kino_ro/ompl/kino_setup.h"
-#include "ompl_kino_ro/ompl/trajectory_metrics.h"
-#include "ompl_kino_ro/ompl/trajectory_path.h"
+#include "ompl_kino_ro/adapters/kino_setup.h"
+#include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/evaluation/trajectory_metrics.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
-#include "ompl_kino_ro/world/scene_io.h"
+#include "ompl_kino_ro/scenes/scene_io.h"
 #include "result_json.h"
 
 namespace ompl_kino_ro::cli {
@@ -53,9 +53,9 @@ int runPlan(const Args& a) {
   const bool ro = !a.has("no-ro"), refine = a.has("refine");
   if (!a.has("verbose")) ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
 
-  world::Scene scene;
+  scenes::Scene scene;
   try {
-    scene = world::loadOrGenerateScene(a.require("scene"), static_cast<unsigned long>(seed));
+    scene = scenes::loadOrGenerateScene(a.require("scene"), static_cast<unsigned long>(seed));
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
@@ -65,7 +65,7 @@ int runPlan(const Args& a) {
   adapters::SetupOptions options;
   options.safety_margin_m = margin;
   auto ss = adapters::makeSetup(scene, dynamics::KinoState::atRest(start), dynamics::KinoState::atRest(goal), options);
-  const std::shared_ptr<const world::World> world = margin > 0.0 ? world::buildWorld(scene) : ss->world();
+  const std::shared_ptr<const collision::World> world = margin > 0.0 ? scenes::buildWorld(scene) : ss->world();
 
   json result = {{"planner", planner_name},
                  {"seed", seed},
@@ -125,7 +125,7 @@ int runPlan(const Args& a) {
     metrics["refined"] = st.refined;
   }
   if (auto path = ss->trajectoryPath()) {
-    const adapters::TrajectoryMetrics m = adapters::computeMetrics(path->trajectory(), ss->rho(), world);
+    const evaluation::TrajectoryMetrics m = evaluation::computeMetrics(path->trajectory(), ss->rho(), world);
     metrics.update(metricsToJson(m));
     result["trajectory"] = trajectoryToJson(path->trajectory());
     if (st.refined) result["front_end_trajectory"] = trajectoryToJson(planner->frontEndTrajectory());

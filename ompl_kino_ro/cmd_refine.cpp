@@ -7,11 +7,11 @@
 
 #include "command.h"
 #include "fly_trajectory_io.h"
-#include "ompl_kino_ro/ompl/kino_setup.h"
-#include "ompl_kino_ro/ompl/trajectory_metrics.h"
-#include "ompl_kino_ro/ompl/trajectory_validator.h"
-#include "ompl_kino_ro/optimization/refiner.h"
-#include "ompl_kino_ro/world/scene_io.h"
+#include "ompl_kino_ro/adapters/kino_setup.h"
+#include "ompl_kino_ro/evaluation/trajectory_metrics.h"
+#include "ompl_kino_ro/evaluation/trajectory_validator.h"
+#include "ompl_kino_ro/optimization/proposed_refiner.h"
+#include "ompl_kino_ro/scenes/scene_io.h"
 #include "result_json.h"
 
 namespace ompl_kino_ro::cli {
@@ -23,31 +23,31 @@ int runRefine(const Args& a) {
   a.rejectUnknown({"scene", "seed", "trajectory", "out", "rho", "margin"});
   const std::string out = a.require("out");
   const long seed = a.getInt("seed", 1);
-  const double rho = a.getDouble("rho", 50.0);
+  const double rho = a.getDouble("rho", dynamics::kDefaultRho);
   if (!(rho > 0)) throw UsageError("--rho must be > 0");
   const double margin = marginArg(a);
-  world::Scene scene;
+  scenes::Scene scene;
   core::PiecewiseTrajectory input;
   try {
-    scene = world::loadOrGenerateScene(a.require("scene"), static_cast<unsigned long>(seed));
+    scene = scenes::loadOrGenerateScene(a.require("scene"), static_cast<unsigned long>(seed));
     input = readTrajectoryFile(a.require("trajectory"));
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
   // Refines and validates in the world inflated by the margin (as `plan --margin` plans); the
   // metrics (min clearance) are for the true robot radius.
-  const std::shared_ptr<const world::World> world = adapters::buildPlanningWorld(scene, margin);
-  const std::shared_ptr<const world::World> true_world = margin > 0.0 ? world::buildWorld(scene) : world;
+  const std::shared_ptr<const collision::World> world = adapters::buildPlanningWorld(scene, margin);
+  const std::shared_ptr<const collision::World> true_world = margin > 0.0 ? scenes::buildWorld(scene) : world;
   const dynamics::DynamicLimits limits;
-  const optimization::Refiner refiner(world, limits, rho);
+  const optimization::ProposedRefiner refiner(world, limits, rho);
   const auto t0 = std::chrono::steady_clock::now();
   const optimization::RefineResult r = refiner.refine(input);
   const double refine_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const adapters::TrajectoryValidator validator(world, limits);
+  const evaluation::TrajectoryValidator validator(world, limits);
   const auto report = validator.validate(r.trajectory);
   const bool ok = r.success && report.valid;
   const core::PiecewiseTrajectory& t = ok ? r.trajectory : input;
-  json metrics = metricsToJson(adapters::computeMetrics(t, rho, true_world));
+  json metrics = metricsToJson(evaluation::computeMetrics(t, rho, true_world));
   metrics["refine_time_s"] = refine_s;
   metrics["iterations"] = r.iterations;
   metrics["validated"] = ok;

@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "command.h"
-#include "ompl_kino_ro/world/scene_generators.h"
-#include "ompl_kino_ro/world/scene_io.h"
+#include "ompl_kino_ro/scenes/scene_generators.h"
+#include "ompl_kino_ro/scenes/scene_io.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
@@ -41,31 +41,31 @@ int runScene(const Args& a) {
   if (a.has("list-params")) {
     const std::string type = a.require("type");
     try {
-      for (const auto& [k, v] : world::defaultParameters(type)) std::printf("%s = %g\n", k.c_str(), v);
+      for (const auto& [k, v] : scenes::defaultParameters(type)) std::printf("%s = %g\n", k.c_str(), v);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }
     return 0;
   }
   const std::string out = a.require("out");
-  world::Scene scene;
+  scenes::Scene scene;
   if (a.has("from")) {
     if (a.has("type") || a.has("set")) throw UsageError("--from cannot be combined with --type or --set");
-    world::MapLoadOptions o;
+    scenes::MapLoadOptions o;
     o.pcd_resolution = a.getDouble("pcd-resolution", o.pcd_resolution);
-    scene = world::loadSceneFile(a.require("from"), o);
+    scene = scenes::loadSceneFile(a.require("from"), o);
   } else {
     const std::string type = a.require("type");
     const long seed = a.getInt("seed", 1);
     if (seed < 0) throw UsageError("--seed must be >= 0");
     try {
-      scene = world::makeScene(type, static_cast<unsigned long>(seed),
-                               a.has("set") ? parseOverrides(a.get("set", "")) : std::map<std::string, double>{});
+      scene = scenes::makeScene(type, static_cast<unsigned long>(seed),
+                                a.has("set") ? parseOverrides(a.get("set", "")) : std::map<std::string, double>{});
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }
   }
-  world::saveSceneJson(scene, out);
+  scenes::saveSceneJson(scene, out);
   std::printf("scene %s (seed %lu): %zu obstacles, bounds [%g, %g, %g] - [%g, %g, %g] m", scene.name.c_str(),
               scene.seed, scene.obstacles.size(), scene.bounds.min.x(), scene.bounds.min.y(), scene.bounds.min.z(),
               scene.bounds.max.x(), scene.bounds.max.y(), scene.bounds.max.z());

@@ -22,7 +22,7 @@ int runSteer(const Args& a) {
                            triple(a, "from-acc", {0, 0, 0}));
   dynamics::KinoState to(triple(a, "to", {10, 5, 2}), triple(a, "to-vel", {2, 0, 0}), triple(a, "to-acc", {0, 0, 0}));
   dynamics::SteerOptions o;
-  o.rho = a.getDouble("rho", 50.0);
+  o.rho = a.getDouble("rho", dynamics::kDefaultRho);
   if (!(o.rho > 0)) throw UsageError("--rho must be > 0");
   const std::string v = a.get("variant", "full");
   if (v == "full")

@@ -25,7 +25,7 @@ json trajectoryToJson(const core::PiecewiseTrajectory& t) {
   return {{"segments", segs}};
 }
 
-json metricsToJson(const adapters::TrajectoryMetrics& m) {
+json metricsToJson(const evaluation::TrajectoryMetrics& m) {
   return {{"cost", m.cost},         {"cost_over_rho", m.cost_over_rho}, {"duration_s", m.duration_s},
           {"length_m", m.length_m}, {"jerk_integral", m.jerk_integral}, {"max_speed", m.max_speed},
           {"max_acc", m.max_acc},   {"max_jerk", m.max_jerk},           {"min_clearance_m", m.min_clearance_m}};

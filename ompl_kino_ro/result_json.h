@@ -7,7 +7,7 @@
 
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
-#include "ompl_kino_ro/ompl/trajectory_metrics.h"
+#include "ompl_kino_ro/evaluation/trajectory_metrics.h"
 
 namespace ompl_kino_ro::cli {
 
@@ -16,7 +16,7 @@ nlohmann::json trajectoryToJson(const core::PiecewiseTrajectory& t);
 
 /// The CONTRACT.md metric keys of a trajectory (cost, cost_over_rho, duration_s, length_m,
 /// jerk_integral, max_speed, max_acc, max_jerk, min_clearance_m).
-nlohmann::json metricsToJson(const adapters::TrajectoryMetrics& m);
+nlohmann::json metricsToJson(const evaluation::TrajectoryMetrics& m);
 
 nlohmann::json limitsToJson(const dynamics::DynamicLimits& l);
 nlohmann::json vec3(const Eigen::Vector3d& v);

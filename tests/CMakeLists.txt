@@ -1,8 +1,11 @@
 find_package(GTest REQUIRED)
+# The scene tests write OctoMap files with liboctomap to check our own decoder against it.
+find_package(octomap REQUIRED)
 include(GoogleTest)
 
-# One test executable per layer: tests/<layer>/*.cpp, linked with that layer and those below it.
-foreach(_layer core dynamics sim world optimization ompl planners)
+# One test executable per layer: tests/<layer>/*.cpp, linked with that layer and those below it; the
+# layers above collision also link scenes (their tests plan in generated scenes).
+foreach(_layer core dynamics sim collision scenes optimization evaluation adapters planners)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_layer}/*.cpp)
   if(_srcs)
     add_executable(test_${_layer} ${_srcs})
@@ -11,6 +14,12 @@ foreach(_layer core dynamics sim world optimization ompl planners)
     target_compile_definitions(test_${_layer} PRIVATE
       OKR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OKR_BINARY_DIR="${PROJECT_BINARY_DIR}")
     okr_apply_warnings(test_${_layer})
+    if(_layer MATCHES "^(optimization|evaluation)$")
+      okr_link_layers(test_${_layer} scenes)
+    endif()
+    if(_layer STREQUAL "scenes")
+      target_link_libraries(test_scenes PRIVATE octomap)
+    endif()
     gtest_discover_tests(test_${_layer} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${_layer})
   endif()
 endforeach()

@@ -22,8 +22,8 @@
 #include "../../tests/optimization/independent_check.h"
 #include "ompl_kino_ro/optimization/base1_homotopy.h"
 #include "ompl_kino_ro/optimization/base2_fixed_waypoints.h"
-#include "ompl_kino_ro/optimization/refiner.h"
-#include "ompl_kino_ro/world/scene_generators.h"
+#include "ompl_kino_ro/optimization/proposed_refiner.h"
+#include "ompl_kino_ro/scenes/scene_generators.h"
 
 namespace {
 
@@ -46,11 +46,9 @@ struct Trial {
   std::string status;
 };
 
-using RefineFn = std::function<optimization::RefineResult(const core::PiecewiseTrajectory&)>;
-
-Trial evaluate(const RefineFn& refine, const world::World& w, const core::PiecewiseTrajectory& in,
-               const dynamics::DynamicLimits& limits) {
-  const optimization::RefineResult r = refine(in);
+Trial evaluate(const optimization::TrajectoryRefiner& refiner, const collision::World& w,
+               const core::PiecewiseTrajectory& in, const dynamics::DynamicLimits& limits) {
+  const optimization::RefineResult r = refiner.refine(in);
   Trial t;
   t.success = r.success;
   t.time_ms = 1e3 * r.time_s;
@@ -76,7 +74,7 @@ Trial evaluate(const RefineFn& refine, const world::World& w, const core::Piecew
   return t;
 }
 
-double paramOr(const world::Scene& s, const std::string& key, double fallback) {
+double paramOr(const scenes::Scene& s, const std::string& key, double fallback) {
   const auto it = s.parameters.find(key);
   return it == s.parameters.end() ? fallback : it->second;
 }
@@ -104,14 +102,12 @@ int main(int argc, char** argv) try {
   out["front_end_segment_m"] = {fo.min_segment_m, fo.max_segment_m};
   const char* names[3] = {"Proposed", "Base 1", "Base 2"};
   for (const std::string& type : args.list("scenes")) {
-    const world::Scene scene = world::makeScene(type, seed);
-    const std::shared_ptr<const world::World> w = world::buildWorld(scene);
-    const optimization::Refiner proposed(w, limits, rho);
+    const scenes::Scene scene = scenes::makeScene(type, seed);
+    const std::shared_ptr<const collision::World> w = scenes::buildWorld(scene);
+    const optimization::ProposedRefiner proposed(w, limits, rho);
     const optimization::Base1Refiner base1(w, limits, rho);
     const optimization::Base2Refiner base2(w, limits, rho);
-    const RefineFn fns[3] = {[&](const core::PiecewiseTrajectory& t) { return proposed.refine(t); },
-                             [&](const core::PiecewiseTrajectory& t) { return base1.refine(t); },
-                             [&](const core::PiecewiseTrajectory& t) { return base2.refine(t); }};
+    const optimization::TrajectoryRefiner* refiners[3] = {&proposed, &base1, &base2};
     // Starts and goals as in the front-end benchmark (notes §10.2): b ~ U(-range, range) shifts both in x.
     const double range = paramOr(scene, "start_goal.offset_range", 1.0);
     const Eigen::Vector3d s0(paramOr(scene, "start_goal.start_x", scene.start.x()),
@@ -137,7 +133,7 @@ int main(int argc, char** argv) try {
     }
     std::vector<Trial> trials[3];
     for (const auto& in : inputs)
-      for (int m = 0; m < 3; ++m) trials[m].push_back(evaluate(fns[m], *w, in, limits));
+      for (int m = 0; m < 3; ++m) trials[m].push_back(evaluate(*refiners[m], *w, in, limits));
 
     std::printf("\n== %s (seed %lu): %zu front-ends (of %d attempts), mean %.1f segments, length %.1f m, ∫j² %.1f\n",
                 type.c_str(), seed, inputs.size(), attempts, okr_test::summarize(input_segments).mean,

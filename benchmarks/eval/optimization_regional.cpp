@@ -20,7 +20,7 @@
 #include "../../tests/optimization/eval_support.h"
 #include "../../tests/optimization/independent_check.h"
 #include "ompl_kino_ro/optimization/regional_optimizer.h"
-#include "ompl_kino_ro/world/scene_generators.h"
+#include "ompl_kino_ro/scenes/scene_generators.h"
 
 namespace {
 
@@ -38,8 +38,8 @@ struct SceneReport {
 
 SceneReport run(const std::string& type, unsigned long seed, int count, const optimization::RegionalOptimizerOptions& o,
                 bool worth_only) {
-  const world::Scene scene = world::makeScene(type, seed);
-  const std::shared_ptr<const world::World> w = world::buildWorld(scene);
+  const scenes::Scene scene = scenes::makeScene(type, seed);
+  const std::shared_ptr<const collision::World> w = scenes::buildWorld(scene);
   const dynamics::DynamicLimits limits;
   okr_test::HarvestOptions ho;
   ho.limits = limits;
@@ -47,7 +47,7 @@ SceneReport run(const std::string& type, unsigned long seed, int count, const op
   std::mt19937_64 rng(seed * 7919u + 13u);
   const std::vector<okr_test::HarvestedEdge> edges = okr_test::harvestEdges(w, rng, count, ho);
   const optimization::RegionalOptimizer ro(w, limits, ho.rho, o);
-  const world::TrajectoryChecker checker(w);
+  const collision::TrajectoryChecker checker(w);
 
   SceneReport rep;
   rep.scene = type;

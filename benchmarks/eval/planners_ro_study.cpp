@@ -2,7 +2,7 @@
 // off on the same worlds, one run. Prints per scene: success (exact and independently validated),
 // median / mean first-solution time, median cost/ρ (first and final), steer calls per sample, RO
 // calls, successes and time, and validation failures (every exact solution is re-checked here with
-// adapters::TrajectoryValidator); optionally writes every trial to JSON. Planner parameters can be
+// evaluation::TrajectoryValidator); optionally writes every trial to JSON. Planner parameters can be
 // overridden with --set (e.g. --set ro_time_fraction=1), scene parameters with --scene-set. Also a
 // convergence table: trials solved and median best tree cost/ρ at checkpoints (from OMPL's
 // intermediate-solution callback). A program, not a unit test.
@@ -26,12 +26,12 @@
 #include <utility>
 #include <vector>
 
-#include "ompl_kino_ro/ompl/kino_setup.h"
-#include "ompl_kino_ro/ompl/time_jerk_objective.h"
-#include "ompl_kino_ro/ompl/trajectory_path.h"
-#include "ompl_kino_ro/ompl/trajectory_validator.h"
+#include "ompl_kino_ro/adapters/kino_setup.h"
+#include "ompl_kino_ro/adapters/time_jerk_objective.h"
+#include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/evaluation/trajectory_validator.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
-#include "ompl_kino_ro/world/scene_generators.h"
+#include "ompl_kino_ro/scenes/scene_generators.h"
 
 using namespace ompl_kino_ro;
 namespace ob = ompl::base;
@@ -81,7 +81,7 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-Trial runTrial(const world::Scene& scene, const std::shared_ptr<world::World>& world, bool ro, unsigned long seed,
+Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::World>& world, bool ro, unsigned long seed,
                double time_s, bool refine, const std::vector<std::pair<std::string, std::string>>& params) {
   Trial t;
   t.scene = scene.name;
@@ -124,11 +124,11 @@ Trial runTrial(const world::Scene& scene, const std::shared_ptr<world::World>& w
   if (t.exact) {
     // Re-validate here too (the planner already did): limits, FCL at <= 1 ms / 1 mm, ends.
     auto path = ss->trajectoryPath();
-    const adapters::TrajectoryValidator v(world, ss->limits());
+    const evaluation::TrajectoryValidator v(world, ss->limits());
     const auto report = v.validate(path->trajectory(), ss->startState(), ss->goalState());
     t.validated = report.valid && path->check();
     t.message = report.message;
-    t.final_cost = adapters::trajectoryCost(path->trajectory(), ss->rho()) / ss->rho();
+    t.final_cost = dynamics::trajectoryCost(path->trajectory(), ss->rho()) / ss->rho();
   }
   return t;
 }
@@ -210,8 +210,8 @@ int main(int argc, char** argv) try {
     std::vector<Trial> rows;
     for (int k = 0; k < trials; ++k) {
       const unsigned long seed = first_seed + static_cast<unsigned long>(k);
-      const world::Scene scene = world::makeScene(type, seed, scene_overrides);
-      const auto world = world::buildWorld(scene);
+      const scenes::Scene scene = scenes::makeScene(type, seed, scene_overrides);
+      const auto world = scenes::buildWorld(scene);
       for (const bool ro : {true, false}) rows.push_back(runTrial(scene, world, ro, seed, time_s, refine, params));
     }
     for (const bool ro : {true, false}) {

@@ -12,18 +12,18 @@
 
 #include "../../tests/optimization/edge_harvest.h"
 #include "ompl_kino_ro/optimization/regional_optimizer.h"
-#include "ompl_kino_ro/world/scene_generators.h"
+#include "ompl_kino_ro/scenes/scene_generators.h"
 
 namespace {
 
 using namespace ompl_kino_ro;
 
 struct Fixture {
-  std::shared_ptr<const world::World> world;
+  std::shared_ptr<const collision::World> world;
   std::vector<okr_test::HarvestedEdge> all, repairable;
   std::unique_ptr<optimization::RegionalOptimizer> ro;
   Fixture() {
-    world = world::buildWorld(world::makeScene("forest", 1));
+    world = scenes::buildWorld(scenes::makeScene("forest", 1));
     std::mt19937_64 rng(7919u + 13u);
     all = okr_test::harvestEdges(world, rng, 200);
     ro = std::make_unique<optimization::RegionalOptimizer>(world, dynamics::DynamicLimits{}, 50.0);

@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <string>
 
-#include "ompl_kino_ro/ompl/kino_benchmark.h"
+#include "ompl_kino_ro/adapters/kino_benchmark.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
-#include "ompl_kino_ro/world/scene_generators.h"
+#include "ompl_kino_ro/scenes/scene_generators.h"
 
 using namespace ompl_kino_ro;
 
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const world::Scene scene = world::makeScene(scene_name, seed);
+  const scenes::Scene scene = scenes::makeScene(scene_name, seed);
   auto ss = adapters::makeSetup(scene);
   adapters::KinoBenchmark b(*ss, "krrtstar_vs_native_" + scene_name);
   const auto& si = ss->getSpaceInformation();

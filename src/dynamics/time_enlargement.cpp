@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
+
 namespace ompl_kino_ro::dynamics {
 
 bool enlargeUntilFeasible(const KinoState& from, const KinoState& to, const SteerOptions& steer_options,
@@ -17,7 +19,7 @@ bool enlargeUntilFeasible(const KinoState& from, const KinoState& to, const Stee
       result.segment = s;
       result.duration = T;
       result.jerk_energy = s.jerkIntegral();
-      result.cost = steer_options.rho * T + 0.5 * result.jerk_energy;
+      result.cost = segmentCost(s, steer_options.rho);
       return true;
     }
   }

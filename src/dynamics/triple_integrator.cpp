@@ -2,6 +2,10 @@
 
 namespace ompl_kino_ro::dynamics {
 
+bool statesClose(const KinoState& x, const KinoState& y, double tolerance) {
+  return (x.p - y.p).norm() <= tolerance && (x.v - y.v).norm() <= tolerance && (x.a - y.a).norm() <= tolerance;
+}
+
 KinoState propagate(const KinoState& x, const Eigen::Vector3d& j, double dt) {
   // Exact solution of p''' = j (constant): Taylor series terminates at dt³.
   const double dt2 = dt * dt, dt3 = dt2 * dt;

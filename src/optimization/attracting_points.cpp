@@ -1,4 +1,4 @@
-#include "ompl_kino_ro/optimization/attracting_points.h"
+#include "optimization/attracting_points.h"
 
 #include <algorithm>
 

@@ -3,13 +3,13 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "ompl_kino_ro/optimization/solve_loop.h"
 #include "ompl_kino_ro/optimization/spline_qp.h"
+#include "optimization/refine_support.h"
 
 namespace ompl_kino_ro::optimization {
 
-Base1Refiner::Base1Refiner(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits, double rho,
-                           const Base1Options& options)
+Base1Refiner::Base1Refiner(std::shared_ptr<const collision::World> world, const dynamics::DynamicLimits& limits,
+                           double rho, const Base1Options& options)
     : world_(std::move(world)),
       checker_((checkRefinerArguments("Base1Refiner", world_, limits, rho, 1, options.enlarge_factor,
                                       options.max_enlargements),
@@ -19,6 +19,8 @@ Base1Refiner::Base1Refiner(std::shared_ptr<const world::World> world, const dyna
   if (!(options.w_first > 0.0 && options.w_first < 100.0) || !(options.w_step > 0.0))
     throw std::invalid_argument("Base1Refiner: need 0 < w_first < 100 and w_step > 0");
 }
+
+std::string Base1Refiner::name() const { return options_.include_identity ? "Base1_ref" : "Base1"; }
 
 RefineResult Base1Refiner::refine(const core::PiecewiseTrajectory& front_end) const {
   const auto t0 = std::chrono::steady_clock::now();
@@ -39,7 +41,7 @@ RefineResult Base1Refiner::refine(const core::PiecewiseTrajectory& front_end) co
       qp.setWeights({100.0 - w, w, 0.0});
       const SolveLoopResult r =
           solveUntilFeasible(qp, checker_, limits_, loop, candidate,
-                             [](const core::PiecewiseTrajectory&, const std::vector<world::CollisionInterval>&,
+                             [](const core::PiecewiseTrajectory&, const std::vector<collision::CollisionInterval>&,
                                 SplineQP&) { return false; });  // no obstacle information
       result.iterations += r.iterations;
       if (r.status == SolveLoopStatus::kFeasible) {

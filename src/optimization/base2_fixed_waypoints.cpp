@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "ompl_kino_ro/optimization/solve_loop.h"
 #include "ompl_kino_ro/optimization/spline_qp.h"
+#include "optimization/refine_support.h"
 
 namespace ompl_kino_ro::optimization {
 namespace {
@@ -19,8 +19,8 @@ struct Span {
 
 }  // namespace
 
-Base2Refiner::Base2Refiner(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits, double rho,
-                           const Base2Options& options)
+Base2Refiner::Base2Refiner(std::shared_ptr<const collision::World> world, const dynamics::DynamicLimits& limits,
+                           double rho, const Base2Options& options)
     : world_(std::move(world)),
       checker_((checkRefinerArguments("Base2Refiner", world_, limits, rho, options.max_iterations,
                                       options.enlarge_factor, options.max_enlargements),
@@ -29,6 +29,8 @@ Base2Refiner::Base2Refiner(std::shared_ptr<const world::World> world, const dyna
       options_(options) {
   if (!(options.min_piece_s > 0.0)) throw std::invalid_argument("Base2Refiner: min_piece_s must be > 0");
 }
+
+std::string Base2Refiner::name() const { return "Base2"; }
 
 RefineResult Base2Refiner::refine(const core::PiecewiseTrajectory& front_end) const {
   const auto t0 = std::chrono::steady_clock::now();
@@ -58,8 +60,8 @@ RefineResult Base2Refiner::refine(const core::PiecewiseTrajectory& front_end) co
       const SolveLoopResult r =
           solveUntilFeasible(qp, checker_, limits_, loop, candidate,
                              [&](const core::PiecewiseTrajectory& traj,
-                                 const std::vector<world::CollisionInterval>& intervals, SplineQP&) {
-                               for (const world::CollisionInterval& c : intervals) {
+                                 const std::vector<collision::CollisionInterval>& intervals, SplineQP&) {
+                               for (const collision::CollisionInterval& c : intervals) {
                                  const std::size_t a = traj.locate(c.t_entry).first, b = traj.locate(c.t_exit).first;
                                  for (std::size_t k = a; k <= b; ++k) split[k] = 1;
                                }

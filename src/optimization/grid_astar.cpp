@@ -1,4 +1,5 @@
 #include "ompl_kino_ro/optimization/grid_astar.h"
+#include "core/grid_index.h"
 
 #include <algorithm>
 #include <array>
@@ -39,7 +40,7 @@ float octile(int dx, int dy, int dz) {
 
 }  // namespace
 
-GridAstarResult gridAstar(const world::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+GridAstarResult gridAstar(const collision::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                           const GridAstarOptions& options) {
   if (!start.allFinite() || !goal.allFinite()) throw std::invalid_argument("gridAstar: non-finite start or goal");
   GridAstarResult result;
@@ -74,7 +75,8 @@ GridAstarResult gridAstar(const world::World& world, const Eigen::Vector3d& star
     w.generation = 1;
   }
   const std::uint32_t gen = w.generation;
-  auto index = [&](int x, int y, int z) { return (static_cast<std::int32_t>(z) * n[1] + y) * n[0] + x; };
+  const core::GridIndex<std::int32_t> lattice(n[0], n[1], n[2]);
+  auto index = [&](int x, int y, int z) { return lattice.index(x, y, z); };
   auto touch = [&](std::int32_t c) {
     if (w.stamp[static_cast<std::size_t>(c)] != gen) {
       w.stamp[static_cast<std::size_t>(c)] = gen;
@@ -111,13 +113,15 @@ GridAstarResult gridAstar(const world::World& world, const Eigen::Vector3d& star
     // generated cells are never expanded, and the free test dominates the cost).
     if (!(fc & kChecked)) {
       fc |= kChecked;
-      const int cx = c % n[0], cy = (c / n[0]) % n[1], cz = c / (n[0] * n[1]);
+      std::int32_t cx, cy, cz;
+      lattice.cell(c, cx, cy, cz);
       const Eigen::Vector3d q = point(cx, cy, cz);
       if (world.isFree(q) && (options.min_clearance_m <= 0.0 || world.clearance(q) >= options.min_clearance_m))
         fc |= kFree;
     }
     if (!(fc & kFree)) continue;
-    const int x = c % n[0], y = (c / n[0]) % n[1], z = c / (n[0] * n[1]);
+    std::int32_t x, y, z;
+    lattice.cell(c, x, y, z);
     if (std::abs(x - gi[0]) <= 1 && std::abs(y - gi[1]) <= 1 && std::abs(z - gi[2]) <= 1) {
       reached = c;
       break;
@@ -132,7 +136,7 @@ GridAstarResult gridAstar(const world::World& world, const Eigen::Vector3d& star
         for (int dx = -1; dx <= 1; ++dx) {
           if (dx == 0 && dy == 0 && dz == 0) continue;
           const int nx = x + dx, ny = y + dy, nz = z + dz;
-          if (nx < 0 || ny < 0 || nz < 0 || nx >= n[0] || ny >= n[1] || nz >= n[2]) continue;
+          if (!lattice.contains(nx, ny, nz)) continue;
           const std::int32_t nc = index(nx, ny, nz);
           touch(nc);
           std::uint8_t& fn = w.flags[static_cast<std::size_t>(nc)];

@@ -2,12 +2,12 @@
 
 namespace ompl_kino_ro::optimization {
 
-bool worthOptimizing(const core::PolySegment& edge, const std::vector<world::CollisionInterval>& collisions,
+bool worthOptimizing(const core::PolySegment& edge, const std::vector<collision::CollisionInterval>& collisions,
                      const NeedOptimizeOptions& o) {
   if (collisions.empty()) return false;
   if (o.require_single_interval && collisions.size() != 1) return false;
   double colliding_s = 0.0;
-  for (const world::CollisionInterval& c : collisions) {
+  for (const collision::CollisionInterval& c : collisions) {
     if (o.require_exit && !c.exits) return false;
     if (o.reject_out_of_bounds && c.out_of_bounds) return false;
     colliding_s += c.t_exit - c.t_entry;

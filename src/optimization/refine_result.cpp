@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "optimization/refine_support.h"
+
 namespace ompl_kino_ro::optimization {
 
 const char* toString(RefineStatus s) {
@@ -34,7 +36,7 @@ RefineStatus checkRefineInput(const core::PiecewiseTrajectory& t) {
   return RefineStatus::kSuccess;
 }
 
-void checkRefinerArguments(const char* who, const std::shared_ptr<const world::World>& world,
+void checkRefinerArguments(const char* who, const std::shared_ptr<const collision::World>& world,
                            const dynamics::DynamicLimits& limits, double rho, int max_iterations, double enlarge_factor,
                            int max_enlargements) {
   const std::string name(who);

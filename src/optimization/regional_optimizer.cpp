@@ -4,8 +4,10 @@
 #include <stdexcept>
 
 #include "ompl_kino_ro/dynamics/derivative_limits.h"
-#include "ompl_kino_ro/optimization/attracting_points.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
 #include "ompl_kino_ro/optimization/spline_qp.h"
+#include "optimization/attracting_points.h"
+#include "optimization/solve_loop.h"
 
 namespace ompl_kino_ro::optimization {
 namespace {
@@ -39,8 +41,9 @@ const char* toString(RegionalStatus s) {
   return "unknown";
 }
 
-RegionalOptimizer::RegionalOptimizer(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits,
-                                     double rho, const RegionalOptimizerOptions& options)
+RegionalOptimizer::RegionalOptimizer(std::shared_ptr<const collision::World> world,
+                                     const dynamics::DynamicLimits& limits, double rho,
+                                     const RegionalOptimizerOptions& options)
     : world_(std::move(world)),
       checker_(world_ ? world_ : throw std::invalid_argument("RegionalOptimizer: null world")),
       limits_(limits),
@@ -57,12 +60,10 @@ RegionalOptimizer::RegionalOptimizer(std::shared_ptr<const world::World> world, 
         "enlarge_factor > 1, max_enlargements >= 0, lambda_resemblance > 0, other weights >= 0");
 }
 
-double RegionalOptimizer::cost(const core::PiecewiseTrajectory& t) const {
-  return rho_ * t.duration() + 0.5 * t.jerkIntegral();
-}
+double RegionalOptimizer::cost(const core::PiecewiseTrajectory& t) const { return dynamics::trajectoryCost(t, rho_); }
 
 RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
-                                           const std::vector<world::CollisionInterval>& collisions) const {
+                                           const std::vector<collision::CollisionInterval>& collisions) const {
   RegionalResult result;
   if (!edge.isFinite()) return result;  // kInvalidInput
   const RegionalOptimizerOptions& o = options_;
@@ -95,9 +96,9 @@ RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
 
   // §7.5: one attracting point per collision interval of `traj` (global times), on every piece
   // its padded window touches.
-  auto addPoints = [&](const auto& position_at, const std::vector<world::CollisionInterval>& intervals) {
+  auto addPoints = [&](const auto& position_at, const std::vector<collision::CollisionInterval>& intervals) {
     PointsOutcome out;
-    for (const world::CollisionInterval& c : intervals) {
+    for (const collision::CollisionInterval& c : intervals) {
       if (!c.exits) {
         out.ends_in_collision = true;
         return out;
@@ -141,15 +142,15 @@ RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
   loop.enlarge_factor = o.enlarge_factor;
   loop.max_enlargements = o.max_enlargements;
   bool ends_in_collision = false;
-  const SolveLoopResult r = solveUntilFeasible(qp, checker_, limits_, loop, result.trajectory,
-                                               [&](const core::PiecewiseTrajectory& candidate,
-                                                   const std::vector<world::CollisionInterval>& intervals, SplineQP&) {
-                                                 const PointsOutcome next = addPoints(
-                                                     [&](double t) { return candidate.position(t); }, intervals);
-                                                 result.astar_failures += next.astar_failures;
-                                                 ends_in_collision = next.ends_in_collision;
-                                                 return next.added > 0;
-                                               });
+  const SolveLoopResult r = solveUntilFeasible(
+      qp, checker_, limits_, loop, result.trajectory,
+      [&](const core::PiecewiseTrajectory& candidate, const std::vector<collision::CollisionInterval>& intervals,
+          SplineQP&) {
+        const PointsOutcome next = addPoints([&](double t) { return candidate.position(t); }, intervals);
+        result.astar_failures += next.astar_failures;
+        ends_in_collision = next.ends_in_collision;
+        return next.added > 0;
+      });
   result.iterations = r.iterations;
   result.enlargements = r.enlargements;
   result.attracting_points = static_cast<int>(qp.attractingPoints().size());

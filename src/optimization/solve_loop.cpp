@@ -1,4 +1,4 @@
-#include "ompl_kino_ro/optimization/solve_loop.h"
+#include "optimization/solve_loop.h"
 
 namespace ompl_kino_ro::optimization {
 

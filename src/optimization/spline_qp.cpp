@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "ompl_kino_ro/optimization/block_tridiagonal.h"
-#include "ompl_kino_ro/optimization/quintic_hermite.h"
+#include "optimization/block_tridiagonal.h"
+#include "optimization/quintic_hermite.h"
 
 namespace ompl_kino_ro::optimization {
 namespace {

@@ -1,15 +1,21 @@
-#include "ompl_kino_ro/planners/edge_connector.h"
+#include "planners/edge_connector.h"
 
 #include <limits>
 
 #include "ompl_kino_ro/dynamics/derivative_limits.h"
 #include "ompl_kino_ro/dynamics/time_enlargement.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
 
 #include "ompl_kino_ro/optimization/regional_optimizer.h"
 
 namespace ompl_kino_ro::planners {
 
-EdgeConnector::EdgeConnector(std::shared_ptr<const world::World> world, const EdgeOptions& options, bool regional)
+namespace {
+// An optimized edge must start and end at the colliding edge's states to this tolerance (m, m/s, m/s²).
+constexpr double kEndStateTolerance = 1e-6;
+}  // namespace
+
+EdgeConnector::EdgeConnector(std::shared_ptr<const collision::World> world, const EdgeOptions& options, bool regional)
     : world_(std::move(world)), options_(options), checker_(world_) {
   if (regional) {
     optimization::RegionalOptimizerOptions ro;
@@ -68,14 +74,14 @@ bool EdgeConnector::mayOptimize(const core::PolySegment& colliding) const {
 bool EdgeConnector::regionalConnect(const core::PolySegment& colliding, Edge& out) {
   if (!mayOptimize(colliding)) return false;
   ++counters_.collision_checks;
-  const std::vector<world::CollisionInterval> collisions = checker_.collisionIntervals(colliding);
+  const std::vector<collision::CollisionInterval> collisions = checker_.collisionIntervals(colliding);
   if (collisions.empty() || !optimization::worthOptimizing(colliding, collisions)) return false;
   ++counters_.ro_calls;
   const optimization::RegionalResult res = optimizer_->optimize(colliding, collisions);
   if (!res.success || res.trajectory.empty()) return false;
   // The optimizer's own checks are not trusted blindly: same ends, then the tests of a direct edge.
   const auto same = [](const dynamics::KinoState& x, const dynamics::KinoState& y) {
-    return (x.p - y.p).norm() < 1e-6 && (x.v - y.v).norm() < 1e-6 && (x.a - y.a).norm() < 1e-6;
+    return dynamics::statesClose(x, y, kEndStateTolerance);
   };
   const auto& first = res.trajectory.segments().front();
   const auto& last = res.trajectory.segments().back();
@@ -86,7 +92,7 @@ bool EdgeConnector::regionalConnect(const core::PolySegment& colliding, Edge& ou
   ++counters_.collision_checks;
   if (!checker_.isFree(res.trajectory)) return false;
   out.trajectory = res.trajectory;
-  out.cost = options_.rho * res.trajectory.duration() + 0.5 * res.trajectory.jerkIntegral();
+  out.cost = dynamics::trajectoryCost(res.trajectory, options_.rho);
   out.regional = true;
   ++counters_.ro_successes;
   return true;

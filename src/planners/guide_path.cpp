@@ -1,4 +1,4 @@
-#include "ompl_kino_ro/planners/guide_path.h"
+#include "planners/guide_path.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,23 +8,31 @@
 #include <queue>
 #include <stdexcept>
 
+#include "core/grid_index.h"
+
 namespace ompl_kino_ro::planners {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
+Eigen::Vector3i cellsPerAxis(const Eigen::Vector3d& extent, double h) {
+  Eigen::Vector3i dims;
+  for (int k = 0; k < 3; ++k) dims[k] = std::max(1, static_cast<int>(std::ceil(extent[k] / h)));
+  return dims;
+}
+
 // The coarse grid and its lazily evaluated passability (0 unknown, 1 passable, 2 blocked).
 class GuideGrid {
  public:
-  GuideGrid(const world::World& world, double h, double min_clearance)
-      : world_(world), h_(h), min_clearance_(min_clearance), origin_(world.bounds().min) {
-    const Eigen::Vector3d extent = world.bounds().size();
-    std::size_t total = 1;
-    for (int k = 0; k < 3; ++k) {
-      dims_[k] = std::max(1, static_cast<int>(std::ceil(extent[k] / h)));
-      total *= static_cast<std::size_t>(dims_[k]);
-    }
+  GuideGrid(const collision::World& world, double h, double min_clearance)
+      : world_(world),
+        h_(h),
+        min_clearance_(min_clearance),
+        origin_(world.bounds().min),
+        dims_(cellsPerAxis(world.bounds().size(), h)),
+        index_(dims_.x(), dims_.y(), dims_.z()) {
+    const std::size_t total = index_.size();
     if (total > 50'000'000) throw std::invalid_argument("findGuidePath: grid too large; use a larger cell size");
     state_.assign(total, 0);
   }
@@ -36,14 +44,11 @@ class GuideGrid {
       c[k] = std::clamp(static_cast<int>(std::floor((p[k] - origin_[k]) / h_)), 0, dims_[k] - 1);
     return c;
   }
-  std::size_t index(const Eigen::Vector3i& c) const {
-    return (static_cast<std::size_t>(c.z()) * dims_.y() + c.y()) * dims_.x() + c.x();
-  }
+  std::size_t index(const Eigen::Vector3i& c) const { return index_.index(c.x(), c.y(), c.z()); }
   Eigen::Vector3i cell(std::size_t i) const {
-    const int x = static_cast<int>(i % dims_.x());
-    const int y = static_cast<int>((i / dims_.x()) % dims_.y());
-    const int z = static_cast<int>(i / (static_cast<std::size_t>(dims_.x()) * dims_.y()));
-    return {x, y, z};
+    std::size_t x, y, z;
+    index_.cell(i, x, y, z);
+    return {static_cast<int>(x), static_cast<int>(y), static_cast<int>(z)};
   }
   Eigen::Vector3d center(const Eigen::Vector3i& c) const {
     return origin_ + (c.cast<double>().array() + 0.5).matrix() * h_;
@@ -70,10 +75,11 @@ class GuideGrid {
   }
 
  private:
-  const world::World& world_;
+  const collision::World& world_;
   double h_, min_clearance_;
   Eigen::Vector3d origin_;
   Eigen::Vector3i dims_;
+  core::GridIndex<std::size_t> index_;
   std::vector<std::uint8_t> state_;
 };
 
@@ -83,7 +89,7 @@ namespace {
 
 // One weighted A* on the grid whose cells are passable above `min_clearance`; the time limit counts
 // from t0 (shared by both passes of findGuidePath).
-GuideResult searchGuide(const world::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+GuideResult searchGuide(const collision::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                         const GuideOptions& options, double min_clearance, Clock::time_point t0) {
   GuideResult result;
   GuideGrid grid(world, options.cell_size_m, min_clearance);
@@ -158,7 +164,7 @@ GuideResult searchGuide(const world::World& world, const Eigen::Vector3d& start,
 
 }  // namespace
 
-GuideResult findGuidePath(const world::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+GuideResult findGuidePath(const collision::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                           const GuideOptions& options) {
   const auto t0 = Clock::now();
   if (!(options.cell_size_m > 0) || !(options.heuristic_weight >= 1.0))

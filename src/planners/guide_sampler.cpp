@@ -1,4 +1,4 @@
-#include "ompl_kino_ro/planners/guide_sampler.h"
+#include "planners/guide_sampler.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 namespace ompl_kino_ro::planners {
 
-GuideSampler::GuideSampler(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits,
+GuideSampler::GuideSampler(std::shared_ptr<const collision::World> world, const dynamics::DynamicLimits& limits,
                            std::vector<Eigen::Vector3d> guide, const GuideSamplerOptions& options)
     : world_(std::move(world)), limits_(limits), guide_(std::move(guide)), options_(options) {
   if (!world_) throw std::invalid_argument("GuideSampler: null world");
@@ -96,7 +96,7 @@ bool GuideSampler::sampleGuided(std::mt19937_64& rng, dynamics::KinoState& x) {
 }
 
 void GuideSampler::sampleUniform(std::mt19937_64& rng, dynamics::KinoState& x) const {
-  const world::Bounds& b = world_->bounds();
+  const collision::Bounds& b = world_->bounds();
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   for (int k = 0; k < 3; ++k) x.p[k] = b.min[k] + (b.max[k] - b.min[k]) * u01(rng);
   // Velocity uniform in the ball |v| <= v_max (rejection from the cube).

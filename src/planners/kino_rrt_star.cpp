@@ -1,6 +1,7 @@
 // KinoRRTstar: parameters, setup, clear, planner data, publishing and the final validation.
 // The search loop itself is in kino_rrt_star_search.cpp.
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -10,13 +11,18 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ompl_kino_ro/ompl/time_jerk_objective.h"
-#include "ompl_kino_ro/ompl/trajectory_path.h"
-#include "ompl_kino_ro/ompl/trajectory_validator.h"
-#include "ompl_kino_ro/ompl/triple_integrator_state_space.h"
-#include "ompl_kino_ro/ompl/world_validity_checker.h"
+#include "ompl_kino_ro/adapters/time_jerk_objective.h"
+#include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
+#include "ompl_kino_ro/adapters/world_validity_checker.h"
+#include "ompl_kino_ro/evaluation/trajectory_validator.h"
+#include "planners/edge_connector.h"
+#include "planners/guide_path.h"
+#include "planners/guide_sampler.h"
+#include "planners/kino_tree.h"
+#include "planners/position_index.h"
 
-#include "ompl_kino_ro/optimization/refiner.h"
+#include "ompl_kino_ro/optimization/proposed_refiner.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -37,7 +43,8 @@ void requireRange(double v, double lo, double hi, const char* what) {
 
 }  // namespace
 
-KinoRRTstar::KinoRRTstar(const oc::SpaceInformationPtr& si) : ob::Planner(si, "kRRTstar"), siC_(si.get()) {
+KinoRRTstar::KinoRRTstar(const oc::SpaceInformationPtr& si)
+    : ob::Planner(si, "kRRTstar"), siC_(si.get()), tree_(std::make_unique<KinoTree>()) {
   if (!si) throw ::ompl::Exception("KinoRRTstar: null SpaceInformation");
   specs_.approximateSolutions = true;
   specs_.optimizingPaths = true;
@@ -233,14 +240,14 @@ void KinoRRTstar::resolveProblemSettings() {
   std::shared_ptr<adapters::TimeJerkObjective> ours;
   if (pdef_) ours = std::dynamic_pointer_cast<adapters::TimeJerkObjective>(pdef_->getOptimizationObjective());
   // control::SST's setup() may have installed PathLength into a shared pdef: fall back to ours.
-  rho_ = rho_param_ > 0 ? rho_param_ : (ours ? ours->rho() : 50.0);
+  rho_ = rho_param_ > 0 ? rho_param_ : (ours ? ours->rho() : dynamics::kDefaultRho);
   objective_ = ours && ours->rho() == rho_ ? ours : std::make_shared<adapters::TimeJerkObjective>(si_, rho_);
 }
 
 void KinoRRTstar::freeMemory() {
-  for (TreeNode& n : tree_.nodes())
+  for (TreeNode& n : tree_->nodes())
     if (n.state) si_->freeState(n.state);
-  tree_.clear();
+  tree_->clear();
 }
 
 void KinoRRTstar::clear() {
@@ -275,7 +282,7 @@ void KinoRRTstar::clear() {
 
 void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
-  for (const TreeNode& n : tree_.nodes()) {
+  for (const TreeNode& n : tree_->nodes()) {
     if (!n.state) continue;
     if (!n.parent)
       data.addStartVertex(ob::PlannerDataVertex(n.state));
@@ -284,7 +291,7 @@ void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
     else
       data.addVertex(ob::PlannerDataVertex(n.state));
   }
-  for (const TreeNode& n : tree_.nodes())
+  for (const TreeNode& n : tree_->nodes())
     if (n.parent && n.state && n.parent->state)
       data.addEdge(ob::PlannerDataVertex(n.parent->state), ob::PlannerDataVertex(n.state), ob::PlannerDataEdge(),
                    ob::Cost(n.edge.cost));
@@ -304,16 +311,16 @@ void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
 
 bool KinoRRTstar::treeIsConsistent() const {
   const auto same = [](const dynamics::KinoState& x, const dynamics::KinoState& y) {
-    return (x.p - y.p).norm() < 1e-6 && (x.v - y.v).norm() < 1e-6 && (x.a - y.a).norm() < 1e-6;
+    return dynamics::statesClose(x, y, 1e-6);
   };
-  for (const TreeNode& n : tree_.nodes()) {
+  for (const TreeNode& n : tree_->nodes()) {
     if (!n.parent) {
       if (n.cost != 0.0) return false;
       continue;
     }
     if (std::abs(n.cost - (n.parent->cost + n.edge.cost)) > 1e-9 * std::max(1.0, n.cost)) return false;
     // The stored edge cost is the edge's own J = ρT + ½∫|j|².
-    const double J = adapters::trajectoryCost(n.edge.trajectory, rho_);
+    const double J = dynamics::trajectoryCost(n.edge.trajectory, rho_);
     if (std::abs(n.edge.cost - J) > 1e-6 * std::max(1.0, J)) return false;
     const auto& segs = n.edge.trajectory.segments();
     if (segs.empty() || !same(dynamics::stateAt(segs.front(), 0.0), n.parent->x) ||
@@ -356,7 +363,7 @@ void KinoRRTstar::publishIfImproved() {
     stats_.first_solution_time_s = elapsed();
     stats_.first_solution_cost = g->cost;
   }
-  publish(tree_.trajectoryTo(g), g->cost, false, 0.0);
+  publish(tree_->trajectoryTo(g), g->cost, false, 0.0);
   // OMPL's intermediate-solution report (specs_.canReportIntermediateSolutions): the tree states
   // from the root to the goal, in that order, and the tree cost.
   if (const auto& report = pdef_->getIntermediateSolutionCallback()) {
@@ -371,13 +378,13 @@ bool KinoRRTstar::validateAndPublish(const core::PiecewiseTrajectory& t, const T
   const auto t0 = Clock::now();
   const TreeNode* root = goal;
   while (root->parent) root = root->parent;
-  const adapters::TrajectoryValidator validator(world_, limits_);
-  const adapters::ValidationReport report = validator.validate(t, root->x, goal->x);
+  const evaluation::TrajectoryValidator validator(world_, limits_);
+  const evaluation::ValidationReport report = validator.validate(t, root->x, goal->x);
   stats_.validation_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
   stats_.validation_message = report.message;
   if (!report.valid) return false;
   pdef_->clearSolutionPaths();
-  const double J = adapters::trajectoryCost(t, rho_);
+  const double J = dynamics::trajectoryCost(t, rho_);
   publish(t, J, false, 0.0);
   solution_ = t;
   stats_.validated = true;
@@ -387,11 +394,11 @@ bool KinoRRTstar::validateAndPublish(const core::PiecewiseTrajectory& t, const T
 ob::PlannerStatus KinoRRTstar::finish() {
   TreeNode* g = bestGoal();
   if (g) {
-    front_end_ = tree_.trajectoryTo(g);
+    front_end_ = tree_->trajectoryTo(g);
     stats_.front_end_cost = g->cost;
     if (refine_) {
       const auto t0 = Clock::now();
-      const optimization::Refiner refiner(world_, limits_, rho_);
+      const optimization::ProposedRefiner refiner(world_, limits_, rho_);
       const optimization::RefineResult rr = refiner.refine(front_end_);
       stats_.refine_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
       if (rr.success && validateAndPublish(rr.trajectory, g)) {
@@ -413,7 +420,7 @@ ob::PlannerStatus KinoRRTstar::finish() {
   }
   stats_.solve_time_s = elapsed();
   if (closest_ && closest_->parent) {
-    const core::PiecewiseTrajectory t = tree_.trajectoryTo(closest_);
+    const core::PiecewiseTrajectory t = tree_->trajectoryTo(closest_);
     publish(t, closest_->cost, true, closest_distance_);
     solution_ = t;
     return ob::PlannerStatus::APPROXIMATE_SOLUTION;

@@ -7,9 +7,15 @@
 #include <chrono>
 #include <cmath>
 
-#include "ompl_kino_ro/ompl/time_jerk_objective.h"
-#include "ompl_kino_ro/ompl/triple_integrator_state_space.h"
+#include "ompl_kino_ro/adapters/time_jerk_objective.h"
+#include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "planners/edge_connector.h"
+#include "planners/guide_path.h"
+#include "planners/guide_sampler.h"
+#include "planners/kino_tree.h"
+#include "planners/position_index.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -26,7 +32,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
   ob::PlannerStatus status;
   if (!initialize(ptc, status)) return status;
 
-  while (!ptc && tree_.size() < static_cast<std::size_t>(max_tree_size_)) {
+  while (!ptc && tree_->size() < static_cast<std::size_t>(max_tree_size_)) {
     ++stats_.iterations;
     iterations_ = stats_.iterations;
     dynamics::KinoState x;
@@ -66,7 +72,7 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
   index_ =
       std::make_unique<PositionIndex>(world_->bounds(), std::max(0.5, edge_limits_.v_max * near_cost_bound_s_ / 4));
   while (const ob::State* st = pis_.nextStart()) {
-    TreeNode* r = tree_.addRoot(adapters::toKinoState(st));
+    TreeNode* r = tree_->addRoot(adapters::toKinoState(st));
     r->state = si_->cloneState(st);
     index_->insert(r->x.p, r->id);
     roots_.push_back(r);
@@ -91,7 +97,7 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
     status = ob::PlannerStatus::INVALID_GOAL;
     return false;
   }
-  tree_size_ = tree_.size();
+  tree_size_ = tree_->size();
   for (TreeNode* r : roots_) {
     noteClosest(r);
     tryConnectGoal(r);  // the direct shot
@@ -109,7 +115,7 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
                 gr.found ? "found" : "NOT found", guide_path_.size(), static_cast<unsigned>(gr.expansions), gr.time_s);
   }
   sampler_ = std::make_unique<GuideSampler>(world_, edge_limits_, guide_path_, sampler_options_);
-  for (const TreeNode& n : tree_.nodes()) sampler_->setProgress(sampler_->progressOf(n.x.p));
+  for (const TreeNode& n : tree_->nodes()) sampler_->setProgress(sampler_->progressOf(n.x.p));
   initialized_ = true;
   return true;
 }
@@ -133,12 +139,12 @@ double KinoRRTstar::costFromStartBound(const dynamics::KinoState& x) {
 }
 
 TreeNode* KinoRRTstar::insert(const dynamics::KinoState& x, TreeNode* parent, Edge edge) {
-  TreeNode* n = tree_.add(x, parent, std::move(edge));
+  TreeNode* n = tree_->add(x, parent, std::move(edge));
   n->state = si_->allocState();
   adapters::fromKinoState(x, n->state);
   index_->insert(x.p, n->id);
   if (sampler_) sampler_->setProgress(sampler_->progressOf(x.p));
-  tree_size_ = tree_.size();
+  tree_size_ = tree_->size();
   noteClosest(n);
   return n;
 }
@@ -162,7 +168,7 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
   const double R = rho_ * near_cost_bound_s_;
   candidates_.clear();
   index_->forEachNear(x.p, edge_limits_.v_max * near_cost_bound_s_, [&](std::uint32_t id) {
-    TreeNode& n = tree_.node(id);
+    TreeNode& n = tree_->node(id);
     const double lb = lowerBound(n.x, x);
     if (lb <= R && n.cost + lb < upper) candidates_.push_back({&n, lb, lb});
   });
@@ -236,7 +242,7 @@ TreeNode* KinoRRTstar::insertJunctionNodes(TreeNode* parent, Edge& edge) {
   const auto pieceEdge = [this](const core::PolySegment& s) {
     Edge e;
     e.trajectory = core::PiecewiseTrajectory({s});
-    e.cost = adapters::trajectoryCost(e.trajectory, rho_);
+    e.cost = dynamics::trajectoryCost(e.trajectory, rho_);
     e.regional = true;
     return e;
   };
@@ -265,12 +271,12 @@ bool KinoRRTstar::tryRegional(const core::PolySegment& colliding, Edge& out) {
 
 void KinoRRTstar::attachGoal(GoalTarget& g, TreeNode* parent, Edge edge) {
   if (!g.node) {
-    g.node = tree_.add(g.x, parent, std::move(edge), true);
+    g.node = tree_->add(g.x, parent, std::move(edge), true);
     g.node->state = si_->allocState();
     adapters::fromKinoState(g.x, g.node->state);
     noteClosest(g.node);
   } else {
-    tree_.reparent(g.node, parent, std::move(edge));
+    tree_->reparent(g.node, parent, std::move(edge));
   }
 }
 
@@ -300,7 +306,7 @@ void KinoRRTstar::rewire(TreeNode* node) {
   const double R = rho_ * near_cost_bound_s_;
   candidates_.clear();
   index_->forEachNear(node->x.p, edge_limits_.v_max * near_cost_bound_s_, [&](std::uint32_t id) {
-    TreeNode& n = tree_.node(id);
+    TreeNode& n = tree_->node(id);
     if (&n == node || !n.parent) return;
     const double lb = lowerBound(node->x, n.x);
     if (lb <= R && node->cost + lb < n.cost) candidates_.push_back({&n, lb, lb});
@@ -318,7 +324,7 @@ void KinoRRTstar::rewire(TreeNode* node) {
     if (!(J <= R) || !(node->cost + J < n->cost)) continue;
     Edge e;
     if (connector_->connect(node->x, n->x, e) == ConnectOutcome::kFeasible && node->cost + e.cost < n->cost)
-      tree_.reparent(n, node, std::move(e));
+      tree_->reparent(n, node, std::move(e));
   }
 }
 

@@ -1,4 +1,4 @@
-#include "ompl_kino_ro/planners/kino_tree.h"
+#include "planners/kino_tree.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "ompl_kino_ro/planners/position_index.h"
+#include "planners/position_index.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 namespace ompl_kino_ro::planners {
 
-PositionIndex::PositionIndex(const world::Bounds& bounds, double cell_size) : origin_(bounds.min) {
+PositionIndex::PositionIndex(const collision::Bounds& bounds, double cell_size) : origin_(bounds.min) {
   if (!(cell_size > 0 && std::isfinite(cell_size))) throw std::invalid_argument("PositionIndex: cell size must be > 0");
   inv_cell_ = 1.0 / cell_size;
   const Eigen::Vector3d extent = bounds.size();

@@ -13,18 +13,18 @@
 #include <random>
 #include <vector>
 
+#include "ompl_kino_ro/collision/trajectory_checker.h"
 #include "ompl_kino_ro/dynamics/bvp_steer.h"
 #include "ompl_kino_ro/dynamics/derivative_limits.h"
 #include "ompl_kino_ro/dynamics/time_enlargement.h"
 #include "ompl_kino_ro/optimization/need_optimize.h"
-#include "ompl_kino_ro/world/trajectory_checker.h"
 
 namespace okr_test {
 
 struct HarvestedEdge {
   ompl_kino_ro::dynamics::KinoState from, to;
   ompl_kino_ro::core::PolySegment edge;
-  std::vector<ompl_kino_ro::world::CollisionInterval> collisions;
+  std::vector<ompl_kino_ro::collision::CollisionInterval> collisions;
   bool worth = false;  ///< worthOptimizing(edge, collisions) with the default options
 };
 
@@ -45,11 +45,11 @@ inline Eigen::Vector3d noisyDirection(std::mt19937_64& rng, const Eigen::Vector3
 }
 
 /// Harvests `count` colliding edges (or stops after max_draws attempts).
-inline std::vector<HarvestedEdge> harvestEdges(const std::shared_ptr<const ompl_kino_ro::world::World>& world,
+inline std::vector<HarvestedEdge> harvestEdges(const std::shared_ptr<const ompl_kino_ro::collision::World>& world,
                                                std::mt19937_64& rng, int count, const HarvestOptions& o = {},
                                                long max_draws = 10'000'000) {
   using namespace ompl_kino_ro;
-  const world::TrajectoryChecker checker(world);
+  const collision::TrajectoryChecker checker(world);
   const auto& b = world->bounds();
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::normal_distribution<double> speed(o.mean_speed, o.sigma_speed);
@@ -86,7 +86,7 @@ inline std::vector<HarvestedEdge> harvestEdges(const std::shared_ptr<const ompl_
 }
 
 /// "Time enlargement only": the first of T·f^k (k = 1..steps) that is free and within the limits.
-inline bool timeEnlargementOnly(const ompl_kino_ro::world::TrajectoryChecker& checker, const HarvestedEdge& e,
+inline bool timeEnlargementOnly(const ompl_kino_ro::collision::TrajectoryChecker& checker, const HarvestedEdge& e,
                                 const ompl_kino_ro::dynamics::DynamicLimits& limits, double factor, int steps,
                                 ompl_kino_ro::core::PolySegment* result = nullptr) {
   using namespace ompl_kino_ro;

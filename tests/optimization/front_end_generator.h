@@ -21,11 +21,11 @@
 #include <random>
 #include <vector>
 
+#include "ompl_kino_ro/collision/trajectory_checker.h"
 #include "ompl_kino_ro/dynamics/bvp_steer.h"
 #include "ompl_kino_ro/dynamics/derivative_limits.h"
 #include "ompl_kino_ro/dynamics/time_enlargement.h"
 #include "ompl_kino_ro/optimization/grid_astar.h"
-#include "ompl_kino_ro/world/trajectory_checker.h"
 
 namespace okr_test {
 
@@ -42,7 +42,7 @@ struct FrontEndOptions {
 
 namespace detail {
 
-inline bool lineClear(const ompl_kino_ro::world::World& w, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+inline bool lineClear(const ompl_kino_ro::collision::World& w, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                       double margin) {
   const double len = (b - a).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(len / 0.05)));
@@ -56,7 +56,7 @@ inline bool lineClear(const ompl_kino_ro::world::World& w, const Eigen::Vector3d
 }  // namespace detail
 
 inline std::optional<ompl_kino_ro::core::PiecewiseTrajectory> makeFrontEnd(
-    const std::shared_ptr<const ompl_kino_ro::world::World>& world, const Eigen::Vector3d& start,
+    const std::shared_ptr<const ompl_kino_ro::collision::World>& world, const Eigen::Vector3d& start,
     const Eigen::Vector3d& goal, std::mt19937_64& rng, const FrontEndOptions& o = {}) {
   using namespace ompl_kino_ro;
   if (!world->isFree(start) || !world->isFree(goal)) return std::nullopt;
@@ -111,7 +111,7 @@ inline std::optional<ompl_kino_ro::core::PiecewiseTrajectory> makeFrontEnd(
   for (std::size_t k = 0; k < idx.size(); ++k)
     states.push_back(nodeState(k > 0 ? idx[k - 1] : 0, idx[k], k + 1 < idx.size() ? idx[k + 1] : idx[k]));
 
-  const world::TrajectoryChecker checker(world);
+  const collision::TrajectoryChecker checker(world);
   dynamics::SteerOptions so;
   so.rho = o.rho;
   std::vector<core::PolySegment> segments;

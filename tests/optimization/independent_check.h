@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/derivative_limits.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
-#include "ompl_kino_ro/world/world.h"
 
 namespace okr_test {
 
@@ -21,7 +21,7 @@ struct IndependentVerdict {
   bool ok() const { return collision_free && within_limits; }
 };
 
-inline IndependentVerdict independentCheck(const ompl_kino_ro::world::World& world,
+inline IndependentVerdict independentCheck(const ompl_kino_ro::collision::World& world,
                                            const ompl_kino_ro::core::PiecewiseTrajectory& t,
                                            const ompl_kino_ro::dynamics::DynamicLimits& limits, double dt_s = 1e-3) {
   IndependentVerdict v;

@@ -15,6 +15,7 @@
 
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/core/polynomial.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 
 namespace ompl_kino_ro::dynamics {
@@ -43,7 +44,7 @@ enum class SteerStatus {
 const char* toString(SteerStatus s);
 
 struct SteerOptions {
-  double rho = 50.0;              ///< time weight ρ of J = ∫(ρ + ½|j|²)dt (1/s^?: cost units per s)
+  double rho = kDefaultRho;       ///< time weight ρ of J = ∫(ρ + ½|j|²)dt (1/s^?: cost units per s)
   double max_duration_s = 100.0;  ///< T_max: τ* is searched in (0, T_max]
   BoundaryVariant variant = BoundaryVariant::kFullyConstrained;
 };

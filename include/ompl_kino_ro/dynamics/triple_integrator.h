@@ -21,6 +21,9 @@ struct KinoState {
   bool isFinite() const { return p.allFinite() && v.allFinite() && a.allFinite(); }
 };
 
+/// True if p, v and a each lie within `tolerance` of y's (Euclidean norms; m, m/s, m/s²).
+bool statesClose(const KinoState& x, const KinoState& y, double tolerance);
+
 /// Exact state after applying constant jerk `j` for `dt` seconds (dt may be negative: backward).
 KinoState propagate(const KinoState& x, const Eigen::Vector3d& j, double dt);
 

@@ -13,10 +13,11 @@
 
 #include <memory>
 
+#include "ompl_kino_ro/collision/trajectory_checker.h"
+#include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 #include "ompl_kino_ro/optimization/refine_result.h"
-#include "ompl_kino_ro/world/trajectory_checker.h"
-#include "ompl_kino_ro/world/world.h"
+#include "ompl_kino_ro/optimization/trajectory_refiner.h"
 
 namespace ompl_kino_ro::optimization {
 
@@ -30,16 +31,17 @@ struct Base2Options {
   int max_enlargements = 8;
 };
 
-class Base2Refiner {
+class Base2Refiner : public TrajectoryRefiner {
  public:
-  Base2Refiner(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits, double rho,
+  Base2Refiner(std::shared_ptr<const collision::World> world, const dynamics::DynamicLimits& limits, double rho,
                const Base2Options& options = {});
-  RefineResult refine(const core::PiecewiseTrajectory& front_end) const;
+  RefineResult refine(const core::PiecewiseTrajectory& front_end) const override;
+  std::string name() const override;
   const Base2Options& options() const { return options_; }
 
  private:
-  std::shared_ptr<const world::World> world_;
-  world::TrajectoryChecker checker_;
+  std::shared_ptr<const collision::World> world_;
+  collision::TrajectoryChecker checker_;
   dynamics::DynamicLimits limits_;
   Base2Options options_;
 };

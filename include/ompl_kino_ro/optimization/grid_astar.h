@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "ompl_kino_ro/world/world.h"
+#include "ompl_kino_ro/collision/world.h"
 
 namespace ompl_kino_ro::optimization {
 
@@ -46,7 +46,7 @@ struct GridAstarResult {
 
 /// A* from `start` to `goal` (both should be free). The goal is reached at any free lattice point
 /// within one lattice step (Chebyshev) of it. Throws std::invalid_argument on non-finite input.
-GridAstarResult gridAstar(const world::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+GridAstarResult gridAstar(const collision::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                           const GridAstarOptions& options = {});
 
 }  // namespace ompl_kino_ro::optimization

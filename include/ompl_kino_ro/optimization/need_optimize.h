@@ -8,8 +8,8 @@
 #include <limits>
 #include <vector>
 
+#include "ompl_kino_ro/collision/trajectory_checker.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
-#include "ompl_kino_ro/world/trajectory_checker.h"
 
 namespace ompl_kino_ro::optimization {
 
@@ -42,7 +42,7 @@ struct NeedOptimizeOptions {
 
 /// Applies the tests above to `edge` and its collision intervals (edge-local times, as given by
 /// TrajectoryChecker::collisionIntervals(edge)). An edge without collisions is not worth it.
-bool worthOptimizing(const core::PolySegment& edge, const std::vector<world::CollisionInterval>& collisions,
+bool worthOptimizing(const core::PolySegment& edge, const std::vector<collision::CollisionInterval>& collisions,
                      const NeedOptimizeOptions& options = {});
 
 }  // namespace ompl_kino_ro::optimization

@@ -22,13 +22,12 @@
 #include <memory>
 #include <vector>
 
+#include "ompl_kino_ro/collision/trajectory_checker.h"
+#include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 #include "ompl_kino_ro/optimization/grid_astar.h"
 #include "ompl_kino_ro/optimization/need_optimize.h"
-#include "ompl_kino_ro/optimization/solve_loop.h"
-#include "ompl_kino_ro/world/trajectory_checker.h"
-#include "ompl_kino_ro/world/world.h"
 
 namespace ompl_kino_ro::optimization {
 
@@ -87,12 +86,13 @@ class RegionalOptimizer {
   /// `rho` is the planner's time weight (J = ∫(ρ + ½|j|²)dt); it is kept for the cost of the
   /// result (see cost()) and does not enter the QP. Throws std::invalid_argument on a null world,
   /// invalid limits or options.
-  RegionalOptimizer(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits, double rho,
+  RegionalOptimizer(std::shared_ptr<const collision::World> world, const dynamics::DynamicLimits& limits, double rho,
                     const RegionalOptimizerOptions& options = {});
 
   /// Repairs `edge`; `collisions` in edge-local time, as given by TrajectoryChecker::collisionIntervals(edge).
   /// Thread-safe (const, no shared scratch).
-  RegionalResult optimize(const core::PolySegment& edge, const std::vector<world::CollisionInterval>& collisions) const;
+  RegionalResult optimize(const core::PolySegment& edge,
+                          const std::vector<collision::CollisionInterval>& collisions) const;
 
   /// J = Σ (ρ T_k + ½ ∫|j|²) of a result, the planner's edge cost.
   double cost(const core::PiecewiseTrajectory& t) const;
@@ -102,8 +102,8 @@ class RegionalOptimizer {
   double rho() const { return rho_; }
 
  private:
-  std::shared_ptr<const world::World> world_;
-  world::TrajectoryChecker checker_;
+  std::shared_ptr<const collision::World> world_;
+  collision::TrajectoryChecker checker_;
   dynamics::DynamicLimits limits_;
   double rho_;
   RegionalOptimizerOptions options_;

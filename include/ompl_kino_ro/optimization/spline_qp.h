@@ -25,9 +25,18 @@
 
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
-#include "ompl_kino_ro/optimization/attracting_points.h"
 
 namespace ompl_kino_ro::optimization {
+
+/// An attracting point: it pulls one time window of one piece toward a fixed position,
+/// J_ap = ∫_{t_begin}^{t_end} |p(t) - q|² dt (piece-local time). Stored as a (piece, position,
+/// window) tuple, so a point can never act on another piece than the one it was made for.
+struct AttractingPoint {
+  int piece = 0;                                       ///< index of the piece it acts on (0-based)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< q (m)
+  double t_begin = 0.0;                                ///< window start, piece-local (s), >= 0
+  double t_end = 0.0;                                  ///< window end, piece-local (s), <= piece duration
+};
 
 /// Weights of the three terms (notes §7.4 for the values each user takes).
 struct QPWeights {

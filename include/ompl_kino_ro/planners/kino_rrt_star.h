@@ -33,20 +33,25 @@
 #include <string>
 #include <vector>
 
+#include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
-#include "ompl_kino_ro/planners/edge_connector.h"
-#include "ompl_kino_ro/planners/guide_path.h"
-#include "ompl_kino_ro/planners/guide_sampler.h"
-#include "ompl_kino_ro/planners/kino_tree.h"
-#include "ompl_kino_ro/planners/position_index.h"
-#include "ompl_kino_ro/world/world.h"
+#include "ompl_kino_ro/planners/kino_rrt_star_options.h"
 
 namespace ompl_kino_ro::adapters {
 class TimeJerkObjective;
 }
 
 namespace ompl_kino_ro::planners {
+
+// The search machinery lives in src/planners (not installed); the planner holds it by pointer.
+class EdgeConnector;
+class GuideSampler;
+class KinoTree;
+class PositionIndex;
+struct Edge;
+struct TreeNode;
 
 class KinoRRTstar : public ::ompl::base::Planner {
  public:
@@ -238,10 +243,10 @@ class KinoRRTstar : public ::ompl::base::Planner {
 
   // Resolved at setup().
   const ::ompl::control::SpaceInformation* siC_;
-  std::shared_ptr<const world::World> world_;
+  std::shared_ptr<const collision::World> world_;
   dynamics::DynamicLimits limits_;       // as configured (validity checker or parameters)
   dynamics::DynamicLimits edge_limits_;  // with the safety margin
-  double rho_ = 50.0;
+  double rho_ = dynamics::kDefaultRho;
   std::shared_ptr<adapters::TimeJerkObjective> objective_;
 
   // Search state.
@@ -250,7 +255,7 @@ class KinoRRTstar : public ::ompl::base::Planner {
   std::unique_ptr<EdgeConnector> connector_;
   std::unique_ptr<PositionIndex> index_;
   std::unique_ptr<GuideSampler> sampler_;
-  KinoTree tree_;
+  std::unique_ptr<KinoTree> tree_;
   std::vector<TreeNode*> roots_;
   std::vector<GoalTarget> goals_;
   std::vector<Eigen::Vector3d> guide_path_;

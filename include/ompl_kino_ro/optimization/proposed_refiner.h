@@ -1,0 +1,69 @@
+#pragma once
+// The back-end refiner ("Proposed" in the paper's Table II): smooths a collision-free front-end
+// trajectory with the regional optimizer's QP, keeping it collision-free (paper §III-E; notes §8).
+//
+// One piece per front-end segment with the front-end time allocation; start and end states fixed,
+// p, v, a free at every internal junction (the front-end waypoints are not kept: notes §8.1);
+// resemblance target = the front-end. The first solve has no collision term. When an iterate
+// collides, attracting points are added every `window_s` of colliding time (notes §8.2): for a
+// colliding point P_c at local time t of piece i, P_r is the front-end's point at the same
+// (normalized) time on the same piece, and P_a = P_r + (P_r - P_c) (INIT, the paper's version)
+// pulls [t - window_s, t + window_s]; the weights switch once from `weights` to
+// `weights_after_collision` (notes §7.4). Points accumulate. Iterate until collision-free and within
+// the limits (durations enlarged with fixed boundary states on a limit violation) or
+// `max_iterations` solves. Never returns a worse trajectory than its input: on failure the result
+// holds the input unchanged and success = false.
+//
+// @par External documentation
+// H. Ye, X. Liu, C. Xu, F. Gao, "Integrating Fast Regional Optimization into Sampling-based
+// Kinodynamic Planning for Multirotor Flight", §III-E, Fig. 2b, Table II.
+
+#include <memory>
+
+#include "ompl_kino_ro/collision/trajectory_checker.h"
+#include "ompl_kino_ro/collision/world.h"
+#include "ompl_kino_ro/dynamics/triple_integrator.h"
+#include "ompl_kino_ro/optimization/refine_result.h"
+#include "ompl_kino_ro/optimization/spline_qp.h"
+#include "ompl_kino_ro/optimization/trajectory_refiner.h"
+
+namespace ompl_kino_ro::optimization {
+
+struct ProposedRefinerOptions {
+  /// QP solves at most (notes §8.3: 30 INIT / 15 HEAD).
+  int max_iterations = 30;
+  /// Weights before the first colliding iterate and after it (notes §7.4, INIT: (3, 97, 200) then
+  /// (1, 49.5, 99)).
+  QPWeights weights{3.0, 97.0, 200.0};
+  QPWeights weights_after_collision{1.0, 49.5, 99.0};
+  /// Half-width (s) of an attracting window and the spacing of the points along a collision.
+  double window_s = 0.2;
+  /// Spacing (s) of the candidate colliding times inside a collision interval (notes §8.2: 0.02).
+  double sample_dt_s = 0.02;
+  /// Time enlargement on a limit violation (durations × factor, boundary states kept).
+  double enlarge_factor = 1.0 / 0.9;
+  int max_enlargements = 8;
+};
+
+class ProposedRefiner : public TrajectoryRefiner {
+ public:
+  /// `rho` is the planner's time weight (kept for reporting; the QP does not use it). Throws
+  /// std::invalid_argument on a null world, invalid limits or options.
+  ProposedRefiner(std::shared_ptr<const collision::World> world, const dynamics::DynamicLimits& limits, double rho,
+                  const ProposedRefinerOptions& options = {});
+
+  RefineResult refine(const core::PiecewiseTrajectory& front_end) const override;
+  std::string name() const override { return "Proposed"; }
+
+  const ProposedRefinerOptions& options() const { return options_; }
+  double rho() const { return rho_; }
+
+ private:
+  std::shared_ptr<const collision::World> world_;
+  collision::TrajectoryChecker checker_;
+  dynamics::DynamicLimits limits_;
+  double rho_;
+  ProposedRefinerOptions options_;
+};
+
+}  // namespace ompl_kino_ro::optimization

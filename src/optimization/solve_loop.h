@@ -1,0 +1,82 @@
+#pragma once
+// The iterative process shared by the regional optimizer, the refiner and the baselines
+// (paper Alg. 3 and §III-D "Iterative Optimization Process"; notes §7.6, §8.3):
+//
+//   repeat: closed-form solve -> check collisions (continuous checker) ->
+//     colliding:          ask the caller to adjust the problem (add attracting points, split, ...)
+//     free, over limits:  enlarge every duration by `enlarge_factor`, boundary states kept, re-solve
+//     free, within limits: done (the first feasible iterate is returned: notes §7.6, HEAD bug)
+//
+// Each solve counts as one iteration (the reference's getIterationTimes()).
+
+#include <vector>
+
+#include "ompl_kino_ro/collision/trajectory_checker.h"
+#include "ompl_kino_ro/core/piecewise_trajectory.h"
+#include "ompl_kino_ro/dynamics/derivative_limits.h"
+#include "ompl_kino_ro/optimization/spline_qp.h"
+
+namespace ompl_kino_ro::optimization {
+
+struct SolveLoopOptions {
+  int max_iterations = 15;            ///< QP solves, enlargement re-solves included
+  double enlarge_factor = 1.0 / 0.9;  ///< duration factor per enlargement (notes §7.8: 1/0.9)
+  int max_enlargements = 8;           ///< notes §7.8: at most 8 acc/jerk enlargements
+};
+
+enum class SolveLoopStatus {
+  kFeasible,       ///< collision-free and within the limits
+  kMaxIterations,  ///< the iteration budget ran out
+  kStopped,        ///< the caller declined to adjust a colliding iterate
+  kSolveFailed,    ///< the QP was not positive definite
+  kLimitsNotMet,   ///< collision-free, but still over the limits after max_enlargements
+};
+
+const char* toString(SolveLoopStatus s);
+
+struct SolveLoopResult {
+  SolveLoopStatus status = SolveLoopStatus::kMaxIterations;
+  int iterations = 0;
+  int enlargements = 0;
+};
+
+/// Runs the loop on a configured `qp`. `candidate` receives the last iterate.
+/// `on_collision(const core::PiecewiseTrajectory& candidate,
+///               const std::vector<collision::CollisionInterval>& intervals /* global times */,
+///               SplineQP& qp) -> bool` adjusts the problem and returns false to stop.
+template <class OnCollision>
+SolveLoopResult solveUntilFeasible(SplineQP& qp, const collision::TrajectoryChecker& checker,
+                                   const dynamics::DynamicLimits& limits, const SolveLoopOptions& options,
+                                   core::PiecewiseTrajectory& candidate, OnCollision&& on_collision) {
+  SolveLoopResult r;
+  while (r.iterations < options.max_iterations) {
+    ++r.iterations;
+    if (!qp.solve()) {
+      r.status = SolveLoopStatus::kSolveFailed;
+      return r;
+    }
+    candidate = qp.trajectory();
+    const std::vector<collision::CollisionInterval> intervals = checker.collisionIntervals(candidate);
+    if (intervals.empty()) {
+      if (dynamics::withinLimits(candidate, limits)) {
+        r.status = SolveLoopStatus::kFeasible;
+        return r;
+      }
+      if (r.enlargements >= options.max_enlargements) {
+        r.status = SolveLoopStatus::kLimitsNotMet;
+        return r;
+      }
+      qp.scaleDurations(options.enlarge_factor);
+      ++r.enlargements;
+      continue;
+    }
+    if (!on_collision(static_cast<const core::PiecewiseTrajectory&>(candidate), intervals, qp)) {
+      r.status = SolveLoopStatus::kStopped;
+      return r;
+    }
+  }
+  r.status = SolveLoopStatus::kMaxIterations;
+  return r;
+}
+
+}  // namespace ompl_kino_ro::optimization

@@ -1,0 +1,87 @@
+#pragma once
+// Builds tree edges for the kinodynamic planners: the optimal steer (bvp_steer.h), the exact limit
+// test with time enlargement (paper §III-A: "we increase τ*"), continuous collision checking
+// (collision::TrajectoryChecker), and, on a colliding edge, the regional optimizer (paper §III-B/C,
+// Alg. 3). One place for the machinery every planner shares (DESIGN.md "Habits").
+//
+// Counters (steer calls, collision checks, RO calls and successes) are kept per connector; the
+// planner reads them for its progress properties.
+
+#include <memory>
+
+#include "ompl_kino_ro/collision/trajectory_checker.h"
+#include "ompl_kino_ro/collision/world.h"
+#include "ompl_kino_ro/core/piecewise_trajectory.h"
+#include "ompl_kino_ro/dynamics/bvp_steer.h"
+#include "ompl_kino_ro/dynamics/triple_integrator.h"
+
+namespace ompl_kino_ro::optimization {
+class RegionalOptimizer;
+}
+
+namespace ompl_kino_ro::planners {
+
+struct EdgeOptions {
+  dynamics::DynamicLimits limits;      ///< limits every edge must satisfy (exact test)
+  double rho = dynamics::kDefaultRho;  ///< ρ of J = ∫(ρ + ½|j|²)dt
+  bool time_enlargement = true;        ///< re-solve at 1.1^k τ* (k <= 8) when the optimal edge violates a limit
+  double max_duration_s = 100.0;       ///< steer search interval (0, T_max]
+  int ro_pieces = 2;                   ///< regional optimizer: pieces j the edge is split into (notes §13.3)
+  int ro_max_iterations = 15;          ///< regional optimizer: iterations (notes §7.6)
+};
+
+struct EdgeCounters {
+  unsigned long steer_cost_calls = 0;  ///< τ*/J* only
+  unsigned long steer_calls = 0;       ///< with coefficients
+  unsigned long collision_checks = 0;
+  unsigned long ro_calls = 0;
+  unsigned long ro_successes = 0;
+};
+
+/// A feasible edge: one segment (steer) or `ro_pieces` segments (regional optimizer).
+struct Edge {
+  core::PiecewiseTrajectory trajectory;
+  double cost = 0.0;  ///< J of the trajectory
+  bool regional = false;
+};
+
+enum class ConnectOutcome { kFeasible, kNoSteer, kLimits, kCollision };
+
+class EdgeConnector {
+ public:
+  /// `regional`: build the regional optimizer (needs the optimization layer; if it is not
+  /// available regionalConnect() always fails).
+  EdgeConnector(std::shared_ptr<const collision::World> world, const EdgeOptions& options, bool regional);
+  ~EdgeConnector();
+
+  const EdgeOptions& options() const { return options_; }
+  bool regionalAvailable() const;
+
+  /// J*(a -> b) of the unconstrained optimal steer; +inf if there is none within T_max.
+  double steerCost(const dynamics::KinoState& a, const dynamics::KinoState& b);
+
+  /// The optimal edge a -> b if it satisfies the limits (after time enlargement) and is free.
+  /// On kCollision, `colliding` (if given) receives the colliding segment, for regionalConnect().
+  ConnectOutcome connect(const dynamics::KinoState& a, const dynamics::KinoState& b, Edge& out,
+                         core::PolySegment* colliding = nullptr);
+
+  /// Cheap pre-test of NeedOptimize's distance rule (2 m < |p(T) - p(0)| < 5 m by default), before
+  /// the collision intervals of a long edge are computed for nothing.
+  bool mayOptimize(const core::PolySegment& colliding) const;
+
+  /// Regional optimization of a colliding edge (paper Alg. 2 lines 8-10): collision intervals,
+  /// NeedOptimize, the optimizer, then the same limit and collision tests as connect().
+  bool regionalConnect(const core::PolySegment& colliding, Edge& out);
+
+  const EdgeCounters& counters() const { return counters_; }
+  void resetCounters() { counters_ = {}; }
+
+ private:
+  std::shared_ptr<const collision::World> world_;
+  EdgeOptions options_;
+  collision::TrajectoryChecker checker_;
+  std::unique_ptr<optimization::RegionalOptimizer> optimizer_;
+  EdgeCounters counters_;
+};
+
+}  // namespace ompl_kino_ro::planners

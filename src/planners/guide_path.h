@@ -1,0 +1,31 @@
+#pragma once
+// Internal: A fast geometric guide for the sampler (algorithm-notes §5.2a: the reference uses a lattice-PRM
+// path; here a weighted A* on a coarse 26-connected grid, then line-of-sight shortcutting).
+//
+// Two passes: first a cell is passable if the robot sphere at its centre has clearance >
+// min_clearance_m (a guide through gaps the robot fits; an optimistic guide through gaps it cannot
+// pass stalled the tree in the forest). If that finds no path (a passage narrower than a cell can
+// hide between free centres), a cell is passable if some point of it could be free (clearance >
+// -cell·√3/2; clearance is 1-Lipschitz), which keeps every real passage connected at any cell size.
+// The guide only biases sampling, so it need not be collision-free itself.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "ompl_kino_ro/collision/world.h"
+#include "ompl_kino_ro/planners/kino_rrt_star_options.h"
+
+namespace ompl_kino_ro::planners {
+
+struct GuideResult {
+  bool found = false;
+  bool relaxed = false;                    ///< found (or not) by the second, relaxed pass
+  std::vector<Eigen::Vector3d> waypoints;  ///< start, corners..., goal (shortcut polyline)
+  std::size_t expansions = 0;
+  double time_s = 0.0;
+};
+
+GuideResult findGuidePath(const collision::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                          const GuideOptions& options = {});
+
+}  // namespace ompl_kino_ro::planners
