@@ -57,3 +57,9 @@ if(OKR_CLANG_FORMAT)
                                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
   set_tests_properties(clang_format PROPERTIES LABELS format)
 endif()
+
+# docs/planner.md's parameter table is the planner's parameter table (generated, never edited by hand).
+add_test(NAME planner_params_doc
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:ompl_kino_ro_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_params_doc.cmake)
+set_tests_properties(planner_params_doc PROPERTIES LABELS docs)

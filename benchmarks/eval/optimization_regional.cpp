@@ -73,8 +73,9 @@ SceneReport run(const std::string& type, unsigned long seed, int count, const op
           okr_test::maxJunctionJump(r.trajectory) < 1e-9 && static_cast<int>(r.trajectory.size()) == o.pieces;
       if (!v.ok() || !ends) ++rep.independent_failures;
     }
-    if (okr_test::timeEnlargementOnly(checker, e, limits, o.enlarge_factor, o.max_enlargements)) ++rep.te_success;
-    if (okr_test::timeEnlargementOnly(checker, e, limits, o.enlarge_factor, 20)) ++rep.te_long_success;
+    if (okr_test::timeEnlargementOnly(checker, e, limits, o.loop.enlarge_factor, o.loop.max_enlargements))
+      ++rep.te_success;
+    if (okr_test::timeEnlargementOnly(checker, e, limits, o.loop.enlarge_factor, 20)) ++rep.te_long_success;
   }
   rep.mean_iterations = edges.empty() ? 0 : it_all / double(edges.size());
   rep.mean_iterations_success = rep.ro_success ? it_ok / rep.ro_success : 0;
@@ -103,24 +104,24 @@ int main(int argc, char** argv) try {
                              {"json", ""}});
   optimization::RegionalOptimizerOptions o;
   o.pieces = static_cast<int>(args.integer("pieces"));
-  o.max_iterations = static_cast<int>(args.integer("max-iterations"));
-  o.astar_max_time_s = args.num("astar-time");
-  o.astar_heuristic_weight = args.num("astar-weight");
+  o.loop.max_iterations = static_cast<int>(args.integer("max-iterations"));
+  o.astar.max_time_s = args.num("astar-time");
+  o.astar.heuristic_weight = args.num("astar-weight");
   o.min_push_m = args.num("min-push");
   o.window_s = args.num("window");
-  o.lambda_collision = args.num("lambda-collision");
+  o.weights.collision = args.num("lambda-collision");
   const bool worth_only = args.integer("all-colliding") == 0;
   nlohmann::json out;
   out["command"] = "eval_optimization_regional";
   out["options"] = {{"pieces", o.pieces},
-                    {"max_iterations", o.max_iterations},
-                    {"lambda", {o.lambda_smooth, o.lambda_resemblance, o.lambda_collision}},
+                    {"max_iterations", o.loop.max_iterations},
+                    {"lambda", {o.weights.smooth, o.weights.resemblance, o.weights.collision}},
                     {"window_s", o.window_s},
                     {"min_push_m", o.min_push_m},
-                    {"astar_max_time_s", o.astar_max_time_s},
-                    {"astar_heuristic_weight", o.astar_heuristic_weight},
-                    {"enlarge_factor", o.enlarge_factor},
-                    {"max_enlargements", o.max_enlargements},
+                    {"astar_max_time_s", o.astar.max_time_s},
+                    {"astar_heuristic_weight", o.astar.heuristic_weight},
+                    {"enlarge_factor", o.loop.enlarge_factor},
+                    {"max_enlargements", o.loop.max_enlargements},
                     {"edges", worth_only ? "worthOptimizing (default NeedOptimizeOptions)" : "all colliding"},
                     {"seed", args.integer("seed")}};
   std::printf("%-9s %6s %8s %7s %7s %9s %9s %9s %8s %8s %9s  statuses\n", "scene", "edges", "RO ok%", "it", "it(ok)",
@@ -149,7 +150,7 @@ int main(int argc, char** argv) try {
         {"statuses", r.statuses}};
   }
   std::printf("TE = time enlargement only (same factor and steps as the RO's enlargement); TE20 = 20 steps (x%.1f).\n",
-              std::pow(o.enlarge_factor, 20));
+              std::pow(o.loop.enlarge_factor, 20));
   if (!args.str("json").empty()) {
     std::ofstream(args.str("json")) << out.dump(2) << "\n";
     std::printf("wrote %s\n", args.str("json").c_str());

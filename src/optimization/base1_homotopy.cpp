@@ -11,12 +11,13 @@ namespace ompl_kino_ro::optimization {
 Base1Refiner::Base1Refiner(std::shared_ptr<const collision::World> world, const dynamics::DynamicLimits& limits,
                            double rho, const Base1Options& options)
     : world_(std::move(world)),
-      checker_((checkRefinerArguments("Base1Refiner", world_, limits, rho, 1, options.enlarge_factor,
-                                      options.max_enlargements),
-                world_)),
+      checker_((checkRefinerArguments("Base1Refiner", world_, limits, rho, options.loop), options.validate(), world_)),
       limits_(limits),
-      options_(options) {
-  if (!(options.w_first > 0.0 && options.w_first < 100.0) || !(options.w_step > 0.0))
+      options_(options) {}
+
+void Base1Options::validate() const {
+  loop.validate();
+  if (!(w_first > 0.0 && w_first < 100.0) || !(w_step > 0.0))
     throw std::invalid_argument("Base1Refiner: need 0 < w_first < 100 and w_step > 0");
 }
 
@@ -29,10 +30,8 @@ RefineResult Base1Refiner::refine(const core::PiecewiseTrajectory& front_end) co
   result.status = checkRefineInput(front_end);
   if (result.status == RefineStatus::kSuccess) {
     result.status = RefineStatus::kNoImprovement;
-    SolveLoopOptions loop;
-    loop.max_iterations = 1 + options_.max_enlargements;  // one solve, then enlargements only
-    loop.enlarge_factor = options_.enlarge_factor;
-    loop.max_enlargements = options_.max_enlargements;
+    SolveLoopOptions loop = options_.loop;
+    loop.max_iterations = 1 + loop.max_enlargements;  // one solve, then enlargements only
     SplineQP qp;
     core::PiecewiseTrajectory candidate;
     const double w_end = options_.include_identity ? 100.0 + 1e-9 : 100.0 - 1e-9;

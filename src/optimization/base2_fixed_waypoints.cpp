@@ -22,12 +22,13 @@ struct Span {
 Base2Refiner::Base2Refiner(std::shared_ptr<const collision::World> world, const dynamics::DynamicLimits& limits,
                            double rho, const Base2Options& options)
     : world_(std::move(world)),
-      checker_((checkRefinerArguments("Base2Refiner", world_, limits, rho, options.max_iterations,
-                                      options.enlarge_factor, options.max_enlargements),
-                world_)),
+      checker_((checkRefinerArguments("Base2Refiner", world_, limits, rho, options.loop), options.validate(), world_)),
       limits_(limits),
-      options_(options) {
-  if (!(options.min_piece_s > 0.0)) throw std::invalid_argument("Base2Refiner: min_piece_s must be > 0");
+      options_(options) {}
+
+void Base2Options::validate() const {
+  loop.validate();
+  if (!(min_piece_s > 0.0)) throw std::invalid_argument("Base2Refiner: min_piece_s must be > 0");
 }
 
 std::string Base2Refiner::name() const { return "Base2"; }
@@ -46,16 +47,14 @@ RefineResult Base2Refiner::refine(const core::PiecewiseTrajectory& front_end) co
     SplineQP qp;
     core::PiecewiseTrajectory candidate;
     result.status = RefineStatus::kMaxIterations;
-    while (result.iterations < options_.max_iterations) {
+    while (result.iterations < options_.loop.max_iterations) {
       reference.clear();
       for (const Span& s : spans) reference.push_back(front[s.segment].subSegment(s.t0, s.t1));
       qp.reset(reference);
       qp.setWeights({1.0, 0.0, 0.0});
       for (int i = 1; i < qp.pieces(); ++i) qp.fixJunctionPosition(i, qp.junctionState(i).p);
-      SolveLoopOptions loop;
-      loop.max_iterations = options_.max_iterations - result.iterations;
-      loop.enlarge_factor = options_.enlarge_factor;
-      loop.max_enlargements = options_.max_enlargements;
+      SolveLoopOptions loop = options_.loop;
+      loop.max_iterations = options_.loop.max_iterations - result.iterations;
       split.assign(spans.size(), 0);
       const SolveLoopResult r =
           solveUntilFeasible(qp, checker_, limits_, loop, candidate,

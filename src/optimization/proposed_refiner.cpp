@@ -13,15 +13,17 @@ namespace ompl_kino_ro::optimization {
 ProposedRefiner::ProposedRefiner(std::shared_ptr<const collision::World> world, const dynamics::DynamicLimits& limits,
                                  double rho, const ProposedRefinerOptions& options)
     : world_(std::move(world)),
-      checker_((checkRefinerArguments("ProposedRefiner", world_, limits, rho, options.max_iterations,
-                                      options.enlarge_factor, options.max_enlargements),
-                world_)),
+      checker_(
+          (checkRefinerArguments("ProposedRefiner", world_, limits, rho, options.loop), options.validate(), world_)),
       limits_(limits),
       rho_(rho),
-      options_(options) {
-  if (!(options.window_s > 0.0) || !(options.sample_dt_s > 0.0))
+      options_(options) {}
+
+void ProposedRefinerOptions::validate() const {
+  loop.validate();
+  if (!(window_s > 0.0) || !(sample_dt_s > 0.0))
     throw std::invalid_argument("ProposedRefiner: window_s and sample_dt_s must be > 0");
-  if (!(options.weights.resemblance > 0.0) || !(options.weights_after_collision.resemblance > 0.0))
+  if (!(weights.resemblance > 0.0) || !(weights_after_collision.resemblance > 0.0))
     throw std::invalid_argument("ProposedRefiner: the resemblance weights must be > 0 (the QP needs them)");
 }
 
@@ -46,13 +48,9 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end)
   // none yet or more than window_s of collision has passed).
   std::vector<double> last_point(front.size());
 
-  SolveLoopOptions loop;
-  loop.max_iterations = o.max_iterations;
-  loop.enlarge_factor = o.enlarge_factor;
-  loop.max_enlargements = o.max_enlargements;
   core::PiecewiseTrajectory candidate;
   const SolveLoopResult r =
-      solveUntilFeasible(qp, checker_, limits_, loop, candidate,
+      solveUntilFeasible(qp, checker_, limits_, o.loop, candidate,
                          [&](const core::PiecewiseTrajectory& traj,
                              const std::vector<collision::CollisionInterval>& intervals, SplineQP& q) {
                            if (!switched) {

@@ -37,14 +37,16 @@ RefineStatus checkRefineInput(const core::PiecewiseTrajectory& t) {
 }
 
 void checkRefinerArguments(const char* who, const std::shared_ptr<const collision::World>& world,
-                           const dynamics::DynamicLimits& limits, double rho, int max_iterations, double enlarge_factor,
-                           int max_enlargements) {
+                           const dynamics::DynamicLimits& limits, double rho, const SolveLoopOptions& loop) {
   const std::string name(who);
   if (!world) throw std::invalid_argument(name + ": null world");
   if (!limits.isValid()) throw std::invalid_argument(name + ": invalid dynamic limits");
   if (!(rho > 0.0) || !std::isfinite(rho)) throw std::invalid_argument(name + ": rho must be finite and > 0");
-  if (max_iterations < 1 || !(enlarge_factor > 1.0) || !std::isfinite(enlarge_factor) || max_enlargements < 0)
-    throw std::invalid_argument(name + ": need max_iterations >= 1, enlarge_factor > 1, max_enlargements >= 0");
+  try {
+    loop.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(name + ": " + e.what());
+  }
 }
 
 RefineStatus toRefineStatus(SolveLoopStatus s) {

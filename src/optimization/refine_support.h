@@ -15,10 +15,9 @@ namespace ompl_kino_ro::optimization {
 RefineStatus checkRefineInput(const core::PiecewiseTrajectory& t);
 
 /// Constructor checks shared by the refiners: throws std::invalid_argument naming `who` on a null
-/// world, invalid limits, rho <= 0, or loop options that cannot work.
+/// world, invalid limits, rho <= 0, or loop options that cannot work (SolveLoopOptions::validate).
 void checkRefinerArguments(const char* who, const std::shared_ptr<const collision::World>& world,
-                           const dynamics::DynamicLimits& limits, double rho, int max_iterations, double enlarge_factor,
-                           int max_enlargements);
+                           const dynamics::DynamicLimits& limits, double rho, const SolveLoopOptions& loop);
 
 /// The refine status of a finished solve loop.
 RefineStatus toRefineStatus(SolveLoopStatus s);

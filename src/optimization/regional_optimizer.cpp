@@ -51,13 +51,26 @@ RegionalOptimizer::RegionalOptimizer(std::shared_ptr<const collision::World> wor
       options_(options) {
   if (!limits.isValid()) throw std::invalid_argument("RegionalOptimizer: invalid dynamic limits");
   if (!(rho > 0.0) || !std::isfinite(rho)) throw std::invalid_argument("RegionalOptimizer: rho must be > 0");
-  const auto& o = options_;
-  if (o.pieces < 1 || o.max_iterations < 1 || !(o.window_s >= 0.0) || !(o.min_push_m >= 0.0) ||
-      !(o.enlarge_factor > 1.0) || o.max_enlargements < 0 || !(o.lambda_smooth >= 0.0) ||
-      !(o.lambda_resemblance > 0.0) || !(o.lambda_collision >= 0.0))
+  options_.validate();
+}
+
+GridAstarOptions regionalAstarOptions() {
+  GridAstarOptions o;
+  o.heuristic_weight = 2.0;
+  return o;
+}
+
+void RegionalOptimizerOptions::validate() const {
+  if (pieces < 1 || !(window_s >= 0.0) || !(min_push_m >= 0.0) || !(weights.smooth >= 0.0) ||
+      !(weights.resemblance > 0.0) || !(weights.collision >= 0.0))
     throw std::invalid_argument(
-        "RegionalOptimizer: options need pieces >= 1, max_iterations >= 1, window_s >= 0, min_push_m >= 0, "
-        "enlarge_factor > 1, max_enlargements >= 0, lambda_resemblance > 0, other weights >= 0");
+        "RegionalOptimizer: options need pieces >= 1, window_s >= 0, min_push_m >= 0, weights.resemblance > 0, "
+        "other weights >= 0");
+  try {
+    loop.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("RegionalOptimizer: ") + e.what());
+  }
 }
 
 double RegionalOptimizer::cost(const core::PiecewiseTrajectory& t) const { return dynamics::trajectoryCost(t, rho_); }
@@ -84,14 +97,8 @@ RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
   // The pieces' boundary states come from Taylor shifts; pin the ends to the edge's own states.
   qp.setStartState(dynamics::stateAt(edge, 0.0));
   qp.setEndState(dynamics::stateAt(edge, T));
-  qp.setWeights({o.lambda_smooth, o.lambda_resemblance, o.lambda_collision});
-
-  GridAstarOptions astar;
-  astar.resolution_m = o.astar_resolution_m;
-  astar.window_margin_m = o.astar_window_margin_m;
-  astar.max_expansions = o.astar_max_expansions;
-  astar.max_time_s = o.astar_max_time_s;
-  astar.heuristic_weight = o.astar_heuristic_weight;
+  qp.setWeights(o.weights);
+  const GridAstarOptions& astar = o.astar;
   std::vector<AttractingPoint> tuples;
 
   // §7.5: one attracting point per collision interval of `traj` (global times), on every piece
@@ -137,13 +144,9 @@ RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
     }
   }
 
-  SolveLoopOptions loop;
-  loop.max_iterations = o.max_iterations;
-  loop.enlarge_factor = o.enlarge_factor;
-  loop.max_enlargements = o.max_enlargements;
   bool ends_in_collision = false;
   const SolveLoopResult r = solveUntilFeasible(
-      qp, checker_, limits_, loop, result.trajectory,
+      qp, checker_, limits_, o.loop, result.trajectory,
       [&](const core::PiecewiseTrajectory& candidate, const std::vector<collision::CollisionInterval>& intervals,
           SplineQP&) {
         const PointsOutcome next = addPoints([&](double t) { return candidate.position(t); }, intervals);

@@ -1,5 +1,5 @@
 #pragma once
-// The iterative process shared by the regional optimizer, the refiner and the baselines
+// Internal: the iterative process shared by the regional optimizer, the refiner and the baselines
 // (paper Alg. 3 and §III-D "Iterative Optimization Process"; notes §7.6, §8.3):
 //
 //   repeat: closed-form solve -> check collisions (continuous checker) ->
@@ -14,15 +14,10 @@
 #include "ompl_kino_ro/collision/trajectory_checker.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/derivative_limits.h"
+#include "ompl_kino_ro/optimization/solve_loop_options.h"
 #include "ompl_kino_ro/optimization/spline_qp.h"
 
 namespace ompl_kino_ro::optimization {
-
-struct SolveLoopOptions {
-  int max_iterations = 15;            ///< QP solves, enlargement re-solves included
-  double enlarge_factor = 1.0 / 0.9;  ///< duration factor per enlargement (notes §7.8: 1/0.9)
-  int max_enlargements = 8;           ///< notes §7.8: at most 8 acc/jerk enlargements
-};
 
 enum class SolveLoopStatus {
   kFeasible,       ///< collision-free and within the limits

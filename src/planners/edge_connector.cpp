@@ -18,10 +18,8 @@ constexpr double kEndStateTolerance = 1e-6;
 EdgeConnector::EdgeConnector(std::shared_ptr<const collision::World> world, const EdgeOptions& options, bool regional)
     : world_(std::move(world)), options_(options), checker_(world_) {
   if (regional) {
-    optimization::RegionalOptimizerOptions ro;
-    ro.pieces = options.ro_pieces;
-    ro.max_iterations = options.ro_max_iterations;
-    optimizer_ = std::make_unique<optimization::RegionalOptimizer>(world_, options.limits, options.rho, ro);
+    optimizer_ =
+        std::make_unique<optimization::RegionalOptimizer>(world_, options.limits, options.rho, options.regional);
   }
 }
 

@@ -14,20 +14,17 @@
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/bvp_steer.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
-
-namespace ompl_kino_ro::optimization {
-class RegionalOptimizer;
-}
+#include "ompl_kino_ro/optimization/regional_optimizer.h"
 
 namespace ompl_kino_ro::planners {
 
+/// What the planner resolved at setup(); no defaults of its own (those are the planner's options).
 struct EdgeOptions {
-  dynamics::DynamicLimits limits;      ///< limits every edge must satisfy (exact test)
-  double rho = dynamics::kDefaultRho;  ///< ρ of J = ∫(ρ + ½|j|²)dt
-  bool time_enlargement = true;        ///< re-solve at 1.1^k τ* (k <= 8) when the optimal edge violates a limit
-  double max_duration_s = 100.0;       ///< steer search interval (0, T_max]
-  int ro_pieces = 2;                   ///< regional optimizer: pieces j the edge is split into (notes §13.3)
-  int ro_max_iterations = 15;          ///< regional optimizer: iterations (notes §7.6)
+  dynamics::DynamicLimits limits;  ///< limits every edge must satisfy (exact test)
+  double rho;                      ///< ρ of J = ∫(ρ + ½|j|²)dt
+  bool time_enlargement;  ///< re-solve at longer durations (dynamics::TimeEnlargementOptions) on a limit violation
+  optimization::RegionalOptimizerOptions regional;                  ///< the regional optimizer of colliding edges
+  double max_duration_s = dynamics::SteerOptions{}.max_duration_s;  ///< steer search interval (0, T_max]
 };
 
 struct EdgeCounters {

@@ -10,6 +10,8 @@
 #include <ompl/util/String.h>
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <variant>
 
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
@@ -35,12 +37,6 @@ namespace {
 // (re-propagated, a few 1e-5 off the exact trajectory) still pass the validity checker.
 constexpr double kLimitMargin = 1e-3;
 
-void requireRange(double v, double lo, double hi, const char* what) {
-  if (!(v >= lo && v <= hi))
-    throw ::ompl::Exception("KinoRRTstar: " + std::string(what) + " must be in [" + ::ompl::toString(lo) + ", " +
-                            ::ompl::toString(hi) + "]");
-}
-
 }  // namespace
 
 KinoRRTstar::KinoRRTstar(const oc::SpaceInformationPtr& si)
@@ -52,50 +48,7 @@ KinoRRTstar::KinoRRTstar(const oc::SpaceInformationPtr& si)
   specs_.canReportIntermediateSolutions = true;
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
 
-  declareParam<double>("rho", this, &KinoRRTstar::setRho, &KinoRRTstar::getRho, "0.:1.:1000.");
-  declareParam<double>("v_max", this, &KinoRRTstar::setVMax, &KinoRRTstar::getVMax, "0.:0.5:50.");
-  declareParam<double>("a_max", this, &KinoRRTstar::setAMax, &KinoRRTstar::getAMax, "0.:0.5:50.");
-  declareParam<double>("j_max", this, &KinoRRTstar::setJMax, &KinoRRTstar::getJMax, "0.:1.:200.");
-  declareParam<bool>("regional_optimization", this, &KinoRRTstar::setRegionalOptimization,
-                     &KinoRRTstar::getRegionalOptimization, "0,1");
-  declareParam<int>("ro_pieces", this, &KinoRRTstar::setRoPieces, &KinoRRTstar::getRoPieces, "2:1:4");
-  declareParam<int>("ro_max_attempts", this, &KinoRRTstar::setRoMaxAttempts, &KinoRRTstar::getRoMaxAttempts, "1:1:10");
-  declareParam<bool>("ro_junction_nodes", this, &KinoRRTstar::setRoJunctionNodes, &KinoRRTstar::getRoJunctionNodes,
-                     "0,1");
-  declareParam<double>("ro_time_fraction", this, &KinoRRTstar::setRoTimeFraction, &KinoRRTstar::getRoTimeFraction,
-                       "0.:0.05:1.");
-  declareParam<double>("near_cost_bound", this, &KinoRRTstar::setNearCostBound, &KinoRRTstar::getNearCostBound,
-                       "0.5:0.25:5.");
-  declareParam<int>("max_near_candidates", this, &KinoRRTstar::setMaxNearCandidates, &KinoRRTstar::getMaxNearCandidates,
-                    "5:5:200");
-  declareParam<bool>("rewire", this, &KinoRRTstar::setRewire, &KinoRRTstar::getRewire, "0,1");
-  declareParam<bool>("time_enlargement", this, &KinoRRTstar::setTimeEnlargement, &KinoRRTstar::getTimeEnlargement,
-                     "0,1");
-  declareParam<bool>("refine", this, &KinoRRTstar::setRefine, &KinoRRTstar::getRefine, "0,1");
-  declareParam<unsigned long>("seed", this, &KinoRRTstar::setSeed, &KinoRRTstar::getSeed);
-  declareParam<bool>("guide", this, &KinoRRTstar::setGuide, &KinoRRTstar::getGuide, "0,1");
-  declareParam<double>("guide_cell_size", this, &KinoRRTstar::setGuideCellSize, &KinoRRTstar::getGuideCellSize,
-                       "0.1:0.05:1.");
-  declareParam<double>("uniform_fraction", this, &KinoRRTstar::setUniformFraction, &KinoRRTstar::getUniformFraction,
-                       "0.:0.05:1.");
-  declareParam<double>("sample_speed_mean", this, &KinoRRTstar::setSampleSpeedMean, &KinoRRTstar::getSampleSpeedMean,
-                       "0.5:0.5:10.");
-  declareParam<double>("sample_speed_sigma", this, &KinoRRTstar::setSampleSpeedSigma, &KinoRRTstar::getSampleSpeedSigma,
-                       "0.:0.25:5.");
-  declareParam<double>("sample_lateral_sigma", this, &KinoRRTstar::setSampleLateralSigma,
-                       &KinoRRTstar::getSampleLateralSigma, "0.:0.25:10.");
-  declareParam<double>("sample_vertical_sigma", this, &KinoRRTstar::setSampleVerticalSigma,
-                       &KinoRRTstar::getSampleVerticalSigma, "0.:0.1:5.");
-  declareParam<double>("sample_heading_sigma", this, &KinoRRTstar::setSampleHeadingSigma,
-                       &KinoRRTstar::getSampleHeadingSigma, "0.:0.05:3.");
-  declareParam<double>("sample_frontier_fraction", this, &KinoRRTstar::setSampleFrontierFraction,
-                       &KinoRRTstar::getSampleFrontierFraction, "0.:0.1:1.");
-  declareParam<double>("sample_frontier_window", this, &KinoRRTstar::setSampleFrontierWindow,
-                       &KinoRRTstar::getSampleFrontierWindow, "1.:1.:50.");
-  declareParam<int>("sample_frontier_stall", this, &KinoRRTstar::setSampleFrontierStall,
-                    &KinoRRTstar::getSampleFrontierStall, "0:100:10000");
-  declareParam<int>("max_tree_size", this, &KinoRRTstar::setMaxTreeSize, &KinoRRTstar::getMaxTreeSize,
-                    "1000:1000:1000000");
+  declareParameters();
 
   addPlannerProgressProperty("best cost REAL", [this] { return ::ompl::toString(best_cost_.load()); });
   addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
@@ -109,102 +62,36 @@ KinoRRTstar::~KinoRRTstar() { freeMemory(); }
 
 // --- parameters -------------------------------------------------------------------------------
 
-void KinoRRTstar::setRho(double rho) {
-  requireRange(rho, 0.0, 1e6, "rho");
-  rho_param_ = rho;
+void KinoRRTstar::declareParameters() {
+  // One OMPL parameter per row of the table, with the row's type, range suggestion and setter.
+  for (const auto& row : kinoRRTstarParameters().parameters()) {
+    std::visit(
+        [&](const auto& field) {
+          using T = std::remove_reference_t<decltype(field(options_))>;
+          const std::string name = row.name;
+          params_.declareParam<T>(
+              name, [this, name](T v) { set(name, v); }, [this, field] { return field(options_); });
+          if (!row.range.empty()) params_[name].setRangeSuggestion(row.range);
+        },
+        row.field);
+  }
+}
+
+void KinoRRTstar::afterChange(const std::string& name) {
+  if (kinoRRTstarParameters().at(name).needs_setup) setup_ = false;
+  if (name == "seed") rng_seeded_ = false;
+}
+
+void KinoRRTstar::setOptions(const KinoRRTstarOptions& options) {
+  options.validate();
+  options_ = options;
   setup_ = false;
-}
-void KinoRRTstar::setVMax(double v) {
-  requireRange(v, 0.0, 1e3, "v_max");
-  v_max_param_ = v;
-  setup_ = false;
-}
-void KinoRRTstar::setAMax(double a) {
-  requireRange(a, 0.0, 1e3, "a_max");
-  a_max_param_ = a;
-  setup_ = false;
-}
-void KinoRRTstar::setJMax(double j) {
-  requireRange(j, 0.0, 1e4, "j_max");
-  j_max_param_ = j;
-  setup_ = false;
-}
-void KinoRRTstar::setRegionalOptimization(bool on) {
-  ro_ = on;
-  setup_ = false;
-}
-void KinoRRTstar::setRoPieces(int j) {
-  requireRange(j, 2, 8, "ro_pieces");
-  ro_pieces_ = j;
-  setup_ = false;
-}
-void KinoRRTstar::setRoMaxAttempts(int n) {
-  requireRange(n, 0, 1000, "ro_max_attempts");
-  ro_max_attempts_ = n;
-}
-void KinoRRTstar::setRoTimeFraction(double f) {
-  requireRange(f, 0.0, 1.0, "ro_time_fraction");
-  ro_time_fraction_ = f;
-}
-void KinoRRTstar::setNearCostBound(double s) {
-  requireRange(s, 0.05, 100.0, "near_cost_bound");
-  near_cost_bound_s_ = s;
-}
-void KinoRRTstar::setMaxNearCandidates(int n) {
-  requireRange(n, 1, 100000, "max_near_candidates");
-  max_near_candidates_ = n;
-}
-void KinoRRTstar::setTimeEnlargement(bool on) {
-  time_enlargement_ = on;
-  setup_ = false;
-}
-void KinoRRTstar::setSeed(unsigned long seed) {
-  seed_ = seed;
   rng_seeded_ = false;
 }
-void KinoRRTstar::setGuideCellSize(double m) {
-  requireRange(m, 0.02, 10.0, "guide_cell_size");
-  guide_options_.cell_size_m = m;
-}
-void KinoRRTstar::setUniformFraction(double f) {
-  requireRange(f, 0.0, 1.0, "uniform_fraction");
-  sampler_options_.uniform_fraction = f;
-}
-void KinoRRTstar::setSampleSpeedMean(double v) {
-  requireRange(v, 0.01, 1e3, "sample_speed_mean");
-  sampler_options_.speed_mean = v;
-}
-void KinoRRTstar::setSampleSpeedSigma(double s) {
-  requireRange(s, 0.0, 1e3, "sample_speed_sigma");
-  sampler_options_.speed_sigma = s;
-}
-void KinoRRTstar::setSampleLateralSigma(double s) {
-  requireRange(s, 0.0, 1e3, "sample_lateral_sigma");
-  sampler_options_.lateral_sigma = s;
-}
-void KinoRRTstar::setSampleVerticalSigma(double s) {
-  requireRange(s, 0.0, 1e3, "sample_vertical_sigma");
-  sampler_options_.vertical_sigma = s;
-}
-void KinoRRTstar::setSampleHeadingSigma(double s) {
-  requireRange(s, 0.0, 10.0, "sample_heading_sigma");
-  sampler_options_.heading_sigma = s;
-}
-void KinoRRTstar::setSampleFrontierFraction(double f) {
-  requireRange(f, 0.0, 1.0, "sample_frontier_fraction");
-  sampler_options_.frontier_fraction = f;
-}
-void KinoRRTstar::setSampleFrontierWindow(double m) {
-  requireRange(m, 0.1, 1e3, "sample_frontier_window");
-  sampler_options_.frontier_window_m = m;
-}
-void KinoRRTstar::setSampleFrontierStall(int n) {
-  requireRange(n, 0, 1'000'000, "sample_frontier_stall");
-  sampler_options_.frontier_stall_samples = n;
-}
-void KinoRRTstar::setMaxTreeSize(int n) {
-  requireRange(n, 2, 50'000'000, "max_tree_size");
-  max_tree_size_ = n;
+
+void KinoRRTstar::setParameter(const std::string& name, const std::string& value) {
+  kinoRRTstarParameters().setFromString(options_, name, value);
+  afterChange(name);
 }
 
 // --- lifecycle --------------------------------------------------------------------------------
@@ -219,19 +106,15 @@ void KinoRRTstar::setup() {
   if (si_->getStateDimension() != 9) throw ::ompl::Exception("KinoRRTstar: needs the 9-D triple-integrator space");
   world_ = checker->world();
   limits_ = checker->limits();
-  if (v_max_param_ > 0) limits_.v_max = v_max_param_;
-  if (a_max_param_ > 0) limits_.a_max = a_max_param_;
-  if (j_max_param_ > 0) limits_.j_max = j_max_param_;
+  if (options_.v_max > 0) limits_.v_max = options_.v_max;
+  if (options_.a_max > 0) limits_.a_max = options_.a_max;
+  if (options_.j_max > 0) limits_.j_max = options_.j_max;
   edge_limits_ = {limits_.v_max * (1 - kLimitMargin), limits_.a_max * (1 - kLimitMargin),
                   limits_.j_max * (1 - kLimitMargin)};
   resolveProblemSettings();
-  EdgeOptions eo;
-  eo.limits = edge_limits_;
-  eo.rho = rho_;
-  eo.time_enlargement = time_enlargement_;
-  eo.ro_pieces = ro_pieces_;
-  connector_ = std::make_unique<EdgeConnector>(world_, eo, ro_);
-  if (ro_ && !connector_->regionalAvailable())
+  const EdgeOptions eo{edge_limits_, rho_, options_.time_enlargement, options_.regional.optimizer};
+  connector_ = std::make_unique<EdgeConnector>(world_, eo, options_.regional.enabled);
+  if (options_.regional.enabled && !connector_->regionalAvailable())
     OMPL_WARN("%s: regional optimization requested but the optimization layer has no RegionalOptimizer",
               getName().c_str());
 }
@@ -240,7 +123,7 @@ void KinoRRTstar::resolveProblemSettings() {
   std::shared_ptr<adapters::TimeJerkObjective> ours;
   if (pdef_) ours = std::dynamic_pointer_cast<adapters::TimeJerkObjective>(pdef_->getOptimizationObjective());
   // control::SST's setup() may have installed PathLength into a shared pdef: fall back to ours.
-  rho_ = rho_param_ > 0 ? rho_param_ : (ours ? ours->rho() : dynamics::kDefaultRho);
+  rho_ = options_.rho > 0 ? options_.rho : (ours ? ours->rho() : dynamics::kDefaultRho);
   objective_ = ours && ours->rho() == rho_ ? ours : std::make_shared<adapters::TimeJerkObjective>(si_, rho_);
 }
 
@@ -266,8 +149,8 @@ void KinoRRTstar::clear() {
   stats_ = Statistics{};
   initialized_ = false;
   if (connector_) connector_->resetCounters();
-  if (seed_ != 0) {
-    rng_.seed(seed_);
+  if (options_.seed != 0) {
+    rng_.seed(options_.seed);
   } else {
     ::ompl::RNG r;  // seeded from OMPL's global seed sequence
     rng_.seed(static_cast<std::uint64_t>(r.uniformInt(1, std::numeric_limits<int>::max())));
@@ -396,7 +279,7 @@ ob::PlannerStatus KinoRRTstar::finish() {
   if (g) {
     front_end_ = tree_->trajectoryTo(g);
     stats_.front_end_cost = g->cost;
-    if (refine_) {
+    if (options_.refine) {
       const auto t0 = Clock::now();
       const optimization::ProposedRefiner refiner(world_, limits_, rho_);
       const optimization::RefineResult rr = refiner.refine(front_end_);

@@ -32,7 +32,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
   ob::PlannerStatus status;
   if (!initialize(ptc, status)) return status;
 
-  while (!ptc && tree_->size() < static_cast<std::size_t>(max_tree_size_)) {
+  while (!ptc && tree_->size() < static_cast<std::size_t>(options_.max_tree_size)) {
     ++stats_.iterations;
     iterations_ = stats_.iterations;
     dynamics::KinoState x;
@@ -47,7 +47,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
     TreeNode* node = chooseParent(x, upper);
     if (!node) continue;
     tryConnectGoal(node);
-    if (rewire_) rewire(node);
+    if (options_.rewire) rewire(node);
     publishIfImproved();
     if (bestGoal()) sampler_->setSolved(true);
     const EdgeCounters& c = connector_->counters();
@@ -69,8 +69,8 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
   resolveProblemSettings();
   connector_->resetCounters();
   stats_ = Statistics{};
-  index_ =
-      std::make_unique<PositionIndex>(world_->bounds(), std::max(0.5, edge_limits_.v_max * near_cost_bound_s_ / 4));
+  index_ = std::make_unique<PositionIndex>(world_->bounds(),
+                                           std::max(0.5, edge_limits_.v_max * options_.near_cost_bound_s / 4));
   while (const ob::State* st = pis_.nextStart()) {
     TreeNode* r = tree_->addRoot(adapters::toKinoState(st));
     r->state = si_->cloneState(st);
@@ -107,14 +107,14 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
   // The guide (its time is planning time), then the sampler.
   const Eigen::Vector3d start = roots_.front()->x.p, goal = goals_.front().x.p;
   guide_path_ = {start, goal};
-  if (guide_ && !bestGoal()) {
-    const GuideResult gr = findGuidePath(*world_, start, goal, guide_options_);
+  if (options_.guide && !bestGoal()) {
+    const GuideResult gr = findGuidePath(*world_, start, goal, options_.guide_path);
     stats_.guide_time_s = gr.time_s;
     if (gr.found) guide_path_ = gr.waypoints;
     OMPL_INFORM("%s: guide %s, %zu waypoints, %u expansions, %.3f s", getName().c_str(),
                 gr.found ? "found" : "NOT found", guide_path_.size(), static_cast<unsigned>(gr.expansions), gr.time_s);
   }
-  sampler_ = std::make_unique<GuideSampler>(world_, edge_limits_, guide_path_, sampler_options_);
+  sampler_ = std::make_unique<GuideSampler>(world_, edge_limits_, guide_path_, options_.sampler);
   for (const TreeNode& n : tree_->nodes()) sampler_->setProgress(sampler_->progressOf(n.x.p));
   initialized_ = true;
   return true;
@@ -165,9 +165,9 @@ void KinoRRTstar::noteClosest(TreeNode* node) {
 // connects in ascending cost + J* until nothing cheaper can remain; RO on colliding ones if no
 // direct parent was found.
 TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) {
-  const double R = rho_ * near_cost_bound_s_;
+  const double R = rho_ * options_.near_cost_bound_s;
   candidates_.clear();
-  index_->forEachNear(x.p, edge_limits_.v_max * near_cost_bound_s_, [&](std::uint32_t id) {
+  index_->forEachNear(x.p, edge_limits_.v_max * options_.near_cost_bound_s, [&](std::uint32_t id) {
     TreeNode& n = tree_->node(id);
     const double lb = lowerBound(n.x, x);
     if (lb <= R && n.cost + lb < upper) candidates_.push_back({&n, lb, lb});
@@ -177,7 +177,7 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
   // The K nearest in the lower bound (like RRT*'s k-nearest), not the K cheapest in cost + bound:
   // the bound is loose for long edges, so the latter would keep far, cheap nodes near the root
   // whose J* then exceeds the bound, and starve the frontier.
-  const auto K = static_cast<std::size_t>(max_near_candidates_);
+  const auto K = static_cast<std::size_t>(options_.max_near_candidates);
   if (candidates_.size() > K) {
     std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),
                      by_bound);
@@ -192,7 +192,7 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
   TreeNode* parent = nullptr;
   Edge best;
   double best_total = upper;
-  const bool ro = ro_ && connector_->regionalAvailable();
+  const bool ro = options_.regional.enabled && connector_->regionalAvailable();
   struct RoCandidate {
     TreeNode* node;
     core::PolySegment segment;
@@ -213,8 +213,8 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
         parent = c.node;
         best = std::move(e);
       }
-    } else if (o == ConnectOutcome::kCollision && ro && static_cast<int>(ro_list.size()) < ro_max_attempts_ &&
-               connector_->mayOptimize(seg)) {
+    } else if (o == ConnectOutcome::kCollision && ro &&
+               static_cast<int>(ro_list.size()) < options_.regional.max_attempts && connector_->mayOptimize(seg)) {
       ro_list.push_back({c.node, seg});
     }
   }
@@ -237,7 +237,7 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
 }
 
 TreeNode* KinoRRTstar::insertJunctionNodes(TreeNode* parent, Edge& edge) {
-  if (!edge.regional || !ro_junction_nodes_ || edge.trajectory.size() < 2) return parent;
+  if (!edge.regional || !options_.regional.junction_nodes || edge.trajectory.size() < 2) return parent;
   const std::vector<core::PolySegment> pieces = edge.trajectory.segments();
   const auto pieceEdge = [this](const core::PolySegment& s) {
     Edge e;
@@ -259,7 +259,8 @@ bool KinoRRTstar::tryRegional(const core::PolySegment& colliding, Edge& out) {
   const EdgeCounters& c = connector_->counters();
   const double rate_scale =
       std::min(1.0, (static_cast<double>(c.ro_successes) + 1.0) / (0.1 * static_cast<double>(c.ro_calls) + 1.0));
-  if (ro_time_fraction_ < 1.0 && stats_.ro_time_s > ro_time_fraction_ * rate_scale * elapsed()) {
+  if (options_.regional.time_fraction < 1.0 &&
+      stats_.ro_time_s > options_.regional.time_fraction * rate_scale * elapsed()) {
     ++stats_.ro_skipped_budget;
     return false;
   }
@@ -281,7 +282,7 @@ void KinoRRTstar::attachGoal(GoalTarget& g, TreeNode* parent, Edge edge) {
 }
 
 void KinoRRTstar::tryConnectGoal(TreeNode* node) {
-  const bool ro = ro_ && connector_->regionalAvailable();
+  const bool ro = options_.regional.enabled && connector_->regionalAvailable();
   for (GoalTarget& g : goals_) {
     const double current = g.node ? g.node->cost : std::numeric_limits<double>::infinity();
     const double J = connector_->steerCost(node->x, g.x);
@@ -303,16 +304,16 @@ void KinoRRTstar::tryConnectGoal(TreeNode* node) {
 // ForwardNear + Rewire: nodes x2 that node reaches within the cost bound and more cheaply than
 // their current cost get node as their new parent; the cost change reaches their subtrees.
 void KinoRRTstar::rewire(TreeNode* node) {
-  const double R = rho_ * near_cost_bound_s_;
+  const double R = rho_ * options_.near_cost_bound_s;
   candidates_.clear();
-  index_->forEachNear(node->x.p, edge_limits_.v_max * near_cost_bound_s_, [&](std::uint32_t id) {
+  index_->forEachNear(node->x.p, edge_limits_.v_max * options_.near_cost_bound_s, [&](std::uint32_t id) {
     TreeNode& n = tree_->node(id);
     if (&n == node || !n.parent) return;
     const double lb = lowerBound(node->x, n.x);
     if (lb <= R && node->cost + lb < n.cost) candidates_.push_back({&n, lb, lb});
   });
   const auto by_bound = [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; };
-  const auto K = static_cast<std::size_t>(max_near_candidates_);
+  const auto K = static_cast<std::size_t>(options_.max_near_candidates);
   if (candidates_.size() > K) {
     std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),
                      by_bound);

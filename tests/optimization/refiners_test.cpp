@@ -129,9 +129,9 @@ TEST(Refiners, BadArgumentsThrow) {
   o.weights.resemblance = 0.0;
   EXPECT_THROW(optimization::ProposedRefiner(w, {}, 50.0, o), std::invalid_argument);
   optimization::Base2Options o2;
-  o2.max_iterations = 0;
+  o2.loop.max_iterations = 0;
   EXPECT_THROW(optimization::Base2Refiner(w, {}, 50.0, o2), std::invalid_argument);
-  o2.max_iterations = 30;
+  o2.loop.max_iterations = 30;
   o2.min_piece_s = 0.0;
   EXPECT_THROW(optimization::Base2Refiner(w, {}, 50.0, o2), std::invalid_argument);
 }

@@ -185,7 +185,7 @@ TEST(RegionalOptimizer, HarvestedEdgesBeatTimeEnlargementOnly) {
   const auto edges = okr_test::harvestEdges(w, rng, 80);
   ASSERT_GE(edges.size(), 60u);
   optimization::RegionalOptimizerOptions o;
-  o.astar_max_time_s = 0.0;  // deterministic: the expansion budget only
+  o.astar.max_time_s = 0.0;  // deterministic: the expansion budget only
   const RegionalOptimizer ro(w, limits, 50.0, o);
   const collision::TrajectoryChecker checker(w);
   int ro_ok = 0, te_ok = 0;
@@ -207,7 +207,7 @@ TEST(RegionalOptimizer, ConcurrentCallsGiveTheSameResults) {
   std::mt19937_64 rng(23);
   const auto edges = okr_test::harvestEdges(w, rng, 24);
   optimization::RegionalOptimizerOptions o;
-  o.astar_max_time_s = 0.0;  // deterministic: the expansion budget only
+  o.astar.max_time_s = 0.0;  // deterministic: the expansion budget only
   const RegionalOptimizer ro(w, dynamics::DynamicLimits{}, 50.0, o);
   std::vector<optimization::RegionalResult> serial, parallel(edges.size());
   for (const auto& e : edges) serial.push_back(ro.optimize(e.edge, e.collisions));

@@ -16,6 +16,7 @@
 #include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 #include "ompl_kino_ro/optimization/refine_result.h"
+#include "ompl_kino_ro/optimization/solve_loop_options.h"
 #include "ompl_kino_ro/optimization/trajectory_refiner.h"
 
 namespace ompl_kino_ro::optimization {
@@ -28,8 +29,12 @@ struct Base1Options {
   /// success rates count these. Off by default (a refinement that changes nothing is a failure
   /// here); `ompl_kino_ro bench` turns it on to compare with the paper's table.
   bool include_identity = false;
-  double enlarge_factor = 1.0 / 0.9;
-  int max_enlargements = 8;
+  /// Time enlargement of the first collision-free iterate (loop.max_iterations is not used: each
+  /// weight gets one solve, then at most loop.max_enlargements enlargement re-solves).
+  SolveLoopOptions loop;
+
+  /// Throws std::invalid_argument unless 0 < w_first < 100, w_step > 0 and the loop is valid.
+  void validate() const;
 };
 
 class Base1Refiner : public TrajectoryRefiner {

@@ -17,18 +17,21 @@
 #include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 #include "ompl_kino_ro/optimization/refine_result.h"
+#include "ompl_kino_ro/optimization/solve_loop_options.h"
 #include "ompl_kino_ro/optimization/trajectory_refiner.h"
 
 namespace ompl_kino_ro::optimization {
 
 struct Base2Options {
-  int max_iterations = 30;  ///< QP solves at most (splits and enlargements included; notes §8.4)
+  /// QP solves at most 30, splits and enlargements included (the authors' value, docs/reference.md).
+  SolveLoopOptions loop{30};
   /// A piece shorter than this (s) is not split again: with waypoints ever closer together the
   /// minimum-jerk spline can oscillate, collide in more places and make the piece count explode.
   /// When no colliding piece can be split, the method gives up (kNoImprovement).
   double min_piece_s = 0.1;
-  double enlarge_factor = 1.0 / 0.9;
-  int max_enlargements = 8;
+
+  /// Throws std::invalid_argument unless the loop is valid and min_piece_s > 0.
+  void validate() const;
 };
 
 class Base2Refiner : public TrajectoryRefiner {

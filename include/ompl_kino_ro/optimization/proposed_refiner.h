@@ -24,25 +24,26 @@
 #include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 #include "ompl_kino_ro/optimization/refine_result.h"
+#include "ompl_kino_ro/optimization/solve_loop_options.h"
 #include "ompl_kino_ro/optimization/spline_qp.h"
 #include "ompl_kino_ro/optimization/trajectory_refiner.h"
 
 namespace ompl_kino_ro::optimization {
 
 struct ProposedRefinerOptions {
-  /// QP solves at most (notes §8.3: 30 INIT / 15 HEAD).
-  int max_iterations = 30;
-  /// Weights before the first colliding iterate and after it (notes §7.4, INIT: (3, 97, 200) then
-  /// (1, 49.5, 99)).
+  /// QP solves at most 30 (the paper's version of the authors' code; docs/reference.md).
+  SolveLoopOptions loop{30};
+  /// Weights before the first colliding iterate and after it (the authors' values, docs/reference.md).
   QPWeights weights{3.0, 97.0, 200.0};
   QPWeights weights_after_collision{1.0, 49.5, 99.0};
   /// Half-width (s) of an attracting window and the spacing of the points along a collision.
   double window_s = 0.2;
-  /// Spacing (s) of the candidate colliding times inside a collision interval (notes §8.2: 0.02).
+  /// Spacing (s) of the candidate colliding times inside a collision interval.
   double sample_dt_s = 0.02;
-  /// Time enlargement on a limit violation (durations × factor, boundary states kept).
-  double enlarge_factor = 1.0 / 0.9;
-  int max_enlargements = 8;
+
+  /// Throws std::invalid_argument unless the loop is valid, window_s and sample_dt_s are > 0 and
+  /// both resemblance weights are > 0 (the QP needs them).
+  void validate() const;
 };
 
 class ProposedRefiner : public TrajectoryRefiner {

@@ -28,33 +28,36 @@
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 #include "ompl_kino_ro/optimization/grid_astar.h"
 #include "ompl_kino_ro/optimization/need_optimize.h"
+#include "ompl_kino_ro/optimization/solve_loop_options.h"
+#include "ompl_kino_ro/optimization/spline_qp.h"
 
 namespace ompl_kino_ro::optimization {
 
+/// The regional optimizer's local A*: GridAstarOptions' defaults with a heuristic weight of 2, which
+/// halves the A* time on the forest harvest with the same RO success (docs/optimizer.md); the
+/// authors' code uses the tie-breaker weight 1.0001 (GridAstarOptions' default).
+GridAstarOptions regionalAstarOptions();
+
 struct RegionalOptimizerOptions {
-  /// j: pieces the edge is split into (notes §7.1 / §13.3: 2). More pieces add freedom and cost.
+  /// j: pieces the edge is split into (the paper: 2). More pieces add freedom and cost.
   int pieces = 2;
-  /// QP solves at most (enlargement re-solves included). Reference: 15 (HEAD) / 30 (INIT).
-  int max_iterations = 15;
-  /// QP weights λs, λr, λc (notes §7.4).
-  double lambda_smooth = 0.5, lambda_resemblance = 50, lambda_collision = 300;
-  /// Padding (s) of an attracting window around its collision interval (notes §7.5: 0.2).
+  /// QP solves (enlargement re-solves included) and time enlargement.
+  SolveLoopOptions loop;
+  /// QP weights λs, λr, λc (QPWeights' defaults are the regional optimizer's).
+  QPWeights weights;
+  /// Padding (s) of an attracting window around its collision interval.
   double window_s = 0.2;
-  /// Smallest push (m) of an attracting point beyond the A* middle point (notes §7.5: 0.6).
+  /// Smallest push (m) of an attracting point beyond the A* middle point.
   double min_push_m = 0.6;
-  /// Local A* limits (notes §7.5: 1 ms). See GridAstarOptions.
-  double astar_max_time_s = 1e-3;
-  double astar_window_margin_m = 1.0;
-  int astar_max_expansions = 20000;
-  double astar_resolution_m = 0.0;  ///< <= 0: the world's resolution
-  /// Weighted A* (GridAstarOptions::heuristic_weight). 2 halves the A* time on the forest harvest
-  /// with the same RO success (docs/optimizer.md); the reference uses 1.0001.
-  double astar_heuristic_weight = 2.0;
-  /// HEAD: an A* failure on any interval fails the call; INIT (default): that interval is skipped.
+  /// The local A* between the free ends of a collision.
+  GridAstarOptions astar = regionalAstarOptions();
+  /// true: an A* failure on any interval fails the call; false (default, the paper's version):
+  /// that interval is skipped.
   bool fail_on_astar_failure = false;
-  /// Time enlargement on a limit violation: durations × factor, at most max_enlargements times.
-  double enlarge_factor = 1.0 / 0.9;
-  int max_enlargements = 8;
+
+  /// Throws std::invalid_argument unless pieces >= 1, the loop is valid, window_s >= 0,
+  /// min_push_m >= 0, weights.resemblance > 0 and the other weights >= 0.
+  void validate() const;
 };
 
 enum class RegionalStatus {

@@ -87,98 +87,71 @@ class KinoRRTstar : public ::ompl::base::Planner {
   void setup() override;
   void getPlannerData(::ompl::base::PlannerData& data) const override;
 
-  /// ρ of J = ∫(ρ + ½|j|²)dt (cost units per second). 0 (default) = the problem's
-  /// TimeJerkObjective's ρ, or 50 if the objective is another one. Range 1-1000.
-  void setRho(double rho);
-  double getRho() const { return rho_param_; }
-  /// Dynamic limits (m/s, m/s², m/s³) on the Euclidean norms; 0 (default) = the
-  /// WorldValidityChecker's limits. Planned edges respect them exactly (with a 1e-3 relative margin
-  /// so the re-propagated PathControl stays valid).
-  void setVMax(double v);
-  double getVMax() const { return v_max_param_; }
-  void setAMax(double a);
-  double getAMax() const { return a_max_param_; }
-  void setJMax(double j);
-  double getJMax() const { return j_max_param_; }
-  /// Regional optimization on colliding edges in ChooseParent and TryConnectGoal (true:
-  /// kRRT*-w/, false: kRRT*-w/o).
-  void setRegionalOptimization(bool on);
-  bool getRegionalOptimization() const { return ro_; }
-  /// RO: pieces j a colliding edge is split into (notes §13.3: 2). Range 2-4.
-  void setRoPieces(int j);
-  int getRoPieces() const { return ro_pieces_; }
-  /// RO: optimizer calls allowed per sample in ChooseParent (candidates in ascending cost). 1-10.
-  void setRoMaxAttempts(int n);
-  int getRoMaxAttempts() const { return ro_max_attempts_; }
-  /// RO: a successful j-piece edge enters the tree as j nodes, one per junction state (paper
-  /// §III-D, notes §7.7: the midpoint node), and every one of them is a near-set candidate (the
-  /// reference indexes only the end node, or none). The junction usually lies in the free
-  /// passage the optimizer found, so later samples can grow the tree from there. false: one
-  /// j-piece edge to the sample.
-  void setRoJunctionNodes(bool on) { ro_junction_nodes_ = on; }
-  bool getRoJunctionNodes() const { return ro_junction_nodes_; }
-  /// RO time budget: a regional optimization is attempted only while the time spent in RO is at
-  /// most this share of the elapsed solve time (0-1; 1 = no budget). RO calls cost ~1 ms and mostly
-  /// fail in open scenes; the budget bounds the loss of iteration rate there, while in narrow gaps
-  /// (where few samples get a direct parent anyway) RO still runs often. The share is scaled down
-  /// by min(1, (successes + 1) / (0.1 calls + 1)): RO that keeps failing gets less time.
-  void setRoTimeFraction(double f);
-  double getRoTimeFraction() const { return ro_time_fraction_; }
-  /// Near-set cost bound R in seconds of J/ρ: candidates are nodes with J* <= ρR (notes §2; the
-  /// reference uses R = 4, a ~30 m ball). Range 0.5-5.
-  void setNearCostBound(double seconds);
-  double getNearCostBound() const { return near_cost_bound_s_; }
-  /// At most this many near-set candidates get a steer call per query (smallest lower bound
-  /// first). Range 5-200.
-  void setMaxNearCandidates(int n);
-  int getMaxNearCandidates() const { return max_near_candidates_; }
-  /// Rewire after each insertion (RRT*); false gives a kinodynamic RRT with best-parent choice.
-  void setRewire(bool on) { rewire_ = on; }
-  bool getRewire() const { return rewire_; }
-  /// Re-solve at longer durations when the optimal edge violates a limit (paper §III-A).
-  void setTimeEnlargement(bool on);
-  bool getTimeEnlargement() const { return time_enlargement_; }
-  /// Post-process the best trajectory with the refiner (paper §III-E); the returned trajectory is
-  /// the refined one when the refiner succeeds and its result passes the independent check.
-  void setRefine(bool on) { refine_ = on; }
-  bool getRefine() const { return refine_; }
-  /// Seed of the planner's random numbers. 0 (default) = drawn from OMPL's RNG (reproducible via
-  /// ompl::RNG::setSeed); non-zero = every solve after clear() repeats the same sequence.
-  void setSeed(unsigned long seed);
-  unsigned long getSeed() const { return seed_; }
-  /// Compute a geometric guide path (A* on a coarse grid) to bias the sampler (notes §5.2a).
-  void setGuide(bool on) { guide_ = on; }
-  bool getGuide() const { return guide_; }
-  /// Guide grid cell (m). Range 0.1-1.
-  void setGuideCellSize(double m);
-  double getGuideCellSize() const { return guide_options_.cell_size_m; }
-  /// Sampler (guide_sampler.h): probability of a uniform sample (keeps probabilistic
-  /// completeness), mean speed, speed / lateral / vertical / heading standard deviations.
-  void setUniformFraction(double f);
-  double getUniformFraction() const { return sampler_options_.uniform_fraction; }
-  void setSampleSpeedMean(double v);
-  double getSampleSpeedMean() const { return sampler_options_.speed_mean; }
-  void setSampleSpeedSigma(double s);
-  double getSampleSpeedSigma() const { return sampler_options_.speed_sigma; }
-  void setSampleLateralSigma(double s);
-  double getSampleLateralSigma() const { return sampler_options_.lateral_sigma; }
-  void setSampleVerticalSigma(double s);
-  double getSampleVerticalSigma() const { return sampler_options_.vertical_sigma; }
-  void setSampleHeadingSigma(double s);
-  double getSampleHeadingSigma() const { return sampler_options_.heading_sigma; }
-  /// Before the first solution, this share of guided samples comes from ±window m around the
-  /// tree's progress along the guide (guide_sampler.h). Fraction in [0, 1], window 1-50 m.
-  void setSampleFrontierFraction(double f);
-  double getSampleFrontierFraction() const { return sampler_options_.frontier_fraction; }
-  void setSampleFrontierWindow(double m);
-  double getSampleFrontierWindow() const { return sampler_options_.frontier_window_m; }
-  /// After this many guided samples without progress along the guide the frontier window is
-  /// dropped (whole guide sampled) until the progress advances; 0 = never (guide_sampler.h).
-  void setSampleFrontierStall(int n);
-  int getSampleFrontierStall() const { return sampler_options_.frontier_stall_samples; }
-  /// Stop growing the tree at this many nodes (memory bound). Range 1e3-1e6.
-  void setMaxTreeSize(int n);
-  int getMaxTreeSize() const { return max_tree_size_; }
+  /// All options at once (validated: std::invalid_argument names the first one out of range).
+  void setOptions(const KinoRRTstarOptions& options);
+  const KinoRRTstarOptions& options() const { return options_; }
+  /// One parameter by its OMPL name, from text (for the CLI). Throws std::invalid_argument for an
+  /// unknown name (listing the valid names and ranges), a malformed value or a value outside the
+  /// parameter's range. OMPL's params().setParam() runs the same check and returns false instead
+  /// (OMPL 1.5 catches the exception and logs its message).
+  void setParameter(const std::string& name, const std::string& value);
+
+  // OMPL-style accessors; meaning, units and ranges: kinoRRTstarParameters() (docs/planner.md).
+  // Each setter throws std::invalid_argument for a value outside the parameter's range.
+  void setRho(double rho) { set("rho", rho); }
+  double getRho() const { return options_.rho; }
+  void setVMax(double v) { set("v_max", v); }
+  double getVMax() const { return options_.v_max; }
+  void setAMax(double a) { set("a_max", a); }
+  double getAMax() const { return options_.a_max; }
+  void setJMax(double j) { set("j_max", j); }
+  double getJMax() const { return options_.j_max; }
+  void setRegionalOptimization(bool on) { set("regional_optimization", on); }
+  bool getRegionalOptimization() const { return options_.regional.enabled; }
+  void setRoPieces(int j) { set("ro_pieces", j); }
+  int getRoPieces() const { return options_.regional.optimizer.pieces; }
+  void setRoMaxAttempts(int n) { set("ro_max_attempts", n); }
+  int getRoMaxAttempts() const { return options_.regional.max_attempts; }
+  void setRoJunctionNodes(bool on) { set("ro_junction_nodes", on); }
+  bool getRoJunctionNodes() const { return options_.regional.junction_nodes; }
+  void setRoTimeFraction(double f) { set("ro_time_fraction", f); }
+  double getRoTimeFraction() const { return options_.regional.time_fraction; }
+  void setNearCostBound(double seconds) { set("near_cost_bound", seconds); }
+  double getNearCostBound() const { return options_.near_cost_bound_s; }
+  void setMaxNearCandidates(int n) { set("max_near_candidates", n); }
+  int getMaxNearCandidates() const { return options_.max_near_candidates; }
+  void setRewire(bool on) { set("rewire", on); }
+  bool getRewire() const { return options_.rewire; }
+  void setTimeEnlargement(bool on) { set("time_enlargement", on); }
+  bool getTimeEnlargement() const { return options_.time_enlargement; }
+  void setRefine(bool on) { set("refine", on); }
+  bool getRefine() const { return options_.refine; }
+  void setSeed(unsigned long seed) { set("seed", seed); }
+  unsigned long getSeed() const { return options_.seed; }
+  void setGuide(bool on) { set("guide", on); }
+  bool getGuide() const { return options_.guide; }
+  void setGuideCellSize(double m) { set("guide_cell_size", m); }
+  double getGuideCellSize() const { return options_.guide_path.cell_size_m; }
+  void setUniformFraction(double f) { set("uniform_fraction", f); }
+  double getUniformFraction() const { return options_.sampler.uniform_fraction; }
+  void setSampleSpeedMean(double v) { set("sample_speed_mean", v); }
+  double getSampleSpeedMean() const { return options_.sampler.speed_mean; }
+  void setSampleSpeedSigma(double s) { set("sample_speed_sigma", s); }
+  double getSampleSpeedSigma() const { return options_.sampler.speed_sigma; }
+  void setSampleLateralSigma(double s) { set("sample_lateral_sigma", s); }
+  double getSampleLateralSigma() const { return options_.sampler.lateral_sigma; }
+  void setSampleVerticalSigma(double s) { set("sample_vertical_sigma", s); }
+  double getSampleVerticalSigma() const { return options_.sampler.vertical_sigma; }
+  void setSampleHeadingSigma(double s) { set("sample_heading_sigma", s); }
+  double getSampleHeadingSigma() const { return options_.sampler.heading_sigma; }
+  void setSampleFrontierFraction(double f) { set("sample_frontier_fraction", f); }
+  double getSampleFrontierFraction() const { return options_.sampler.frontier_fraction; }
+  void setSampleFrontierWindow(double m) { set("sample_frontier_window", m); }
+  double getSampleFrontierWindow() const { return options_.sampler.frontier_window_m; }
+  void setSampleFrontierStall(int n) { set("sample_frontier_stall", n); }
+  int getSampleFrontierStall() const { return options_.sampler.frontier_stall_samples; }
+  void setMaxTreeSize(int n) { set("max_tree_size", n); }
+  int getMaxTreeSize() const { return options_.max_tree_size; }
 
   const Statistics& statistics() const { return stats_; }
   /// The best front-end (tree) trajectory of the last solve; empty if none.
@@ -227,19 +200,16 @@ class KinoRRTstar : public ::ompl::base::Planner {
   ::ompl::base::PlannerStatus finish();
   double elapsed() const;
 
-  // Parameters.
-  double rho_param_ = 0, v_max_param_ = 0, a_max_param_ = 0, j_max_param_ = 0;
-  bool ro_ = true;
-  int ro_pieces_ = 2, ro_max_attempts_ = 1;
-  bool ro_junction_nodes_ = true;
-  double ro_time_fraction_ = 0.25;
-  double near_cost_bound_s_ = 3.0;
-  int max_near_candidates_ = 30;
-  bool rewire_ = true, time_enlargement_ = true, refine_ = false, guide_ = true;
-  unsigned long seed_ = 0;
-  GuideOptions guide_options_;
-  GuideSamplerOptions sampler_options_;
-  int max_tree_size_ = 200000;
+  /// Sets one option through the parameter table (range check), then marks what it invalidates.
+  template <class T>
+  void set(const std::string& name, T value) {
+    kinoRRTstarParameters().set(options_, name, value);
+    afterChange(name);
+  }
+  void afterChange(const std::string& name);
+  void declareParameters();
+
+  KinoRRTstarOptions options_;
 
   // Resolved at setup().
   const ::ompl::control::SpaceInformation* siC_;

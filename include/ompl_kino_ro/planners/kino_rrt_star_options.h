@@ -1,5 +1,10 @@
 #pragma once
-// The options of KinoRRTstar's components that a user can set (through the planner's parameters).
+// The options of KinoRRTstar, one nested struct per component, each default written once here.
+// The ranges and the documentation of the user-settable ones are in the planner's parameter table
+// (kinoRRTstarParameters(), printed in docs/planner.md).
+
+#include "ompl_kino_ro/optimization/regional_optimizer.h"
+#include "ompl_kino_ro/planners/parameter_table.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -25,5 +30,38 @@ struct GuideSamplerOptions {
   int frontier_stall_samples = 300;  ///< guided samples without progress before the window is dropped (0 = never)
   int max_tries = 50;
 };
+
+/// Regional optimization of colliding edges (paper Alg. 2, Alg. 3).
+struct RegionalEdgeOptions {
+  bool enabled = true;                               ///< kRRT*-w/ (true) or kRRT*-w/o (false)
+  optimization::RegionalOptimizerOptions optimizer;  ///< pieces j, iterations, weights, local A*
+  int max_attempts = 1;                              ///< optimizer calls per sample in ChooseParent
+  bool junction_nodes = true;                        ///< a successful j-piece edge enters the tree as j nodes
+  double time_fraction = 0.25;  ///< RO time budget: share of the elapsed solve time (1 = no budget)
+};
+
+struct KinoRRTstarOptions {
+  double rho = 0.0;  ///< ρ of J = ∫(ρ + ½|j|²)dt; 0 = the problem's TimeJerkObjective's
+  /// Dynamic limits (m/s, m/s², m/s³); 0 = the WorldValidityChecker's.
+  double v_max = 0.0, a_max = 0.0, j_max = 0.0;
+  RegionalEdgeOptions regional;
+  double near_cost_bound_s = 3.0;  ///< near-set bound R in seconds of J/ρ
+  int max_near_candidates = 30;    ///< steer calls per near-set query at most
+  bool rewire = true;
+  bool time_enlargement = true;
+  bool refine = false;     ///< back-end refiner (ProposedRefiner) after the search
+  unsigned long seed = 0;  ///< 0 = drawn from OMPL's RNG
+  bool guide = true;       ///< compute a guide path to bias the sampler
+  GuideOptions guide_path;
+  GuideSamplerOptions sampler;
+  int max_tree_size = 200000;  ///< node cap (memory bound)
+
+  /// Throws std::invalid_argument naming the first option outside its range (the parameter table).
+  void validate() const;
+};
+
+/// KinoRRTstar's parameter table: OMPL names, ranges and docs of every option above that a user
+/// can set.
+const ParameterTable<KinoRRTstarOptions>& kinoRRTstarParameters();
 
 }  // namespace ompl_kino_ro::planners

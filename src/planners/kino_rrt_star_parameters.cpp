@@ -1,0 +1,130 @@
+// KinoRRTstar's parameter table: the one place of every parameter's OMPL name, range and doc.
+#include "ompl_kino_ro/planners/kino_rrt_star_options.h"
+
+namespace ompl_kino_ro::planners {
+
+namespace {
+
+using Options = KinoRRTstarOptions;
+using Table = ParameterTable<Options>;
+
+template <class T>
+Table::Parameter row(std::string name, std::function<T&(Options&)> field, std::string range, std::string doc,
+                     bool needs_setup = false) {
+  return {std::move(name), Table::Field(std::move(field)), std::move(range), std::move(doc), needs_setup};
+}
+
+Table makeTable() {
+  constexpr bool kSetup = true;  // the change takes effect at the next setup()
+  return Table(
+      "KinoRRTstar",
+      {
+          row<double>(
+              "rho", [](Options& o) -> double& { return o.rho; }, "0.:1.:1000.",
+              "ρ of J = ∫(ρ + ½\\|j\\|²)dt (cost units per second); 0 = the problem's TimeJerkObjective's ρ, "
+              "or 50 if the objective is another one",
+              kSetup),
+          row<double>(
+              "v_max", [](Options& o) -> double& { return o.v_max; }, "0.:0.5:50.",
+              "speed limit (m/s) on the Euclidean norm; 0 = the WorldValidityChecker's. Planned edges keep a "
+              "1e-3 relative margin so the re-propagated PathControl stays valid",
+              kSetup),
+          row<double>(
+              "a_max", [](Options& o) -> double& { return o.a_max; }, "0.:0.5:50.",
+              "acceleration limit (m/s²); 0 = the WorldValidityChecker's", kSetup),
+          row<double>(
+              "j_max", [](Options& o) -> double& { return o.j_max; }, "0.:1.:200.",
+              "jerk limit (m/s³); 0 = the WorldValidityChecker's", kSetup),
+          row<bool>(
+              "regional_optimization", [](Options& o) -> bool& { return o.regional.enabled; }, "0,1",
+              "regional optimization of colliding edges in ChooseParent and TryConnectGoal (1: kRRT*-w/, "
+              "0: kRRT*-w/o)",
+              kSetup),
+          row<int>(
+              "ro_pieces", [](Options& o) -> int& { return o.regional.optimizer.pieces; }, "2:1:4",
+              "pieces j a colliding edge is split into by the regional optimizer", kSetup),
+          row<int>(
+              "ro_max_attempts", [](Options& o) -> int& { return o.regional.max_attempts; }, "1:1:10",
+              "regional optimizer calls per sample in ChooseParent (candidates in ascending cost)"),
+          row<bool>(
+              "ro_junction_nodes", [](Options& o) -> bool& { return o.regional.junction_nodes; }, "0,1",
+              "a successful j-piece edge enters the tree as j nodes, one per junction state (paper §III-D), "
+              "each a near-set candidate; 0: one j-piece edge to the sample"),
+          row<double>(
+              "ro_time_fraction", [](Options& o) -> double& { return o.regional.time_fraction; }, "0.:0.05:1.",
+              "RO time budget: an optimization is tried only while the time spent in RO is at most this "
+              "share of the elapsed solve time (1 = no budget), scaled down by min(1, (successes + 1) / "
+              "(0.1 calls + 1))"),
+          row<double>(
+              "near_cost_bound", [](Options& o) -> double& { return o.near_cost_bound_s; }, "0.5:0.25:5.",
+              "near-set cost bound R in seconds of J/ρ: candidates are nodes with J* <= ρR"),
+          row<int>(
+              "max_near_candidates", [](Options& o) -> int& { return o.max_near_candidates; }, "5:5:200",
+              "near-set candidates that get a steer call per query at most (smallest lower bound first)"),
+          row<bool>(
+              "rewire", [](Options& o) -> bool& { return o.rewire; }, "0,1",
+              "rewire after each insertion (RRT*); 0 gives a kinodynamic RRT with best-parent choice"),
+          row<bool>(
+              "time_enlargement", [](Options& o) -> bool& { return o.time_enlargement; }, "0,1",
+              "re-solve an edge at longer durations when the optimal one violates a limit (paper §III-A)", kSetup),
+          row<bool>(
+              "refine", [](Options& o) -> bool& { return o.refine; }, "0,1",
+              "post-process the best trajectory with the back-end refiner (paper §III-E); the refined one is "
+              "returned when it passes the independent check"),
+          row<unsigned long>(
+              "seed", [](Options& o) -> unsigned long& { return o.seed; }, "",
+              "seed of the planner's random numbers; 0 = drawn from OMPL's RNG (reproducible with "
+              "ompl::RNG::setSeed), else every solve after clear() repeats the same sequence"),
+          row<bool>(
+              "guide", [](Options& o) -> bool& { return o.guide; }, "0,1",
+              "compute a geometric guide path (A* on a coarse grid) that biases the sampler"),
+          row<double>(
+              "guide_cell_size", [](Options& o) -> double& { return o.guide_path.cell_size_m; }, "0.1:0.05:1.",
+              "guide grid cell (m)"),
+          row<double>(
+              "uniform_fraction", [](Options& o) -> double& { return o.sampler.uniform_fraction; }, "0.:0.05:1.",
+              "probability of a uniform sample (keeps probabilistic completeness)"),
+          row<double>(
+              "sample_speed_mean", [](Options& o) -> double& { return o.sampler.speed_mean; }, "0.5:0.5:10.",
+              "guided samples: mean speed μ (m/s)"),
+          row<double>(
+              "sample_speed_sigma", [](Options& o) -> double& { return o.sampler.speed_sigma; }, "0.:0.25:5.",
+              "guided samples: speed standard deviation (m/s)"),
+          row<double>(
+              "sample_lateral_sigma", [](Options& o) -> double& { return o.sampler.lateral_sigma; }, "0.:0.25:10.",
+              "guided samples: horizontal offset from the guide, standard deviation (m)"),
+          row<double>(
+              "sample_vertical_sigma", [](Options& o) -> double& { return o.sampler.vertical_sigma; }, "0.:0.1:5.",
+              "guided samples: vertical offset from the guide, standard deviation (m)"),
+          row<double>(
+              "sample_heading_sigma", [](Options& o) -> double& { return o.sampler.heading_sigma; }, "0.:0.05:3.",
+              "guided samples: heading about +z from the guide's direction, standard deviation (rad)"),
+          row<double>(
+              "sample_frontier_fraction", [](Options& o) -> double& { return o.sampler.frontier_fraction; },
+              "0.:0.1:1.",
+              "before the first solution, this share of guided samples comes from a window around the "
+              "tree's progress along the guide"),
+          row<double>(
+              "sample_frontier_window", [](Options& o) -> double& { return o.sampler.frontier_window_m; }, "1.:1.:50.",
+              "half-width (m) of that window along the guide"),
+          row<int>(
+              "sample_frontier_stall", [](Options& o) -> int& { return o.sampler.frontier_stall_samples; },
+              "0:100:10000",
+              "after this many guided samples without progress along the guide the window is dropped (whole "
+              "guide sampled) until the progress advances; 0 = never"),
+          row<int>(
+              "max_tree_size", [](Options& o) -> int& { return o.max_tree_size; }, "1000:1000:1000000",
+              "stop growing the tree at this many nodes (memory bound)"),
+      });
+}
+
+}  // namespace
+
+const ParameterTable<KinoRRTstarOptions>& kinoRRTstarParameters() {
+  static const Table table = makeTable();
+  return table;
+}
+
+void KinoRRTstarOptions::validate() const { kinoRRTstarParameters().validate(*this); }
+
+}  // namespace ompl_kino_ro::planners
