@@ -18,16 +18,6 @@ foreach(_src ${_srcs})
   okr_apply_warnings(bench_${_name})
 endforeach()
 
-# OMPL Benchmark programs: benchmarks/ompl/*.cpp, linked with the whole library.
-file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ompl/*.cpp)
-foreach(_src ${_srcs})
-  get_filename_component(_name ${_src} NAME_WE)
-  add_executable(ompl_${_name} ${_src})
-  set_target_properties(ompl_${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-  target_link_libraries(ompl_${_name} PRIVATE ompl_kino_ro nlohmann_json::nlohmann_json)
-  okr_apply_warnings(ompl_${_name})
-endforeach()
-
 # Evaluation programs (success rates, iterations, paper-style comparisons; not unit tests):
 # benchmarks/eval/<layer>_<what>.cpp links <layer> and below, plus the scenes layer (their inputs).
 file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp)

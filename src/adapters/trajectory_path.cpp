@@ -29,7 +29,7 @@ dynamics::KinoState referenceState(const core::PiecewiseTrajectory& traj, double
 // State feedback u = ū + K (x_ref - x) per axis, K by Ackermann's formula for the discrete triple
 // integrator x+ = A x + B u (A = [1 dt dt²/2; 0 1 dt; 0 0 1], B = [dt³/6; dt²/2; dt]) with all
 // three closed-loop poles at z = kPole: the re-propagated states track the exact trajectory
-// instead of drifting (open-loop step averaging drifts by ~4e-4 m over 5 s, notes §1.7).
+// instead of drifting (open-loop step averaging drifts by ~4e-4 m over 5 s).
 constexpr double kPole = 0.3;
 
 Eigen::RowVector3d feedbackGain(double dt) {

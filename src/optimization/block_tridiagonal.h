@@ -10,7 +10,7 @@
 // Forward:  C_0 = D_0;  C_i = D_i - U_{i-1}ᵀ C_{i-1}⁻¹ U_{i-1},  r̃_i = r_i - U_{i-1}ᵀ C_{i-1}⁻¹ r̃_{i-1}.
 // Backward: x_{n-1} = C_{n-1}⁻¹ r̃_{n-1};  x_i = C_i⁻¹ r̃_i - (C_i⁻¹ U_i) x_{i+1}.
 // Every C_i is a Schur complement of an SPD matrix, hence SPD: each step is a 3x3 Cholesky.
-// The right-hand side has 3 columns (the x, y, z axes share the matrix: notes §7.2).
+// The right-hand side has 3 columns (the x, y, z axes share the matrix).
 
 #include <Eigen/Core>
 #include <cmath>

@@ -44,7 +44,7 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end)
   qp.reset(front);  // §8.1: one piece per segment, front-end durations, target = front-end
   qp.setWeights(o.weights);
   bool switched = false;
-  // Last attracting time per piece in the current pass (notes §8.2: a new point when the piece has
+  // Last attracting time per piece in the current pass (a new point when the piece has
   // none yet or more than window_s of collision has passed).
   std::vector<double> last_point(front.size());
 

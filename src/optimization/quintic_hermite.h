@@ -14,7 +14,7 @@
 // where μ_n = (σ_b^{n+1} - σ_a^{n+1}) / (n+1) are the monomial moments of the window and q a constant
 // attracting point. These are the notes' §7.3 matrices (Q_s, Q_r, Q_ap in coefficients c) after the
 // change of variables c = diag(T^-i) B ŷ; the S_m and H_m entries are §7.3's with T = 1.
-// Working in ŷ removes the dense A⁻¹ of the reference code (notes §7.2) and keeps the numbers O(1).
+// Working in ŷ removes the dense A⁻¹ of the reference code and keeps the numbers O(1).
 
 #include <Eigen/Core>
 #include <array>

@@ -1,11 +1,12 @@
 #pragma once
 // Internal: the iterative process shared by the regional optimizer, the refiner and the baselines
-// (paper Alg. 3 and §III-D "Iterative Optimization Process"; notes §7.6, §8.3):
+// (paper Alg. 3 and §III-D "Iterative Optimization Process"):
 //
 //   repeat: closed-form solve -> check collisions (continuous checker) ->
 //     colliding:          ask the caller to adjust the problem (add attracting points, split, ...)
 //     free, over limits:  enlarge every duration by `enlarge_factor`, boundary states kept, re-solve
-//     free, within limits: done (the first feasible iterate is returned: notes §7.6, HEAD bug)
+//     free, within limits: done (the first feasible iterate is returned; the authors' later code differs here,
+//     docs/reference.md)
 //
 // Each solve counts as one iteration (the reference's getIterationTimes()).
 

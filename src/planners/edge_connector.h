@@ -2,7 +2,7 @@
 // Builds tree edges for the kinodynamic planners: the optimal steer (bvp_steer.h), the exact limit
 // test with time enlargement (paper §III-A: "we increase τ*"), continuous collision checking
 // (collision::TrajectoryChecker), and, on a colliding edge, the regional optimizer (paper §III-B/C,
-// Alg. 3). One place for the machinery every planner shares (DESIGN.md "Habits").
+// Alg. 3). One place for the machinery every planner shares.
 //
 // Counters (steer calls, collision checks, RO calls and successes) are kept per connector; the
 // planner reads them for its progress properties.

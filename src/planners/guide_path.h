@@ -1,5 +1,5 @@
 #pragma once
-// Internal: A fast geometric guide for the sampler (algorithm-notes §5.2a: the reference uses a lattice-PRM
+// Internal: A fast geometric guide for the sampler (the authors' code uses a lattice-PRM
 // path; here a weighted A* on a coarse 26-connected grid, then line-of-sight shortcutting).
 //
 // Two passes: first a cell is passable if the robot sphere at its centre has clearance >

@@ -76,7 +76,7 @@ bool GuideSampler::sampleGuided(std::mt19937_64& rng, dynamics::KinoState& x) {
   const Eigen::Vector3d u = len > 1e-9 ? Eigen::Vector3d(track / len) : Eigen::Vector3d::UnitX();
   std::normal_distribution<double> n01(0.0, 1.0);
   const Eigen::Vector3d pm = head + u * std::clamp(s_along - cumulative_[k], 0.0, len);
-  // Sideways: the horizontal perpendicular of the track (notes §5.1 rotates u by -90° about z).
+  // Sideways: the horizontal perpendicular of the track (u rotated by -90° about z).
   Eigen::Vector3d side(u.y(), -u.x(), 0.0);
   if (side.norm() < 1e-6) side = Eigen::Vector3d::UnitX();
   side.normalize();

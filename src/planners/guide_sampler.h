@@ -1,5 +1,5 @@
 #pragma once
-// Internal: The guide-biased state sampler of kRRT* (algorithm-notes §5.1), plus a uniform component so the
+// Internal: The guide-biased state sampler of kRRT*, plus a uniform component so the
 // planner stays probabilistically complete.
 //
 // With probability 1 - uniform_fraction: a point of the guide polyline, offset sideways by N(0, σ_h)
@@ -8,7 +8,7 @@
 // position uniform in the bounds, velocity uniform in the ball |v| <= v_max. Acceleration is always
 // 0 (fully constrained steer). A sample whose position is not free is redrawn (up to max_tries).
 //
-// Where along the guide: the reference code goes round-robin over the tracks (notes §5.1). Here the
+// Where along the guide: the reference code goes round-robin over the tracks. Here the
 // arc length s is drawn uniformly, and, until the planner reports a solution, with probability
 // frontier_fraction only from a window of ±frontier_window_m around the tree's progress along the
 // guide (setProgress): a sample far beyond the tree's reach has no near-set candidate and would be

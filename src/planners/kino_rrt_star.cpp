@@ -231,7 +231,7 @@ void KinoRRTstar::publish(const core::PiecewiseTrajectory& t, double cost, bool 
   ob::PlannerSolution sol(path);
   sol.setPlannerName(getName());
   if (approximate) sol.setApproximate(difference);
-  // Always: without it, OMPL ranks exact solutions by PathControl::length() (notes §4).
+  // Always: without it, OMPL ranks exact solutions by PathControl::length().
   sol.setOptimized(objective_, ob::Cost(cost), objective_->isSatisfied(ob::Cost(cost)));
   pdef_->addSolutionPath(sol);
 }

@@ -37,7 +37,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
     iterations_ = stats_.iterations;
     dynamics::KinoState x;
     if (!sampler_->sample(rng_, x)) continue;
-    // Informed rejection (notes §3.5): a sample that cannot lie on a better solution.
+    // Informed rejection: a sample that cannot lie on a better solution.
     double upper = std::numeric_limits<double>::infinity();
     if (const TreeNode* g = bestGoal()) {
       const double h = costToGoBound(x);

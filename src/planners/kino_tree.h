@@ -1,7 +1,7 @@
 #pragma once
 // The search tree of the kinodynamic tree planners: nodes with their exact incoming edges, costs
 // from the root kept exact on re-parenting (the cost change is propagated to every descendant —
-// the reference code leaves them stale, algorithm-notes §3.4), and the trajectory to a node.
+// the reference code leaves them stale), and the trajectory to a node.
 
 #include <cstdint>
 #include <deque>

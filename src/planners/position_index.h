@@ -1,6 +1,6 @@
 #pragma once
 // A uniform grid over positions holding item ids: the spatial index of the near-set queries
-// (algorithm-notes §2 uses a kd-tree over positions; a grid is simpler and as fast here, because
+// (the authors' code uses a kd-tree over positions, docs/reference.md; a grid is simpler and as fast here, because
 // the query radius is a fixed multiple of the cell size and the scene bounds are known).
 
 #include <Eigen/Core>

@@ -2,7 +2,7 @@
 // ompl::tools::Benchmark for our control setups, with two additions every benchmark program uses:
 //  - the log's first line carries the real OMPL version ("OMPL version 1.5.2"): Debian's 1.5.2
 //    defines OMPL_VERSION as "" and the database would record the version "OMPL version"
-//    (ompl-fcl-notes §9.1);
+//;
 //  - a post-run event that scores every planner's solution with the same numbers (our own
 //    TrajectoryPath or a native planner's PathControl alike): duration, J, J/ρ, ∫|j|², exact
 //    max |v|/|a|/|j|, min clearance, and the independent validation (trajectory_validator.h).

@@ -4,11 +4,15 @@
 // exact propagator, the world validity checker, the TimeJerkObjective, and start and goal states.
 // Every tool (CLI, demos, benchmarks, tests) builds its problems here.
 //
-//   auto ss = adapters::makeSetup(scene);                      // start/goal at rest from the scene
+//   auto ss = adapters::makeSetup(scenes::makeScene("forest", 1));  // start/goal at rest from the scene
 //   ss->setPlanner(std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation()));
-//   if (ss->solve(1.0)) { auto& path = ss->trajectoryPath(); ... }
+//   if (ss->solve(1.0)) {
+//     const auto path = ss->trajectoryPath();  // the exact trajectory behind the PathControl
+//     ...
+//   }
 //
-// The planner is left unset (the planners layer sits above this one).
+// (compiled and run as demos/03_setup_usage.cpp). The planner is left unset (the planners layer
+// sits above this one).
 
 #include <ompl/control/SimpleSetup.h>
 #include <memory>

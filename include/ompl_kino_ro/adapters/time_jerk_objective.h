@@ -1,5 +1,5 @@
 #pragma once
-// The optimization objective J = ∫(ρ + ½|j|²)dt (paper Eq. 2; DESIGN.md "Cost convention").
+// The optimization objective J = ∫(ρ + ½|j|²)dt (paper Eq. 2).
 // The paper's "cost/100" column equals J/ρ with ρ = 50.
 //
 // OMPL's base objective is state-to-state: motionCost(s1, s2) is the optimal steer cost J*(s1 -> s2)

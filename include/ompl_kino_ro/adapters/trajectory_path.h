@@ -1,6 +1,6 @@
 #pragma once
 // The solution type of our planners: an ompl::control::PathControl that also keeps the exact
-// piecewise-quintic trajectory (DESIGN.md "Solution type"; ompl-fcl-notes §1.6-§1.7).
+// piecewise-quintic trajectory.
 //
 // The PathControl part is one jerk control per propagation step dt (the SpaceInformation's
 // propagation step size): u_k = (a(t_{k+1}) - a(t_k))/dt, the step average of the exact jerk, plus

@@ -1,6 +1,6 @@
 #pragma once
 // State propagation of the triple integrator under constant jerk, exact in closed form (no ODE
-// solver), and the analytic steer as a method of its own (DESIGN.md "Steer"; ompl-fcl-notes §0.4).
+// solver), and the analytic steer as a method of its own.
 //
 // canSteer() stays false: OMPL 1.5.2's SteeredControlSampler would replay one constant control
 // step by step, which is wrong for the quadratic-in-time jerk of the BVP solution, and would

@@ -1,6 +1,6 @@
 #pragma once
 // The 9-D state space of the triple integrator, x = (p, v, a), as an OMPL state space
-// (DESIGN.md "State space"; ompl-fcl-notes §3).
+//.
 //
 // Layout of a state's values: [0..2] position (m), [3..5] velocity (m/s), [6..8] acceleration
 // (m/s^2), world frame. The bounds are a per-coordinate box (position = scene bounds, v and a per

@@ -2,10 +2,10 @@
 // State validity backed by the world: a state (p, v, a) is valid iff it lies inside the state
 // space's bounds, |v| <= v_max, |a| <= a_max (Euclidean norms) and the robot sphere at p is free
 // (collision::World::isFree, fast and exact). clearance() is the exact FCL clearance of the position,
-// so Benchmark's "solution clearance" column is meaningful (ompl-fcl-notes §1.9).
+// so Benchmark's "solution clearance" column is meaningful.
 //
 // Bounds are checked explicitly: OMPL 1.5.2 propagation never enforces them, and out-of-bounds
-// states in native trees trip assertions in Debian's libompl (ompl-fcl-notes §1.2, §9.3).
+// states in native trees trip assertions in Debian's libompl.
 
 #include <ompl/base/StateValidityChecker.h>
 #include <memory>

@@ -1,5 +1,5 @@
 #pragma once
-// The numbers every tool reports for a trajectory (CONTRACT.md result.json "metrics"): cost,
+// The numbers every tool reports for a trajectory (docs/result-format.md, "metrics"): cost,
 // cost/ρ (the paper's cost/100 for ρ = 50), duration, arc length, ∫|j|², exact max |v|, |a|, |j|,
 // and the minimum clearance along the trajectory.
 

@@ -1,7 +1,7 @@
 #pragma once
 // Back-end baseline "Base 1" (paper §IV-D, Table II): TGK-Planner's "homotopy cost" refinement —
 // the same free-junction QP with smoothness and resemblance only, no obstacle information
-// (notes §8.4). Weights (λs, λr) = (100 - w, w) for w = w_first, w_first + w_step, ... < 100: the
+//. Weights (λs, λr) = (100 - w, w) for w = w_first, w_first + w_step, ... < 100: the
 // first (smoothest) collision-free iterate is taken, durations enlarged with fixed boundary states
 // if it is over the limits. w = 100 would reproduce the input exactly (λs = 0), which is the
 // failure fallback, not a refinement, so the sweep stops before it.
@@ -22,9 +22,9 @@
 namespace ompl_kino_ro::optimization {
 
 struct Base1Options {
-  double w_first = 90.0;  ///< first resemblance weight of the sweep (notes §8.4: 90)
-  double w_step = 1.0;    ///< sweep step (notes §8.4: 1): 10 QPs before enlargements
-  /// Also try w = 100 last, as the reference does (notes §8.4: w = 90 … 100). With λs = 0 that QP
+  double w_first = 90.0;  ///< first resemblance weight of the sweep
+  double w_step = 1.0;    ///< sweep step: 10 QPs before enlargements
+  /// Also try w = 100 last, as the reference does. With λs = 0 that QP
   /// reproduces the input, so a feasible input then always "succeeds" unchanged: the paper's Base 1
   /// success rates count these. Off by default (a refinement that changes nothing is a failure
   /// here); `ompl_kino_ro bench` turns it on to compare with the paper's table.

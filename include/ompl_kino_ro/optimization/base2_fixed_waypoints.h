@@ -1,6 +1,6 @@
 #pragma once
 // Back-end baseline "Base 2" (paper §IV-D, Table II): Liu / Bry et al. — minimum-jerk spline
-// through the front-end's waypoints with its time allocation (notes §8.4). Every internal junction
+// through the front-end's waypoints with its time allocation. Every internal junction
 // position is fixed to the front-end's, v and a are free, λs = 1, no resemblance, no attracting
 // points. If the result collides, every colliding piece is split in half and the new waypoint is
 // the front-end's position at the split time; repeated within `max_iterations` solves. A

@@ -1,5 +1,5 @@
 #pragma once
-// Local grid A* between the two free ends of a collision (paper §III-D; notes §7.5 step 1).
+// Local grid A* between the two free ends of a collision (paper §III-D).
 //
 // A lattice of step `resolution` anchored at the start point, 26-connected, edge cost = Euclidean
 // step, heuristic = 3-D octile distance × heuristic_weight (default 1 + 1e-4: the reference's

@@ -1,8 +1,8 @@
 #pragma once
-// "NeedOptimize()" (paper Alg. 2; notes §3.4, §3.6, §13.4): is a colliding edge worth a regional
+// "NeedOptimize()" (paper Alg. 2): is a colliding edge worth a regional
 // optimization call? Every threshold is a parameter; the defaults are the paper version of the
-// reference code (INIT), except the progress test, which needs the planner's start and is off
-// unless `min_progress_m` > 0.
+// the authors' code as the paper describes it (docs/reference.md), except the progress test, which needs the planner's
+// start and is off unless `min_progress_m` > 0.
 
 #include <Eigen/Core>
 #include <limits>
@@ -22,21 +22,21 @@ struct NeedOptimizeOptions {
   bool require_exit = true;
   /// Reject a collision with the scene bounds (§3.6.1: "the colliding sample is inside the map").
   bool reject_out_of_bounds = true;
-  /// Straight-line distance |p(T) - p(0)| (m) must lie in (min, max) (INIT: 2 < d < 5). Short edges
+  /// Straight-line distance |p(T) - p(0)| (m) must lie in (min, max) (the paper's version: 2 < d < 5). Short edges
   /// gain little; long ones are better left to the sampler.
   double min_distance_m = 2.0;
   double max_distance_m = 5.0;
-  /// Total colliding time (s) at most this (INIT: 0.5 s): only a small part may collide.
+  /// Total colliding time (s) at most this (the paper's version: 0.5 s): only a small part may collide.
   double max_collision_duration_s = 0.5;
-  /// Progress test (INIT: 3 m): |p(T) - origin| - |p(0) - origin| > min_progress_m, with origin the
+  /// Progress test (the paper's version: 3 m): |p(T) - origin| - |p(0) - origin| > min_progress_m, with origin the
   /// planner's start. Off when min_progress_m <= 0.
   double min_progress_m = 0.0;
   Eigen::Vector3d progress_origin = Eigen::Vector3d::Zero();
-  /// HEAD's "zig-zag" test: reject if some sample has v(t)·v(0) < 0 and v(t)·v(T) < 0 (sampled
-  /// every `sample_dt_s`). Off by default (INIT).
+  /// The authors' later "zig-zag" test (docs/reference.md): reject if some sample has v(t)·v(0) < 0 and v(t)·v(T) < 0
+  /// (sampled every `sample_dt_s`). Off by default (as in the paper's version).
   bool reject_velocity_reversal = false;
   double sample_dt_s = 0.02;
-  /// HEAD's |a(T)| < a_max test (m/s²). Off when infinite (default).
+  /// The authors' later |a(T)| < a_max test (m/s²). Off when infinite (default).
   double max_end_acceleration = std::numeric_limits<double>::infinity();
 };
 

@@ -1,15 +1,15 @@
 #pragma once
 // The back-end refiner ("Proposed" in the paper's Table II): smooths a collision-free front-end
-// trajectory with the regional optimizer's QP, keeping it collision-free (paper §III-E; notes §8).
+// trajectory with the regional optimizer's QP, keeping it collision-free (paper §III-E).
 //
 // One piece per front-end segment with the front-end time allocation; start and end states fixed,
-// p, v, a free at every internal junction (the front-end waypoints are not kept: notes §8.1);
+// p, v, a free at every internal junction (the front-end waypoints are not kept);
 // resemblance target = the front-end. The first solve has no collision term. When an iterate
-// collides, attracting points are added every `window_s` of colliding time (notes §8.2): for a
+// collides, attracting points are added every `window_s` of colliding time: for a
 // colliding point P_c at local time t of piece i, P_r is the front-end's point at the same
-// (normalized) time on the same piece, and P_a = P_r + (P_r - P_c) (INIT, the paper's version)
+// (normalized) time on the same piece, and P_a = P_r + (P_r - P_c) (the paper's version)
 // pulls [t - window_s, t + window_s]; the weights switch once from `weights` to
-// `weights_after_collision` (notes §7.4). Points accumulate. Iterate until collision-free and within
+// `weights_after_collision`. Points accumulate. Iterate until collision-free and within
 // the limits (durations enlarged with fixed boundary states on a limit violation) or
 // `max_iterations` solves. Never returns a worse trajectory than its input: on failure the result
 // holds the input unchanged and success = false.

@@ -13,7 +13,7 @@ namespace ompl_kino_ro::optimization {
 enum class RefineStatus {
   kSuccess,
   kInvalidInput,    ///< empty trajectory, a non-finite coefficient or a duration <= 0
-  kTooFewSegments,  ///< one segment: no internal junction to optimize (notes §8.1)
+  kTooFewSegments,  ///< one segment: no internal junction to optimize
   kMaxIterations,   ///< iteration budget spent without a feasible iterate
   kSolveFailed,     ///< a QP was not positive definite
   kLimitsNotMet,    ///< collision-free, but over the limits after the allowed time enlargements

@@ -1,19 +1,19 @@
 #pragma once
 // The regional optimizer (RO): repairs one colliding tree edge in closed form (paper §III-B to
-// §III-D, Alg. 3 "RegionalOptimize"; notes §7).
+// §III-D, Alg. 3 "RegionalOptimize").
 //
 // The edge (a quintic from the parent state to the sample state) is split uniformly in time into
-// `pieces` quintics (the original split edge is the resemblance target p* and the first guess:
-// notes §7.1). For every collision interval, a local grid A* between the last free point before and
+// `pieces` quintics (the original split edge is the resemblance target p* and the first guess). For every
+// collision interval, a local grid A* between the last free point before and
 // the first free point after the collision gives a free path; with P_m its middle point and P_c the
 // trajectory's point at the middle of the collision, the attracting point is
 // P_a = P_m + max(|P_m - P_c|, min_push_m) · unit(P_m - P_c), acting on [t_entry - window_s,
-// t_exit + window_s] (notes §7.5). Then: solve (SplineQP, weights 0.5/50/300: notes §7.4) -> check
-// -> add attracting points for the new collisions (old ones persist: notes §7.3) ..., at most
-// `max_iterations` solves; the first iterate that is collision-free and within the limits is
-// returned (notes §7.6). On a limit violation the durations are enlarged and the QP re-solved with
+// t_exit + window_s]. Then: solve (SplineQP, weights 0.5/50/300) -> check
+// -> add attracting points for the new collisions (old ones persist) ..., at most
+// `loop.max_iterations` solves; the first iterate that is collision-free and within the limits is
+// returned. On a limit violation the durations are enlarged and the QP re-solved with
 // the same boundary states, so the result still starts at the parent state and ends at the sample
-// state exactly (never plain time scaling: notes §7.8).
+// state exactly (never plain time scaling).
 //
 // @par External documentation
 // H. Ye, X. Liu, C. Xu, F. Gao, "Integrating Fast Regional Optimization into Sampling-based

@@ -1,9 +1,9 @@
 #pragma once
-// The closed-form trajectory QP of the paper (§III-C Eq. 4-7, §III-D; notes §7.2-§7.3), solved in O(m).
+// The closed-form trajectory QP of the paper (§III-C Eq. 4-7, §III-D), solved in O(m).
 //
 // An m-piece quintic spline with fixed durations T_0..T_{m-1} and fixed start and end states
 // (p, v, a). The decision variables are p, v, a at the m - 1 internal junctions (one value shared by
-// the two adjoining pieces, so p/v/a continuity holds by construction: notes §7.2). The objective is
+// the two adjoining pieces, so p/v/a continuity holds by construction). The objective is
 //
 //   J = λs ∫|p'''|² dt  +  λr ∫|p - p*|² dt  +  λc Σ_ap ∫_{window(ap)} |p - q_ap|² dt,
 //
@@ -38,7 +38,7 @@ struct AttractingPoint {
   double t_end = 0.0;                                  ///< window end, piece-local (s), <= piece duration
 };
 
-/// Weights of the three terms (notes §7.4 for the values each user takes).
+/// Weights of the three terms (each user sets its own: RegionalOptimizerOptions, ProposedRefinerOptions).
 struct QPWeights {
   double smooth = 0.5;        ///< λs, on ∫|jerk|² (m²/s⁵)
   double resemblance = 50.0;  ///< λr, on ∫|p - p*|² (m²·s)
@@ -74,15 +74,15 @@ class SplineQP {
 
   /// Time enlargement (paper §III-D: "we increase the time duration of the whole trajectory"):
   /// T_k <- factor · T_k for every piece, with the boundary states kept fixed (never plain time
-  /// scaling: notes §7.8). The resemblance target becomes the reference path re-timed,
+  /// scaling). The resemblance target becomes the reference path re-timed,
   /// p*(t / factor), and each attracting window scales with its piece. factor > 0.
   void scaleDurations(double factor);
 
-  /// Fixes the position of internal junction i (1..m-1); v and a stay free (Base 2, notes §8.4).
+  /// Fixes the position of internal junction i (1..m-1); v and a stay free (Base 2).
   void fixJunctionPosition(int junction, const Eigen::Vector3d& p);
   bool isJunctionPositionFixed(int junction) const;
 
-  /// Adds an attracting point (accumulates: notes §7.3). Its window is piece-local at the current
+  /// Adds an attracting point (accumulates). Its window is piece-local at the current
   /// durations and is clipped to [0, T_piece]. Throws std::invalid_argument on a bad piece index,
   /// a non-finite value or an empty window.
   void addAttractingPoint(const AttractingPoint& ap);

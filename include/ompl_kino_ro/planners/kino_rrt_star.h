@@ -4,12 +4,12 @@
 // are handed to a fast regional optimizer instead of being dropped, which finds first solutions
 // through narrow passages much sooner. With RO off this is plain kRRT* (the paper's kRRT*-w/o).
 //
-// Per sample (paper Alg. 1): Sample (guide-biased, algorithm-notes §5) -> BackwardNear ->
+// Per sample (paper Alg. 1): Sample (guide-biased) -> BackwardNear ->
 // ChooseParent (Alg. 2, RO on colliding candidates) -> TryConnectGoal (RO too) -> ForwardNear ->
-// Rewire (with cost propagation to descendants, notes §3.4). Near sets are cost-bounded reachable
-// neighbourhoods (J* <= near_cost_bound·ρ, notes §2): a grid over node positions gives the
+// Rewire (with cost propagation to descendants). Near sets are cost-bounded reachable
+// neighbourhoods (J* <= near_cost_bound·ρ): a grid over node positions gives the
 // candidates within v_max·bound, a lower bound ρ·max(|Δp|/v_max, |Δv|/a_max) prunes them, at most
-// max_near_candidates get a steer call. Informed pruning (notes §3.5): a node is kept only if
+// max_near_candidates get a steer call. Informed pruning: a node is kept only if
 // cost + J*(node -> goal) < the best goal cost; samples with J*(start -> x) + J*(x -> goal) >= best
 // are rejected before any near-set work. Anytime: runs until the termination condition, publishing
 // every improvement; then optionally refines (back-end, paper §III-E) and validates the result
