@@ -40,13 +40,17 @@ float octile(int dx, int dy, int dz) {
 
 }  // namespace
 
+void GridAstarOptions::validate() const {
+  if (!(heuristic_weight >= 1.0)) throw std::invalid_argument("gridAstar: heuristic_weight must be >= 1");
+}
+
 GridAstarResult gridAstar(const collision::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                           const GridAstarOptions& options) {
   if (!start.allFinite() || !goal.allFinite()) throw std::invalid_argument("gridAstar: non-finite start or goal");
   GridAstarResult result;
   const double res = options.resolution_m > 0.0 ? options.resolution_m : world.resolution();
   if (!(res > 0.0)) throw std::invalid_argument("gridAstar: resolution must be > 0");
-  if (!(options.heuristic_weight >= 1.0)) throw std::invalid_argument("gridAstar: heuristic_weight must be >= 1");
+  options.validate();
   const auto& bounds = world.bounds();
   const Eigen::Vector3d lo =
       (start.cwiseMin(goal) - Eigen::Vector3d::Constant(options.window_margin_m)).cwiseMax(bounds.min);

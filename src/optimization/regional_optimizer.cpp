@@ -68,6 +68,8 @@ void RegionalOptimizerOptions::validate() const {
         "other weights >= 0");
   try {
     loop.validate();
+    weights.validate();
+    astar.validate();
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("RegionalOptimizer: ") + e.what());
   }

@@ -82,10 +82,13 @@ void SplineQP::reset(const std::vector<core::PolySegment>& reference) {
   junctions_[m] = toJunction(dynamics::stateAt(reference[m - 1], reference[m - 1].duration));
 }
 
+void QPWeights::validate() const {
+  for (const double v : {smooth, resemblance, collision})
+    if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument("QPWeights: weights must be finite and >= 0");
+}
+
 void SplineQP::setWeights(const QPWeights& w) {
-  for (const double v : {w.smooth, w.resemblance, w.collision})
-    if (!(v >= 0.0) || !std::isfinite(v))
-      throw std::invalid_argument("SplineQP::setWeights: weights must be finite and >= 0");
+  w.validate();
   weights_ = w;
 }
 

@@ -35,6 +35,10 @@ struct GridAstarOptions {
   /// 0 = World::isFree alone. With clearance >= step·√3/2 the straight moves between free
   /// lattice points are free too.
   double min_clearance_m = 0.0;
+
+  /// Throws std::invalid_argument unless heuristic_weight >= 1 (the lattice step is checked by
+  /// gridAstar(), where the world's resolution is known).
+  void validate() const;
 };
 
 struct GridAstarResult {

@@ -43,6 +43,9 @@ struct QPWeights {
   double smooth = 0.5;        ///< λs, on ∫|jerk|² (m²/s⁵)
   double resemblance = 50.0;  ///< λr, on ∫|p - p*|² (m²·s)
   double collision = 300.0;   ///< λc, on Σ ∫_window |p - q|² (m²·s)
+
+  /// Throws std::invalid_argument unless every weight is finite and >= 0.
+  void validate() const;
 };
 
 class SplineQP {
