@@ -188,8 +188,8 @@ bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, 
   const auto world = ss->world();
   const auto limits = ss->limits();
   const double rho = ss->rho();
-  // Base1_ref is Base 1 as the paper's table counts it, w = 90 … 100 (docs/reference.md §8.4): its last weight returns the
-  // front-end unchanged, which the paper's Base 1 success rates count as a success.
+  // Base1_ref is Base 1 as the paper's table counts it, w = 90 … 100 (docs/reference.md §8.4): its last weight returns
+  // the front-end unchanged, which the paper's Base 1 success rates count as a success.
   std::vector<std::shared_ptr<adapters::RefinerPlanner>> refiners;
   for (const std::string& refiner : optimization::refinerNames())
     refiners.push_back(std::make_shared<adapters::RefinerPlanner>(
