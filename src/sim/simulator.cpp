@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "ompl_kino_ro/sim/disturbance_observer.h"
+#include "ompl_kino_ro/sim/motor_lag_compensator.h"
 
 namespace ompl_kino_ro::sim {
 namespace {
@@ -57,6 +61,47 @@ void validateReference(const core::PiecewiseTrajectory& ref, double max_duration
   }
 }
 
+/// Gaussian draws for one flight: the estimate noise and the gusts use separate streams of the same
+/// seed, so switching gusts on does not change the noise sequence.
+class Disturbances {
+ public:
+  Disturbances(const SimOptions& o, double dt_s)
+      : noise_rng_(o.seed), gust_rng_(o.seed ^ kGustStream), gust_std_(o.gusts.std_mps) {
+    decay_ = std::exp(-dt_s / o.gusts.time_constant_s);
+    if (gust_std_ > 0.0) gust_ = gust_std_ * normal3(gust_rng_);  // stationary start
+  }
+  Eigen::Vector3d noise(double std_dev) {
+    return std_dev > 0.0 ? Eigen::Vector3d(std_dev * normal3(noise_rng_)) : Eigen::Vector3d::Zero();
+  }
+  /// The gust velocity for this step, then one Ornstein–Uhlenbeck step:
+  /// g⁺ = e^(−h/T) g + σ sqrt(1 − e^(−2h/T)) n.
+  Eigen::Vector3d nextGust() {
+    const Eigen::Vector3d g = gust_;
+    if (gust_std_ > 0.0) gust_ = decay_ * gust_ + gust_std_ * std::sqrt(1.0 - decay_ * decay_) * normal3(gust_rng_);
+    return g;
+  }
+
+ private:
+  static constexpr std::uint64_t kGustStream = 0x9e3779b97f4a7c15ULL;
+  Eigen::Vector3d normal3(std::mt19937_64& rng) { return {unit_normal_(rng), unit_normal_(rng), unit_normal_(rng)}; }
+  std::mt19937_64 noise_rng_, gust_rng_;
+  std::normal_distribution<double> unit_normal_{0.0, 1.0};
+  double gust_std_, decay_ = 0.0;
+  Eigen::Vector3d gust_ = Eigen::Vector3d::Zero();
+};
+
+double gravity(const SimOptions& o) { return o.environment.gravity ? o.params.gravity_mps2 : 0.0; }
+
+void requireFinite(const FlatReference& r, double t) {
+  if (!r.position.allFinite() || !r.velocity.allFinite() || !r.acceleration.allFinite() || !r.jerk.allFinite() ||
+      !r.snap.allFinite() || !std::isfinite(r.yaw_rad) || !std::isfinite(r.yaw_rate_radps) ||
+      !std::isfinite(r.yaw_acceleration_radps2)) {
+    std::ostringstream os;
+    os << "fly: the reference evaluates to a non-finite value at t = " << t << " s";
+    throw std::invalid_argument(os.str());
+  }
+}
+
 }  // namespace
 
 void SimOptions::validate() const {
@@ -69,6 +114,7 @@ void SimOptions::validate() const {
   if (!std::isfinite(yaw.fixed_yaw_rad)) throw std::invalid_argument("SimOptions: yaw.fixed_yaw_rad must be finite");
   requirePositive(yaw.max_rate_radps, "yaw.max_rate_radps");
   requirePositive(yaw.max_acc_radps2, "yaw.max_acc_radps2");
+  requirePositive(yaw.heading_gain_per_s, "yaw.heading_gain_per_s");
   requirePositive(yaw.max_lookahead_s, "yaw.max_lookahead_s");
   requireNonNegative(yaw.end_margin_s, "yaw.end_margin_s");
   requireNonNegative(yaw.min_heading_distance_m, "yaw.min_heading_distance_m");
@@ -81,6 +127,11 @@ void SimOptions::validate() const {
   requirePositive(max_duration_s, "max_duration_s");
   requireNonNegative(position_noise_std_m, "position_noise_std_m");
   requireNonNegative(velocity_noise_std_mps, "velocity_noise_std_mps");
+  requireNonNegative(gusts.std_mps, "gusts.std_mps");
+  requirePositive(gusts.time_constant_s, "gusts.time_constant_s");
+  requireNonNegative(near_obstacle_distance_m, "near_obstacle_distance_m");
+  if (yaw.mode == YawMode::kProfile && yaw.profile.empty())
+    throw std::invalid_argument("SimOptions: yaw mode kProfile needs a yaw profile");
 }
 
 FlightResult fly(const core::PiecewiseTrajectory& ref, const SimOptions& o) {
@@ -90,13 +141,6 @@ FlightResult fly(const core::PiecewiseTrajectory& ref, const SimOptions& o) {
 
   const Se3Controller controller(o.params, o.gains);
   ReferenceGenerator generator(ref, o.yaw);
-  std::mt19937_64 rng(o.seed);
-  std::normal_distribution<double> unit_normal(0.0, 1.0);
-  const auto noise = [&](double std_dev) {
-    return std_dev > 0.0
-               ? Eigen::Vector3d(std_dev * unit_normal(rng), std_dev * unit_normal(rng), std_dev * unit_normal(rng))
-               : Eigen::Vector3d::Zero();
-  };
 
   const double dt = 1.0 / o.physics_rate_hz;
   const double dt_control = 1.0 / o.control_rate_hz;
@@ -106,25 +150,44 @@ FlightResult fly(const core::PiecewiseTrajectory& ref, const SimOptions& o) {
   const double t_end = T + o.settle_time_s;
   const long steps = static_cast<long>(std::ceil(t_end * o.physics_rate_hz - 1e-9));
   const Eigen::Vector3d p_end = ref.position(T);
+  Disturbances disturbances(o, dt);
 
   FlightResult result;
   FlightMetrics& m = result.metrics;
   m.reference_duration_s = T;
+  m.clearance_measured = static_cast<bool>(o.clearance);
+  m.min_clearance_m =
+      m.clearance_measured ? std::numeric_limits<double>::infinity() : std::numeric_limits<double>::quiet_NaN();
   if (log_every > 0) result.log.reserve(static_cast<std::size_t>(steps / (control_every * log_every) + 2));
 
   QuadrotorState x = QuadrotorState::hover(ref.position(0.0), generator.initialYaw(), o.params);
+  MotorLagCompensator lag(o.params, dt, o.gains.motor_response_time_constant_s, x.motor_rpm);
+  DisturbanceObserver observer(o.params, o.gains.drag_feedforward, o.gains.disturbance_time_constant_s, dt);
   AttitudeCommand command;
-  FlatReference r;
-  double sum_sq_error = 0.0;
+  Eigen::Vector3d feedback = Eigen::Vector3d::Zero(), velocity_estimate = Eigen::Vector3d::Zero();
+  double sum_sq_error = 0.0, sum_sq_yaw_error = 0.0;
   long error_samples = 0;
   long control_updates = 0;
 
-  // Records the tracking error (and a log row) at a position-loop instant.
-  const auto observe = [&](double t, bool saturated) {
+  // Records the tracking errors, the clearance and a log row at a position-loop instant.
+  const auto observe = [&](double t, const FlatReference& r, bool saturated) {
     const double e = (x.position - r.position).norm();
+    const Eigen::Vector3d rpy = rollPitchYaw(x.rotation);
+    const double yaw_error = std::abs(wrapAngle(rpy.z() - r.yaw_rad));
     sum_sq_error += e * e;
+    sum_sq_yaw_error += yaw_error * yaw_error;
     ++error_samples;
     m.max_tracking_error_m = std::max(m.max_tracking_error_m, e);
+    m.max_yaw_error_rad = std::max(m.max_yaw_error_rad, yaw_error);
+    if (o.clearance) {
+      const double c = o.clearance(x.position);
+      if (c < m.min_clearance_m) {
+        m.min_clearance_m = c;
+        m.closest_approach_t_s = t;
+        m.closest_approach_position = x.position;
+      }
+      if (c < o.near_obstacle_distance_m) m.time_near_obstacle_s += dt_control;
+    }
     if (log_every > 0 && control_updates % log_every == 0) {
       FlightSample s;
       s.t_s = t;
@@ -132,7 +195,7 @@ FlightResult fly(const core::PiecewiseTrajectory& ref, const SimOptions& o) {
       s.position_ref = r.position;
       s.velocity = x.velocity;
       s.velocity_ref = r.velocity;
-      s.rpy_rad = rollPitchYaw(x.rotation);
+      s.rpy_rad = rpy;
       s.yaw_ref_rad = r.yaw_rad;
       s.tilt_deg = tiltDeg(x.rotation);
       s.motor_rpm = x.motor_rpm;
@@ -142,28 +205,37 @@ FlightResult fly(const core::PiecewiseTrajectory& ref, const SimOptions& o) {
     }
   };
 
+  Environment env = o.environment;
   for (long k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k) * dt;
     const bool control_tick = k % control_every == 0;
+    // The reference at every physics step (the yaw generator is a filter stepped at this rate).
+    const FlatReference r = generator.next(t, dt);
+    requireFinite(r, t);
     if (control_tick) {
-      // Position loop at the control rate (notes §12.3), on the (optionally noisy) estimate.
-      r = generator.next(t, dt_control);
-      if (!r.position.allFinite() || !r.velocity.allFinite() || !r.acceleration.allFinite() || !r.jerk.allFinite()) {
-        std::ostringstream os;
-        os << "fly: the reference evaluates to a non-finite value at t = " << t << " s";
-        throw std::invalid_argument(os.str());
-      }
-      command = controller.positionLoop(r, x.position + noise(o.position_noise_std_m),
-                                        x.velocity + noise(o.velocity_noise_std_mps));
+      // Position feedback at the control rate, on the (optionally noisy) estimate.
+      const Eigen::Vector3d p_estimate = x.position + disturbances.noise(o.position_noise_std_m);
+      velocity_estimate = x.velocity + disturbances.noise(o.velocity_noise_std_mps);
+      feedback = controller.feedbackForce(r, p_estimate, velocity_estimate);
     }
-    // Attitude loop and mixer at the physics rate (notes §12.2), then one RK4 step (§12.5).
-    const MotorCommand motors = controller.attitudeLoop(command, x.rotation, x.body_rate);
+    env.wind_velocity_mps = o.environment.wind_velocity_mps + disturbances.nextGust();
+    if (o.gains.disturbance_observer) {
+      // The accelerometer: the specific force v̇ + g e3 at the start of this step (exact).
+      const Eigen::Vector3d specific_force =
+          derivative(x, x.motor_rpm, o.params, env).velocity + gravity(o) * Eigen::Vector3d::UnitZ();
+      observer.update(specific_force, x.rotation, x.motor_rpm, velocity_estimate);
+    }
+    if (control_tick || o.gains.feedforward_at_attitude_rate)
+      command = controller.attitudeCommand(r, feedback - observer.estimate());
+    // Attitude loop, mixer and lag compensation at the physics rate, then one RK4 step.
+    const MotorCommand wanted = controller.attitudeLoop(command, x.rotation, x.body_rate);
+    const MotorCommand motors = o.gains.motor_lag_compensation ? lag.command(wanted) : wanted;
     if (control_tick) {
-      observe(t, motors.anySaturated());
+      observe(t, r, motors.anySaturated());
       ++control_updates;
     }
     if (motors.anySaturated()) m.motor_saturation_s += dt;
-    x = rk4Step(x, motors.rpm, dt, o.params, o.environment);
+    x = rk4Step(x, motors.rpm, dt, o.params, env);
     if (!x.isFinite()) {
       std::ostringstream os;
       os << "fly: the simulated state became non-finite at t = " << t + dt << " s";
@@ -173,7 +245,9 @@ FlightResult fly(const core::PiecewiseTrajectory& ref, const SimOptions& o) {
     m.max_speed_mps = std::max(m.max_speed_mps, x.velocity.norm());
   }
 
-  m.rms_tracking_error_m = error_samples > 0 ? std::sqrt(sum_sq_error / static_cast<double>(error_samples)) : 0.0;
+  const double n = static_cast<double>(std::max(error_samples, 1L));
+  m.rms_tracking_error_m = std::sqrt(sum_sq_error / n);
+  m.rms_yaw_error_rad = std::sqrt(sum_sq_yaw_error / n);
   m.final_position_error_m = (x.position - p_end).norm();
   m.sim_time_s = static_cast<double>(steps) * dt;
   result.final_state = x;

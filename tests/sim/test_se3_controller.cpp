@@ -41,10 +41,11 @@ TEST(Se3Controller, PositionLoopIsThePdLawWithFeedForward) {
   ref.acceleration = Eigen::Vector3d(0.5, 0, -1);
   const Eigen::Vector3d pos(0.9, 0.1, 2.2), vel(0.2, 0.7, 0.0);
   const AttitudeCommand cmd = c.positionLoop(ref, pos, vel);
-  // §12.3: F = K_x e_p + K_v e_v + m a_d + m g e3.
+  // F = K_x e_p + K_v e_v + m a_d + m g e3, plus the drag feed-forward c_ff |v_d| v_d.
   const Eigen::Vector3d expected = g.k_position.cwiseProduct(ref.position - pos) +
                                    g.k_velocity.cwiseProduct(ref.velocity - vel) + p.mass_kg * ref.acceleration +
-                                   p.mass_kg * p.gravity_mps2 * kE3;
+                                   p.mass_kg * p.gravity_mps2 * kE3 +
+                                   g.drag_feedforward * ref.velocity.norm() * ref.velocity;
   EXPECT_LT((cmd.force_N - expected).norm(), 1e-12);
   EXPECT_LT((cmd.rotation.col(2) - expected.normalized()).norm(), 1e-12);
 }
@@ -90,11 +91,14 @@ TEST(Se3Controller, BodyRateFeedForwardZeroesTheRateErrorOnReference) {
   ref.acceleration = Eigen::Vector3d(2, 0, 0);
   ref.jerk = Eigen::Vector3d(0, 5, 0);
   const AttitudeCommand cmd = c.positionLoop(ref, ref.position, ref.velocity);
-  // On the reference (R = R_d, ω = ω_d) the moment is only the gyroscopic term ω × Jω.
+  // On the reference (R = R_d, ω = ω_d) the feedback terms vanish: the moment is the gyroscopic term
+  // ω × Jω plus the angular-acceleration feed-forward J ω̇_d.
   const Eigen::Vector3d w = cmd.rotation.transpose() * cmd.body_rate_world;
+  const Eigen::Vector3d alpha = cmd.rotation.transpose() * cmd.angular_acceleration_world;
   EXPECT_GT(w.norm(), 0.1);
   const Wrench wr = c.desiredWrench(cmd, cmd.rotation, w);
-  EXPECT_LT((wr.moment_Nm - w.cross(p.inertia_kgm2.cwiseProduct(w))).norm(), 1e-12);
+  EXPECT_LT((wr.moment_Nm - w.cross(p.inertia_kgm2.cwiseProduct(w)) - p.inertia_kgm2.cwiseProduct(alpha)).norm(),
+            1e-12);
 }
 
 TEST(Se3Controller, RejectsBadGains) {

@@ -48,6 +48,8 @@ TEST(Simulator, HoverStaysPut) {
 TEST(Simulator, TracksAStraightQuintic) {
   const auto ref = restToRest({0, 0, 1}, {10, 0, 1}, 4.0);
   SimOptions o;
+  o.gains = Se3Gains::authors();
+  o.gains.body_rate_feedforward = true;
   const FlightResult r = fly(ref, o);
   EXPECT_LT(r.metrics.rms_tracking_error_m, 0.05);
   EXPECT_LT(r.metrics.max_tracking_error_m, 0.10);
@@ -101,6 +103,7 @@ TEST(Simulator, TracksACircleAt3mps) {
 // Steady state of the PD loop under a constant disturbance d: K_x e = d, e = d / K_x.
 TEST(Simulator, ConstantForceGivesTheProportionalOffset) {
   SimOptions o;
+  o.gains.disturbance_observer = false;  // the PD law alone
   o.yaw.mode = YawMode::kFixed;
   o.environment.external_force_N = Eigen::Vector3d(0.5, 0.0, -0.3);
   const Eigen::Vector3d p(0, 0, 2);
@@ -113,6 +116,7 @@ TEST(Simulator, ConstantForceGivesTheProportionalOffset) {
 
 TEST(Simulator, WindDriftsDownwindByDragOverGain) {
   SimOptions o;
+  o.gains.disturbance_observer = false;  // the PD law alone
   o.yaw.mode = YawMode::kFixed;
   o.environment.wind_velocity_mps = Eigen::Vector3d(0.0, 5.0, 0.0);
   const Eigen::Vector3d p(0, 0, 2);

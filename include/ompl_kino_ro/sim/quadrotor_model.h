@@ -12,6 +12,10 @@
 
 namespace ompl_kino_ro::sim {
 
+/// The authors' vehicle's quadratic drag coefficient (N·s²/m²): 0.1·π·d² for the arm length d = 0.26 m.
+/// The plant's default, and the default of the controller's drag feed-forward (se3_controller.h).
+inline constexpr double kDefaultDragCoefficient = 0.1 * 3.14159265358979323846 * 0.26 * 0.26;
+
 /// Physical parameters (notes §12.1). Defaults are the authors' values.
 struct QuadrotorParams {
   double mass_kg = 0.98;
@@ -29,7 +33,7 @@ struct QuadrotorParams {
   double rpm_max = 35000.0;
   /// Quadratic translational drag: F_drag = -c·|v_air|·v_air (N), c = 0.1·π·d² ≈ 0.0212 N·s²/m²
   /// with d = arm length (notes §12.1). 0 turns drag off.
-  double drag_coefficient = 0.1 * 3.14159265358979323846 * 0.26 * 0.26;
+  double drag_coefficient = kDefaultDragCoefficient;
 
   /// Motor speed (rpm) at which four equal motors hold the weight: sqrt(m g / (4 kf)) ≈ 16 359.
   double hoverRpm() const;
