@@ -44,6 +44,8 @@ Eigen::Matrix3d attitudeFromThrustAndYaw(const Eigen::Vector3d& thrust_dir, doub
   return r;
 }
 
+double headingOf(const Eigen::Matrix3d& r) { return std::atan2(-r(0, 1), r(1, 1)); }
+
 FlatState flatState(const FlatOutputs& f, double mass_kg, double gravity_mps2) {
   FlatState s;
   const Eigen::Vector3d t = f.acceleration + gravity_mps2 * Eigen::Vector3d::UnitZ();  // specific thrust (m/s²)

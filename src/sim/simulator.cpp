@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ompl_kino_ro/sim/differential_flatness.h"
 #include "ompl_kino_ro/sim/disturbance_observer.h"
 #include "ompl_kino_ro/sim/motor_lag_compensator.h"
 
@@ -172,8 +173,8 @@ FlightResult fly(const core::PiecewiseTrajectory& ref, const SimOptions& o) {
   // Records the tracking errors, the clearance and a log row at a position-loop instant.
   const auto observe = [&](double t, const FlatReference& r, bool saturated) {
     const double e = (x.position - r.position).norm();
-    const Eigen::Vector3d rpy = rollPitchYaw(x.rotation);
-    const double yaw_error = std::abs(wrapAngle(rpy.z() - r.yaw_rad));
+    const double heading = headingOf(x.rotation);
+    const double yaw_error = std::abs(wrapAngle(heading - r.yaw_rad));
     sum_sq_error += e * e;
     sum_sq_yaw_error += yaw_error * yaw_error;
     ++error_samples;
@@ -195,8 +196,9 @@ FlightResult fly(const core::PiecewiseTrajectory& ref, const SimOptions& o) {
       s.position_ref = r.position;
       s.velocity = x.velocity;
       s.velocity_ref = r.velocity;
-      s.rpy_rad = rpy;
+      s.rpy_rad = rollPitchYaw(x.rotation);
       s.yaw_ref_rad = r.yaw_rad;
+      s.heading_rad = heading;
       s.tilt_deg = tiltDeg(x.rotation);
       s.motor_rpm = x.motor_rpm;
       s.tracking_error_m = e;

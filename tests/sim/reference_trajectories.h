@@ -88,4 +88,32 @@ inline core::PiecewiseTrajectory circle(const Eigen::Vector3d& center, double r,
   return core::PiecewiseTrajectory(std::move(segs));
 }
 
+/// A slalom at the paper's limits: x = speed·t, y = A sin(w t), z = 2, from Hermite quintics through
+/// the exact p, v, a every `knot_s`, between two ramps of `ramp_s` (Hermite quintics from and to rest
+/// over the distance the mean speed covers). With the defaults (6.5 m/s, A = 5/9 m, w = 3 rad/s) the
+/// lateral acceleration peaks at A w² = 5 m/s², the jerk at A w³ = 15 m/s³, the speed at
+/// sqrt(6.5² + (A w)²) ≈ 6.7 m/s: the paper's 7 / 5 / 15; the ramps stay below 4.3 m/s² and 5 m/s³.
+inline core::PiecewiseTrajectory slalom(double slalom_s, double ramp_s = 3.0, double speed = 6.5,
+                                        double amplitude = 5.0 / 9.0, double w = 3.0, double knot_s = 0.1) {
+  const auto state = [&](double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) {
+    p = Eigen::Vector3d(speed * t, amplitude * std::sin(w * t), 2.0);
+    v = Eigen::Vector3d(speed, amplitude * w * std::cos(w * t), 0.0);
+    a = Eigen::Vector3d(0.0, -amplitude * w * w * std::sin(w * t), 0.0);
+  };
+  const Eigen::Vector3d z = Eigen::Vector3d::Zero();
+  std::vector<core::PolySegment> segs;
+  Eigen::Vector3d p0, v0, a0, p1, v1, a1;
+  state(0.0, p0, v0, a0);
+  segs.push_back(hermiteQuintic(p0 - 0.5 * ramp_s * v0, z, z, p0, v0, a0, ramp_s));
+  const int n = static_cast<int>(std::ceil(slalom_s / knot_s - 1e-9));
+  for (int i = 0; i < n; ++i) {
+    const double t0 = slalom_s * i / n, t1 = slalom_s * (i + 1) / n;
+    state(t0, p0, v0, a0);
+    state(t1, p1, v1, a1);
+    segs.push_back(hermiteQuintic(p0, v0, a0, p1, v1, a1, t1 - t0));
+  }
+  segs.push_back(hermiteQuintic(p1, v1, a1, p1 + 0.5 * ramp_s * v1, z, z, ramp_s));
+  return core::PiecewiseTrajectory(std::move(segs));
+}
+
 }  // namespace ompl_kino_ro::sim::test

@@ -49,4 +49,10 @@ FlatState flatState(const Eigen::Vector3d& acc_mps2, const Eigen::Vector3d& jerk
 /// b2 = unit(b3 × (cos ψ, sin ψ, 0)), b1 = b2 × b3. b3 = e3 when |dir| < 1e-6.
 Eigen::Matrix3d attitudeFromThrustAndYaw(const Eigen::Vector3d& thrust_dir, double yaw_rad);
 
+/// The heading of an attitude in the construction above: the ψ whose vertical plane holds the body x
+/// axis, so that attitudeFromThrustAndYaw(R e3, headingOf(R)) = R. From y_b ∝ z_b × c,
+/// (y_b,x, y_b,y) ∝ (z_b,z)(−sin ψ, cos ψ): ψ = atan2(−R₀₁, R₁₁) while z_b points up. It differs
+/// from the Z-Y-X yaw atan2(R₁₀, R₀₀) when the body is rolled and pitched at once.
+double headingOf(const Eigen::Matrix3d& rotation);
+
 }  // namespace ompl_kino_ro::sim

@@ -68,8 +68,8 @@ struct FlightMetrics {
   /// settle time (after the reference ends, p_ref is its final point).
   double rms_tracking_error_m = 0.0;
   double max_tracking_error_m = 0.0;
-  /// RMS and max of the wrapped difference between the flown yaw (Z-Y-X) and the reference yaw,
-  /// over the same instants (rad).
+  /// RMS and max of the wrapped difference between the flown heading (headingOf(), the controller's
+  /// yaw convention) and the reference yaw, over the same instants (rad).
   double rms_yaw_error_rad = 0.0;
   double max_yaw_error_rad = 0.0;
   double final_position_error_m = 0.0;  ///< |p − p_end| when the simulation stops
