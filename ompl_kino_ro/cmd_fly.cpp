@@ -1,5 +1,5 @@
 // `ompl_kino_ro fly`: flies a planned trajectory in the quadrotor simulator (docs/simulator.md) and
-// writes DIR/summary.json (CONTRACT.md keys) and the flight log DIR/flight_log.csv.
+// writes DIR/summary.json (docs/cli.md lists the keys) and the flight log DIR/flight_log.csv.
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "command.h"
@@ -33,10 +34,61 @@ json toJson(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}
 /// JSON cannot hold inf/NaN: such a value is written as null.
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
+/// --controller full|no-feedforward|authors, then the single-piece switches.
+sim::Se3Gains controllerGains(const Args& a) {
+  const std::string name = a.get("controller", "full");
+  sim::Se3Gains g;
+  if (name == "no-feedforward") {
+    g = g.withoutFeedForward();
+  } else if (name == "authors") {
+    g = sim::Se3Gains::authors();
+  } else if (name != "full") {
+    throw UsageError("--controller must be full, no-feedforward or authors (got '" + name + "')");
+  }
+  if (a.has("drag-compensation")) g.drag_feedforward = sim::QuadrotorParams{}.drag_coefficient;
+  if (a.has("no-rate-feedforward")) g.body_rate_feedforward = false;
+  return g;
+}
+
+/// --yaw velocity|trajectory|RAD; without it, the file's yaw profile if it has one, else velocity.
+sim::YawOptions yawOptions(const Args& a, const sim::YawProfile& file_yaw) {
+  sim::YawOptions y;
+  const std::string mode = a.get("yaw", file_yaw.empty() ? "velocity" : "trajectory");
+  if (mode == "velocity") return y;
+  if (mode == "trajectory") {
+    if (file_yaw.empty()) throw UsageError("--yaw trajectory: the trajectory file has no \"yaw\" in its segments");
+    y.mode = sim::YawMode::kProfile;
+    y.profile = file_yaw;
+    return y;
+  }
+  y.mode = sim::YawMode::kFixed;
+  try {
+    y.fixed_yaw_rad = a.getDouble("yaw", 0.0);
+  } catch (const UsageError&) {
+    throw UsageError("--yaw must be velocity, trajectory or a fixed yaw in rad (got '" + mode + "')");
+  }
+  return y;
+}
+
+const char* yawModeName(sim::YawMode m) {
+  switch (m) {
+    case sim::YawMode::kFixed:
+      return "fixed";
+    case sim::YawMode::kProfile:
+      return "trajectory";
+    case sim::YawMode::kLookAhead:
+      break;
+  }
+  return "velocity";
+}
+
 sim::SimOptions simOptions(const Args& a) {
   sim::SimOptions o;
+  o.gains = controllerGains(a);
   o.environment.wind_velocity_mps = triple(a, "wind");
   o.environment.external_force_N = triple(a, "wind-force");
+  o.gusts.std_mps = a.getDouble("gusts", 0.0);
+  if (!(o.gusts.std_mps >= 0.0)) throw UsageError("--gusts must be >= 0 m/s");
   const long seed = a.getInt("seed", 1);
   if (seed < 0) throw UsageError("--seed must be >= 0");
   o.seed = static_cast<std::uint64_t>(seed);
@@ -48,16 +100,15 @@ sim::SimOptions simOptions(const Args& a) {
     throw UsageError("--log-rate must be in (0, 200] Hz");
   o.settle_time_s = a.getDouble("settle", o.settle_time_s);
   if (!(o.settle_time_s >= 0.0) || o.settle_time_s > 60.0) throw UsageError("--settle must be in [0, 60] s");
-  if (a.has("drag-compensation")) o.gains.drag_feedforward = o.params.drag_coefficient;
-  if (a.has("no-rate-feedforward")) o.gains.body_rate_feedforward = false;
   return o;
 }
 
 int runFly(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "wind", "wind-force", "trajectory", "time", "margin", "out", "position-noise",
-                   "velocity-noise", "log-rate", "settle", "drag-compensation", "no-rate-feedforward"});
+  a.rejectUnknown({"scene", "seed", "wind", "wind-force", "gusts", "trajectory", "time", "margin", "out",
+                   "position-noise", "velocity-noise", "log-rate", "settle", "controller", "yaw", "drag-compensation",
+                   "no-rate-feedforward"});
   const fs::path out = a.require("out");
-  const sim::SimOptions options = simOptions(a);
+  sim::SimOptions options = simOptions(a);
   const double margin = marginArg(a);
   if (a.has("margin") && a.has("trajectory"))
     throw UsageError("--margin is a planning option: it applies only without --trajectory");
@@ -82,23 +133,19 @@ int runFly(const Args& a) {
     if (rc != 0) return rc;
     traj_path = (plan_dir / "result.json").string();
   }
-  const core::PiecewiseTrajectory ref = readTrajectoryFile(traj_path);
+  const TrajectoryWithYaw ref = readTrajectoryAndYaw(traj_path);
+  options.yaw = yawOptions(a, ref.yaw);
 
-  const sim::FlightResult flight = sim::fly(ref, options);
-  const sim::FlightMetrics& m = flight.metrics;
-
-  // min_clearance_m: the exact clearance (World::clearanceExact, FCL ground truth) of the flown
-  // positions, sampled at log_rate_hz, in the scene given by --scene (NAME generated with --seed, or FILE).
-  json min_clearance = nullptr;
-  std::string clearance_note = "not computed: no --scene given";
+  // Clearance: the exact clearance (World::clearanceExact, FCL ground truth) of the flown position at
+  // every position-loop update, in the scene given by --scene (NAME generated with --seed, or FILE).
+  std::shared_ptr<const world::World> world;
   if (a.has("scene")) {
-    const world::Scene scene = world::loadOrGenerateScene(a.get("scene", ""), options.seed);
-    const auto w = world::buildWorld(scene);
-    double c = std::numeric_limits<double>::infinity();
-    for (const auto& s : flight.log) c = std::min(c, w->clearanceExact(s.position));
-    min_clearance = number(c);
-    clearance_note = "exact clearance of the flown positions at the log rate";
+    world = world::buildWorld(world::loadOrGenerateScene(a.get("scene", ""), options.seed));
+    options.clearance = [&world](const Eigen::Vector3d& p) { return world->clearanceExact(p); };
   }
+
+  const sim::FlightResult flight = sim::fly(ref.trajectory, options);
+  const sim::FlightMetrics& m = flight.metrics;
 
   std::error_code ec;
   fs::create_directories(out, ec);
@@ -109,8 +156,17 @@ int runFly(const Args& a) {
   json summary;
   summary["rms_tracking_error_m"] = number(m.rms_tracking_error_m);
   summary["max_tracking_error_m"] = number(m.max_tracking_error_m);
-  summary["min_clearance_m"] = min_clearance;
-  summary["min_clearance_note"] = clearance_note;
+  summary["min_clearance_m"] = m.clearance_measured ? number(m.min_clearance_m) : json(nullptr);
+  summary["min_clearance_note"] = m.clearance_measured
+                                      ? "exact clearance of the flown position at every position-loop update (200 Hz)"
+                                      : "not computed: no --scene given";
+  if (m.clearance_measured) {
+    summary["contact"] = m.min_clearance_m <= 0.0;
+    summary["closest_approach_t_s"] = number(m.closest_approach_t_s);
+    summary["closest_approach_position"] = toJson(m.closest_approach_position);
+    summary["time_near_obstacle_s"] = number(m.time_near_obstacle_s);
+    summary["near_obstacle_distance_m"] = options.near_obstacle_distance_m;
+  }
   summary["max_tilt_deg"] = number(m.max_tilt_deg);
   summary["motor_saturation_s"] = number(m.motor_saturation_s);
   summary["sim_time_s"] = number(m.sim_time_s);
@@ -118,16 +174,26 @@ int runFly(const Args& a) {
   summary["final_position_error_m"] = number(m.final_position_error_m);
   summary["max_speed_mps"] = number(m.max_speed_mps);
   summary["reference_duration_s"] = number(m.reference_duration_s);
+  summary["yaw_mode"] = yawModeName(options.yaw.mode);
+  if (options.yaw.mode == sim::YawMode::kFixed) summary["fixed_yaw_rad"] = options.yaw.fixed_yaw_rad;
+  summary["rms_yaw_error_rad"] = number(m.rms_yaw_error_rad);
+  summary["max_yaw_error_rad"] = number(m.max_yaw_error_rad);
   summary["trajectory"] = traj_path;
   summary["scene"] = a.get("scene", "");
   summary["seed"] = options.seed;
   if (a.has("margin")) summary["safety_margin_m"] = margin;
   summary["wind_mps"] = toJson(options.environment.wind_velocity_mps);
   summary["wind_force_N"] = toJson(options.environment.external_force_N);
+  summary["gusts_std_mps"] = options.gusts.std_mps;
   summary["position_noise_std_m"] = options.position_noise_std_m;
   summary["velocity_noise_std_mps"] = options.velocity_noise_std_mps;
-  summary["drag_compensation"] = options.gains.drag_feedforward > 0.0;
-  summary["rate_feedforward"] = options.gains.body_rate_feedforward;
+  const sim::Se3Gains& g = options.gains;
+  summary["controller"] = a.get("controller", "full");
+  summary["drag_compensation"] = g.drag_feedforward > 0.0;
+  summary["rate_feedforward"] = g.body_rate_feedforward;
+  summary["angular_acceleration_feedforward"] = g.angular_acceleration_feedforward;
+  summary["motor_lag_compensation"] = g.motor_lag_compensation;
+  summary["disturbance_observer"] = g.disturbance_observer;
   summary["settle_time_s"] = options.settle_time_s;
   summary["flight_log"] = log_path.filename().string();
   summary["log_rate_hz"] = options.log_rate_hz;
@@ -141,10 +207,17 @@ int runFly(const Args& a) {
 
   std::printf("fly: %.2f s reference, %.2f s simulated in %.3f s\n", m.reference_duration_s, m.sim_time_s,
               m.wall_time_s);
-  std::printf("  tracking error rms %.4f m, max %.4f m; final %.4f m\n", m.rms_tracking_error_m, m.max_tracking_error_m,
-              m.final_position_error_m);
+  std::printf("  tracking error rms %.4f m, max %.4f m; final %.4f m; yaw (%s) rms %.4f rad, max %.4f rad\n",
+              m.rms_tracking_error_m, m.max_tracking_error_m, m.final_position_error_m, yawModeName(options.yaw.mode),
+              m.rms_yaw_error_rad, m.max_yaw_error_rad);
   std::printf("  max tilt %.1f deg, max speed %.2f m/s, motor saturation %.3f s\n", m.max_tilt_deg, m.max_speed_mps,
               m.motor_saturation_s);
+  if (m.clearance_measured) {
+    const Eigen::Vector3d& c = m.closest_approach_position;
+    std::printf("  min clearance %.4f m%s at t = %.2f s, (%.2f, %.2f, %.2f); %.2f s within %.2f m of an obstacle\n",
+                m.min_clearance_m, m.min_clearance_m <= 0.0 ? " (CONTACT)" : "", m.closest_approach_t_s, c.x(), c.y(),
+                c.z(), m.time_near_obstacle_s, options.near_obstacle_distance_m);
+  }
   std::printf("  wrote %s and %s\n", summary_path.string().c_str(), log_path.string().c_str());
   return 0;
 }

@@ -23,9 +23,8 @@ double finiteNumber(const json& v, std::size_t segment, const std::string& what)
   return x;
 }
 
-}  // namespace
-
-core::PiecewiseTrajectory trajectoryFromJson(const json& doc, double max_gap_m) {
+/// The "segments" array of a result.json or of its "trajectory" object (checked to be non-empty).
+const json& segmentsOf(const json& doc) {
   if (!doc.is_object()) throw std::invalid_argument("expected a JSON object (a result.json)");
   const json* traj = &doc;
   if (doc.contains("trajectory")) {
@@ -40,6 +39,23 @@ core::PiecewiseTrajectory trajectoryFromJson(const json& doc, double max_gap_m) 
     throw std::invalid_argument("\"trajectory\" has no \"segments\" array");
   const json& segs = (*traj)["segments"];
   if (segs.empty()) throw std::invalid_argument("the trajectory has no segments");
+  return segs;
+}
+
+json parseFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read the trajectory file '" + path + "'");
+  try {
+    return json::parse(in);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(path + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+}  // namespace
+
+core::PiecewiseTrajectory trajectoryFromJson(const json& doc, double max_gap_m) {
+  const json& segs = segmentsOf(doc);
 
   std::vector<core::PolySegment> out;
   out.reserve(segs.size());
@@ -71,17 +87,46 @@ core::PiecewiseTrajectory trajectoryFromJson(const json& doc, double max_gap_m) 
   return core::PiecewiseTrajectory(std::move(out));
 }
 
-core::PiecewiseTrajectory readTrajectoryFile(const std::string& path, double max_gap_m) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read the trajectory file '" + path + "'");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::invalid_argument(path + ": not valid JSON (" + e.what() + ")");
+sim::YawProfile yawProfileFromJson(const json& doc, double max_gap_rad) {
+  const json& segs = segmentsOf(doc);
+  std::size_t with_yaw = 0;
+  for (const json& s : segs) with_yaw += s.is_object() && s.contains("yaw") ? 1 : 0;
+  if (with_yaw == 0) return {};
+  std::vector<sim::YawSegment> out;
+  out.reserve(segs.size());
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const json& s = segs[i];
+    if (!s.is_object() || !s.contains("yaw")) fail(i, "has no \"yaw\" (give it for every segment or for none)");
+    const json& c = s["yaw"];
+    if (!c.is_array() || c.empty() || c.size() > 6) fail(i, "\"yaw\" needs 1 to 6 coefficients (c0..c5)");
+    sim::YawSegment seg;
+    seg.duration_s = finiteNumber(s["duration"], i, "duration");
+    for (std::size_t d = 0; d < c.size(); ++d)
+      seg.yaw_rad.setCoefficient(static_cast<int>(d), finiteNumber(c[d], i, "a yaw coefficient"));
+    if (!out.empty()) {
+      const double gap = std::abs(out.back().yaw_rad(out.back().duration_s) - seg.yaw_rad(0.0));
+      if (gap > max_gap_rad) {
+        std::ostringstream os;
+        os << "its yaw starts " << gap << " rad away from where segment " << i - 1 << "'s ends";
+        fail(i, os.str());
+      }
+    }
+    out.push_back(seg);
   }
+  return sim::YawProfile(std::move(out));
+}
+
+core::PiecewiseTrajectory readTrajectoryFile(const std::string& path, double max_gap_m) {
+  return readTrajectoryAndYaw(path, max_gap_m).trajectory;
+}
+
+TrajectoryWithYaw readTrajectoryAndYaw(const std::string& path, double max_gap_m) {
+  const json doc = parseFile(path);
   try {
-    return trajectoryFromJson(doc, max_gap_m);
+    TrajectoryWithYaw out;
+    out.trajectory = trajectoryFromJson(doc, max_gap_m);
+    out.yaw = yawProfileFromJson(doc);
+    return out;
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(path + ": " + e.what());
   }

@@ -55,6 +55,16 @@ Se3Gains Se3Gains::authors() {
   return g;
 }
 
+Se3Gains Se3Gains::withoutFeedForward() const {
+  Se3Gains g = *this;
+  g.body_rate_feedforward = false;
+  g.angular_acceleration_feedforward = false;
+  g.drag_feedforward = 0.0;
+  g.feedforward_at_attitude_rate = false;
+  g.motor_lag_compensation = false;
+  return g;
+}
+
 void Se3Gains::validate() const {
   requireGain(k_position, "k_position");
   requireGain(k_velocity, "k_velocity");

@@ -63,15 +63,7 @@ TEST(FeedForward, EachPieceReducesTheTrackingError) {
       {"angular acceleration", [](SimOptions& o) { o.gains.angular_acceleration_feedforward = false; }, 1.6},
       {"motor lag", [](SimOptions& o) { o.gains.motor_lag_compensation = false; }, 1.6},
       {"attitude-rate refresh", [](SimOptions& o) { o.gains.feedforward_at_attitude_rate = false; }, 1.4},
-      {"all feed-forward",
-       [](SimOptions& o) {
-         o.gains.drag_feedforward = 0.0;
-         o.gains.body_rate_feedforward = false;
-         o.gains.angular_acceleration_feedforward = false;
-         o.gains.motor_lag_compensation = false;
-         o.gains.feedforward_at_attitude_rate = false;
-       },
-       10.0},
+      {"all feed-forward", [](SimOptions& o) { o.gains = o.gains.withoutFeedForward(); }, 10.0},
       {"the authors' controller", [](SimOptions& o) { o.gains = Se3Gains::authors(); }, 30.0},
   };
   for (const Piece& p : pieces) {

@@ -55,6 +55,9 @@ struct Se3Gains {
   /// The authors' controller: their attitude gains k_R = (1, 1, 1), k_Ω = (0.07, 0.07, 0.1), no drag,
   /// body-rate or angular-acceleration feed-forward, the command held between position updates.
   static Se3Gains authors();
+  /// These gains with every feed-forward piece off (drag, body rate, angular acceleration, motor lag,
+  /// the attitude-rate refresh); the thrust still carries m a_d, and the disturbance observer stays.
+  Se3Gains withoutFeedForward() const;
   /// Throws std::invalid_argument on a non-finite or negative gain.
   void validate() const;
 };
