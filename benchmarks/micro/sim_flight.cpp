@@ -1,7 +1,13 @@
 // Micro benchmarks of the simulator: one plant step (RK4, 1 kHz), one attitude loop + mixer, one
-// position loop, and a whole flight of a 10 m rest-to-rest quintic in 4 s (+1 s settle).
+// position loop, the flatness map, a whole flight of a 10 m rest-to-rest quintic in 4 s (+1 s settle),
+// and a 20 s flight at the paper's limits (the slalom of tests/sim/reference_trajectories.h), whose
+// `realtime` counter is simulated seconds per wall-clock second (real time, not CPU time).
+//
+//   bench_sim_flight --benchmark_filter=Fly20s --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
+#include "../../tests/sim/reference_trajectories.h"
+#include "ompl_kino_ro/sim/differential_flatness.h"
 #include "ompl_kino_ro/sim/simulator.h"
 
 namespace {
@@ -59,6 +65,41 @@ void BM_FlyStraightQuintic(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(sim::fly(ref, o).metrics.rms_tracking_error_m);
 }
 BENCHMARK(BM_FlyStraightQuintic)->Arg(0)->Arg(200)->Unit(benchmark::kMillisecond);
+
+void BM_FlatStateWithSnap(benchmark::State& state) {
+  sim::FlatOutputs f;
+  f.acceleration = Eigen::Vector3d(2, 1, 0);
+  f.jerk = Eigen::Vector3d(0, 3, 1);
+  f.snap = Eigen::Vector3d(5, -4, 2);
+  f.yaw_rad = 0.3;
+  f.yaw_rate_radps = 0.5;
+  f.yaw_acceleration_radps2 = -1.0;
+  for (auto _ : state) benchmark::DoNotOptimize(sim::flatState(f, 0.98, 9.81));
+}
+BENCHMARK(BM_FlatStateWithSnap);
+
+/// A 20 s flight (3 s ramp, 14 s slalom at 7 / 5 / 15, 3 s ramp) plus the 1 s settle, with the
+/// 200 Hz log. Arg 0: the default controller; 1: the same in a 3 m/s wind with 1 m/s gusts and 1 cm
+/// of position noise; 2: the authors' controller.
+void BM_Fly20sAtThePapersLimits(benchmark::State& state) {
+  const core::PiecewiseTrajectory ref = sim::test::slalom(14.0);
+  sim::SimOptions o;
+  if (state.range(0) == 1) {
+    o.environment.wind_velocity_mps = Eigen::Vector3d(3, 0, 0);
+    o.gusts.std_mps = 1.0;
+    o.position_noise_std_m = 0.01;
+  } else if (state.range(0) == 2) {
+    o.gains = sim::Se3Gains::authors();
+  }
+  double simulated_s = 0.0;
+  for (auto _ : state) {
+    const sim::FlightResult r = sim::fly(ref, o);
+    simulated_s += r.metrics.sim_time_s;
+    benchmark::DoNotOptimize(r.metrics.rms_tracking_error_m);
+  }
+  state.counters["realtime"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Fly20sAtThePapersLimits)->Arg(0)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
