@@ -34,3 +34,11 @@ foreach(_src ${_srcs})
   target_link_libraries(eval_${_name} PRIVATE nlohmann_json::nlohmann_json)
   okr_apply_warnings(eval_${_name})
 endforeach()
+
+# The flight study plans (planners/) and flies (sim/): it needs both layers.
+okr_link_layers(eval_sim_flight_study planners)
+if(OKR_BUILD_TESTS)
+  # A short version (one trial per scene, 0.3 s plans) that checks the tracking targets.
+  add_test(NAME eval_sim_flight_study_short COMMAND eval_sim_flight_study --trials 1 --time 0.3 --check)
+  set_tests_properties(eval_sim_flight_study_short PROPERTIES LABELS eval TIMEOUT 300)
+endif()

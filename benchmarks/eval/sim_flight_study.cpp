@@ -1,0 +1,267 @@
+// The flight study (issue 13): seeded trials per scene of plan -> refine -> fly, as
+// `ompl_kino_ro fly --scene S --seed N` does with its defaults, and the same planned trajectory flown
+// again with the feed-forward off, with the authors' controller, in a 3 m/s wind with 1 cm position
+// noise, and in that wind without the disturbance observer. Prints per scene and variant: flights,
+// min and median flown clearance, contacts (flown min clearance <= 0), median and worst RMS and max
+// tracking error, median time within 5 cm of an obstacle; and the planned trajectories' min clearance
+// and maxima of |v|, |a|, |j|. A program, not a unit test; ctest runs a one-trial version with
+// --check (exit status 1 if the default flights miss RMS <= 0.02 m or max <= 0.05 m, or the flights
+// without feed-forward do not track at least twice as badly).
+//
+//   eval_sim_flight_study [--trials 20] [--first-seed 1] [--time 1.0]
+//                         [--scenes forest,cave,corridor,walls] [--json FILE] [--check]
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ompl_kino_ro/ompl/kino_setup.h"
+#include "ompl_kino_ro/ompl/trajectory_metrics.h"
+#include "ompl_kino_ro/ompl/trajectory_path.h"
+#include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "ompl_kino_ro/sim/simulator.h"
+#include "ompl_kino_ro/world/scene_io.h"
+
+using namespace ompl_kino_ro;
+namespace ob = ompl::base;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kWindMps = 3.0, kNoiseM = 0.01;
+constexpr double kMaxRmsM = 0.02, kMaxErrorM = 0.05;  // the issue's tracking targets
+constexpr double kNoFeedForwardWorseBy = 2.0;         // --check: "measurably worse"
+
+struct Variant {
+  std::string name;
+  std::function<void(sim::SimOptions&, unsigned long seed)> apply;
+};
+
+/// The wind blows horizontally from a seeded direction; the noise uses the flight's seed.
+void windAndNoise(sim::SimOptions& o, unsigned long seed) {
+  std::mt19937_64 rng(seed);
+  const double heading = std::uniform_real_distribution<double>(-kPi, kPi)(rng);
+  o.environment.wind_velocity_mps = kWindMps * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+  o.position_noise_std_m = kNoiseM;
+}
+
+const std::vector<Variant>& variants() {
+  static const std::vector<Variant> v = {
+      {"default", [](sim::SimOptions&, unsigned long) {}},
+      {"no feed-forward", [](sim::SimOptions& o, unsigned long) { o.gains = o.gains.withoutFeedForward(); }},
+      {"authors' controller", [](sim::SimOptions& o, unsigned long) { o.gains = sim::Se3Gains::authors(); }},
+      {"wind 3 m/s + 1 cm noise", windAndNoise},
+      {"wind, no observer",
+       [](sim::SimOptions& o, unsigned long seed) {
+         windAndNoise(o, seed);
+         o.gains.disturbance_observer = false;
+       }},
+  };
+  return v;
+}
+
+struct Flight {
+  std::string scene, variant;
+  unsigned long seed = 0;
+  double rms_m = 0, max_m = 0, min_clearance_m = 0, near_s = 0, closest_t_s = 0, saturation_s = 0;
+};
+
+struct Plan {
+  std::string scene;
+  unsigned long seed = 0;
+  bool exact = false;
+  double min_clearance_m = 0, max_speed = 0, max_acc = 0, max_jerk = 0, duration_s = 0;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+double worst(const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); }
+double least(const std::vector<double>& v) { return v.empty() ? NAN : *std::min_element(v.begin(), v.end()); }
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+  return out;
+}
+
+/// Plans as `ompl_kino_ro plan --scene S --seed N --refine --time T` does (scene seed N, planner
+/// seed N + 1, no safety margin), then flies every variant on the returned trajectory.
+Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, std::vector<Flight>& flights) {
+  const world::Scene scene = world::loadOrGenerateScene(scene_name, seed);
+  auto ss = adapters::makeSetup(scene, dynamics::KinoState::atRest(scene.start),
+                                dynamics::KinoState::atRest(scene.goal), adapters::SetupOptions{});
+  auto planner = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
+  planner->setRegionalOptimization(true);
+  planner->setRefine(true);
+  planner->setSeed(seed + 1);
+  ss->setPlanner(planner);
+  Plan plan;
+  plan.scene = scene_name;
+  plan.seed = seed;
+  plan.exact = ss->solve(time_s) == ob::PlannerStatus::EXACT_SOLUTION;
+  const auto path = ss->trajectoryPath();
+  if (!plan.exact || !path) return plan;
+  const core::PiecewiseTrajectory& traj = path->trajectory();
+  const std::shared_ptr<const world::World> world = ss->world();
+  const adapters::TrajectoryMetrics tm = adapters::computeMetrics(traj, ss->rho(), world);
+  plan.min_clearance_m = tm.min_clearance_m;
+  plan.max_speed = tm.max_speed;
+  plan.max_acc = tm.max_acc;
+  plan.max_jerk = tm.max_jerk;
+  plan.duration_s = tm.duration_s;
+  for (const Variant& v : variants()) {
+    sim::SimOptions o;  // the `fly` defaults
+    o.seed = seed;
+    o.log_rate_hz = 0.0;
+    o.clearance = [&world](const Eigen::Vector3d& p) { return world->clearanceExact(p); };
+    v.apply(o, seed);
+    const sim::FlightMetrics m = sim::fly(traj, o).metrics;
+    flights.push_back({scene_name, v.name, seed, m.rms_tracking_error_m, m.max_tracking_error_m, m.min_clearance_m,
+                       m.time_near_obstacle_s, m.closest_approach_t_s, m.motor_saturation_s});
+  }
+  return plan;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  int trials = 20;
+  double time_s = 1.0;
+  unsigned long first_seed = 1;
+  bool check = false;
+  std::string json_path, scenes_arg = "forest,cave,corridor,walls";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto next = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument("missing value after " + a);
+      return argv[++i];
+    };
+    if (a == "--trials")
+      trials = std::stoi(next());
+    else if (a == "--time")
+      time_s = std::stod(next());
+    else if (a == "--first-seed")
+      first_seed = std::stoul(next());
+    else if (a == "--scenes")
+      scenes_arg = next();
+    else if (a == "--json")
+      json_path = next();
+    else if (a == "--check")
+      check = true;
+    else
+      throw std::invalid_argument("usage: " + std::string(argv[0]) +
+                                  " [--trials N] [--first-seed K] [--time S] [--scenes a,b] [--json FILE] [--check]");
+  }
+  if (trials < 1 || !(time_s > 0.0)) throw std::invalid_argument("--trials must be >= 1 and --time > 0");
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+
+  std::vector<Plan> plans;
+  std::vector<Flight> flights;
+  const std::vector<std::string> scenes = split(scenes_arg);
+  for (const std::string& scene : scenes)
+    for (int k = 0; k < trials; ++k) plans.push_back(runTrial(scene, first_seed + k, time_s, flights));
+
+  std::printf("flight study: %d trials per scene (seeds %lu..%lu), plan --refine --time %.2f, fly defaults\n\n", trials,
+              first_seed, first_seed + trials - 1, time_s);
+  std::printf("%-9s %6s %10s %10s %7s %7s %7s\n", "scene", "exact", "plan_clr", "plan_clr", "max_v", "max_a", "max_j");
+  std::printf("%-9s %6s %10s %10s %7s %7s %7s\n", "", "", "min (m)", "median", "(m/s)", "(m/s2)", "(m/s3)");
+  for (const std::string& scene : scenes) {
+    std::vector<double> clr, v, acc, j;
+    int exact = 0;
+    for (const Plan& p : plans) {
+      if (p.scene != scene || !p.exact) continue;
+      ++exact;
+      clr.push_back(p.min_clearance_m);
+      v.push_back(p.max_speed);
+      acc.push_back(p.max_acc);
+      j.push_back(p.max_jerk);
+    }
+    std::printf("%-9s %3d/%-2d %10.4f %10.4f %7.2f %7.2f %7.2f\n", scene.c_str(), exact, trials, least(clr),
+                median(clr), worst(v), worst(acc), worst(j));
+  }
+
+  std::printf("\n%-9s %-24s %4s %9s %9s %8s %9s %9s %9s %9s %8s\n", "scene", "variant", "n", "clr_min", "clr_med",
+              "contacts", "rms_med", "rms_max", "max_med", "max_max", "near_med");
+  std::printf("%-9s %-24s %4s %9s %9s %8s %9s %9s %9s %9s %8s\n", "", "", "", "(m)", "(m)", "", "(m)", "(m)", "(m)",
+              "(m)", "(s)");
+  bool ok = true;
+  std::map<std::string, double> default_rms;
+  for (const std::string& scene : scenes) {
+    for (const Variant& var : variants()) {
+      std::vector<double> clr, rms, mx, near;
+      int contacts = 0;
+      for (const Flight& f : flights) {
+        if (f.scene != scene || f.variant != var.name) continue;
+        clr.push_back(f.min_clearance_m);
+        rms.push_back(f.rms_m);
+        mx.push_back(f.max_m);
+        near.push_back(f.near_s);
+        contacts += f.min_clearance_m <= 0.0 ? 1 : 0;
+      }
+      std::printf("%-9s %-24s %4zu %9.4f %9.4f %8d %9.4f %9.4f %9.4f %9.4f %8.2f\n", scene.c_str(), var.name.c_str(),
+                  rms.size(), least(clr), median(clr), contacts, median(rms), worst(rms), median(mx), worst(mx),
+                  median(near));
+      if (!check || rms.empty()) continue;
+      if (var.name == "default") {
+        default_rms[scene] = median(rms);
+        if (worst(rms) > kMaxRmsM || worst(mx) > kMaxErrorM) {
+          std::printf("CHECK FAILED: %s default flights: worst rms %.4f m (<= %.2f), worst max %.4f m (<= %.2f)\n",
+                      scene.c_str(), worst(rms), kMaxRmsM, worst(mx), kMaxErrorM);
+          ok = false;
+        }
+      } else if (var.name == "no feed-forward" && !(median(rms) >= kNoFeedForwardWorseBy * default_rms[scene])) {
+        std::printf("CHECK FAILED: %s without feed-forward: median rms %.4f m, not %.0fx the default's %.4f m\n",
+                    scene.c_str(), median(rms), kNoFeedForwardWorseBy, default_rms[scene]);
+        ok = false;
+      }
+    }
+  }
+  if (check && flights.empty()) {
+    std::printf("CHECK FAILED: no planned trajectory to fly\n");
+    ok = false;
+  }
+
+  if (!json_path.empty()) {
+    nlohmann::json out = {
+        {"command", "eval_sim_flight_study"}, {"trials", trials}, {"time_s", time_s}, {"first_seed", first_seed}};
+    for (const Plan& p : plans)
+      out["plans"].push_back({{"scene", p.scene},
+                              {"seed", p.seed},
+                              {"exact", p.exact},
+                              {"min_clearance_m", p.min_clearance_m},
+                              {"max_speed", p.max_speed},
+                              {"max_acc", p.max_acc},
+                              {"max_jerk", p.max_jerk},
+                              {"duration_s", p.duration_s}});
+    for (const Flight& f : flights)
+      out["flights"].push_back({{"scene", f.scene},
+                                {"variant", f.variant},
+                                {"seed", f.seed},
+                                {"rms_tracking_error_m", f.rms_m},
+                                {"max_tracking_error_m", f.max_m},
+                                {"min_clearance_m", f.min_clearance_m},
+                                {"time_near_obstacle_s", f.near_s},
+                                {"closest_approach_t_s", f.closest_t_s},
+                                {"motor_saturation_s", f.saturation_s}});
+    std::ofstream(json_path) << out.dump(1) << "\n";
+  }
+  return ok ? 0 : 1;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "eval_sim_flight_study: %s\n", e.what());
+  return 2;
+}
