@@ -1,7 +1,8 @@
 // The flight study (issue 13): seeded trials per scene of plan -> refine -> fly, as
 // `ompl_kino_ro fly --scene S --seed N` does with its defaults, and the same planned trajectory flown
 // again with the feed-forward off, with the authors' controller, in a 3 m/s wind with 1 cm position
-// noise, and in that wind without the disturbance observer. Prints per scene and variant: flights,
+// noise, and in that wind without the disturbance observer (with --ablation also with each piece of
+// the controller off in turn). Prints per scene and variant: flights,
 // min and median flown clearance, contacts (flown min clearance <= 0), median and worst RMS and max
 // tracking error, median time within 5 cm of an obstacle; and the planned trajectories' min clearance
 // and maxima of |v|, |a|, |j|. A program, not a unit test; ctest runs a one-trial version with
@@ -9,7 +10,7 @@
 // without feed-forward do not track at least twice as badly).
 //
 //   eval_sim_flight_study [--trials 20] [--first-seed 1] [--time 1.0]
-//                         [--scenes forest,cave,corridor,walls] [--json FILE] [--check]
+//                         [--scenes forest,cave,corridor,walls] [--json FILE] [--check] [--ablation]
 #include <ompl/util/Console.h>
 
 #include <algorithm>
@@ -55,7 +56,30 @@ void windAndNoise(sim::SimOptions& o, unsigned long seed) {
   o.position_noise_std_m = kNoiseM;
 }
 
-const std::vector<Variant>& variants() {
+/// --ablation: each piece of the controller off (the rest on), on the same trajectories.
+const std::vector<Variant>& ablationVariants() {
+  static const std::vector<Variant> v = {
+      {"- drag feed-forward", [](sim::SimOptions& o, unsigned long) { o.gains.drag_feedforward = 0.0; }},
+      {"- body-rate ff", [](sim::SimOptions& o, unsigned long) { o.gains.body_rate_feedforward = false; }},
+      {"- angular-acc ff", [](sim::SimOptions& o, unsigned long) { o.gains.angular_acceleration_feedforward = false; }},
+      {"- motor-lag comp.", [](sim::SimOptions& o, unsigned long) { o.gains.motor_lag_compensation = false; }},
+      {"- 1 kHz ff refresh", [](sim::SimOptions& o, unsigned long) { o.gains.feedforward_at_attitude_rate = false; }},
+      {"- tuned attitude gains",
+       [](sim::SimOptions& o, unsigned long) {
+         o.gains.k_rotation = sim::Se3Gains::authors().k_rotation;
+         o.gains.k_omega = sim::Se3Gains::authors().k_omega;
+       }},
+      {"- observer", [](sim::SimOptions& o, unsigned long) { o.gains.disturbance_observer = false; }},
+      {"- drag ff - observer",
+       [](sim::SimOptions& o, unsigned long) {
+         o.gains.drag_feedforward = 0.0;
+         o.gains.disturbance_observer = false;
+       }},
+  };
+  return v;
+}
+
+const std::vector<Variant>& mainVariants() {
   static const std::vector<Variant> v = {
       {"default", [](sim::SimOptions&, unsigned long) {}},
       {"no feed-forward", [](sim::SimOptions& o, unsigned long) { o.gains = o.gains.withoutFeedForward(); }},
@@ -101,7 +125,8 @@ std::vector<std::string> split(const std::string& s) {
 
 /// Plans as `ompl_kino_ro plan --scene S --seed N --refine --time T` does (scene seed N, planner
 /// seed N + 1, no safety margin), then flies every variant on the returned trajectory.
-Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, std::vector<Flight>& flights) {
+Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, const std::vector<Variant>& variants,
+              std::vector<Flight>& flights) {
   const world::Scene scene = world::loadOrGenerateScene(scene_name, seed);
   auto ss = adapters::makeSetup(scene, dynamics::KinoState::atRest(scene.start),
                                 dynamics::KinoState::atRest(scene.goal), adapters::SetupOptions{});
@@ -124,7 +149,7 @@ Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, 
   plan.max_acc = tm.max_acc;
   plan.max_jerk = tm.max_jerk;
   plan.duration_s = tm.duration_s;
-  for (const Variant& v : variants()) {
+  for (const Variant& v : variants) {
     sim::SimOptions o;  // the `fly` defaults
     o.seed = seed;
     o.log_rate_hz = 0.0;
@@ -143,7 +168,7 @@ int main(int argc, char** argv) try {
   int trials = 20;
   double time_s = 1.0;
   unsigned long first_seed = 1;
-  bool check = false;
+  bool check = false, ablation = false;
   std::string json_path, scenes_arg = "forest,cave,corridor,walls";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -163,18 +188,23 @@ int main(int argc, char** argv) try {
       json_path = next();
     else if (a == "--check")
       check = true;
+    else if (a == "--ablation")
+      ablation = true;
     else
-      throw std::invalid_argument("usage: " + std::string(argv[0]) +
-                                  " [--trials N] [--first-seed K] [--time S] [--scenes a,b] [--json FILE] [--check]");
+      throw std::invalid_argument(
+          "usage: " + std::string(argv[0]) +
+          " [--trials N] [--first-seed K] [--time S] [--scenes a,b] [--json FILE] [--check] [--ablation]");
   }
   if (trials < 1 || !(time_s > 0.0)) throw std::invalid_argument("--trials must be >= 1 and --time > 0");
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
+  std::vector<Variant> variants = mainVariants();
+  if (ablation) variants.insert(variants.end(), ablationVariants().begin(), ablationVariants().end());
   std::vector<Plan> plans;
   std::vector<Flight> flights;
   const std::vector<std::string> scenes = split(scenes_arg);
   for (const std::string& scene : scenes)
-    for (int k = 0; k < trials; ++k) plans.push_back(runTrial(scene, first_seed + k, time_s, flights));
+    for (int k = 0; k < trials; ++k) plans.push_back(runTrial(scene, first_seed + k, time_s, variants, flights));
 
   std::printf("flight study: %d trials per scene (seeds %lu..%lu), plan --refine --time %.2f, fly defaults\n\n", trials,
               first_seed, first_seed + trials - 1, time_s);
@@ -202,7 +232,7 @@ int main(int argc, char** argv) try {
   bool ok = true;
   std::map<std::string, double> default_rms;
   for (const std::string& scene : scenes) {
-    for (const Variant& var : variants()) {
+    for (const Variant& var : variants) {
       std::vector<double> clr, rms, mx, near;
       int contacts = 0;
       for (const Flight& f : flights) {

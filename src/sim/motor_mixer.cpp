@@ -13,7 +13,7 @@ MotorCommand mixMotors(double thrust_N, const Eigen::Vector3d& moment_Nm, const 
   const double base = thrust_N / (4.0 * kf);
   const double mx = moment_Nm.x() / (2.0 * d * kf), my = moment_Nm.y() / (2.0 * d * kf),
                mz = moment_Nm.z() / (4.0 * km);
-  const Eigen::Vector4d w2(base - my + mz, base + my + mz, base + mx - mz, base - mx - mz);  // §12.2
+  const Eigen::Vector4d w2(base - my + mz, base + my + mz, base + mx - mz, base - mx - mz);
 
   // A relative tolerance keeps round-off at exactly rpm_min / rpm_max from counting as saturation.
   const double tol = 1e-9 * params.rpm_max;

@@ -70,7 +70,7 @@ bool QuadrotorState::isFinite() const {
 }
 
 Wrench motorWrench(const Eigen::Vector4d& rpm, const QuadrotorParams& params) {
-  // Notes §12.1: rotors 1 front (+x), 2 back (-x), 3 left (+y), 4 right (-y); 1, 2 spin CW and
+  // Rotors 1 front (+x), 2 back (-x), 3 left (+y), 4 right (-y); 1, 2 spin CW and
   // 3, 4 CCW. A rotor at +y lifting pushes roll positive: r × f = (d, 0, 0)·f.
   const Eigen::Vector4d w2 = rpm.array().square();
   Wrench out;
@@ -87,7 +87,7 @@ QuadrotorStateDot derivative(const QuadrotorState& x, const Eigen::Vector4d& rpm
   const Wrench w = motorWrench(x.motor_rpm, params);
   const Eigen::Vector3d e3 = Eigen::Vector3d::UnitZ();
 
-  // Quadratic drag on the air-relative velocity (notes §12.1, with wind: see Environment).
+  // Quadratic drag on the air-relative velocity (with wind: see Environment).
   const Eigen::Vector3d v_air = x.velocity - env.wind_velocity_mps;
   const Eigen::Vector3d f_drag = -params.drag_coefficient * v_air.norm() * v_air;
   const double g = env.gravity ? params.gravity_mps2 : 0.0;
@@ -104,7 +104,7 @@ QuadrotorStateDot derivative(const QuadrotorState& x, const Eigen::Vector4d& rpm
 
 Eigen::Matrix3d nearestRotation(const Eigen::Matrix3d& m) {
   // Polar decomposition M = U S Vᵀ -> U Vᵀ (the orthogonal factor), with the sign fixed so that
-  // det = +1. The notes' simulator does the same projection via an LLT of MᵀM (§12.1).
+  // det = +1. The authors' simulator does the same projection via an LLT of MᵀM.
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d u = svd.matrixU();
   const Eigen::Matrix3d& v = svd.matrixV();
@@ -115,7 +115,7 @@ Eigen::Matrix3d nearestRotation(const Eigen::Matrix3d& m) {
 QuadrotorState rk4Step(const QuadrotorState& x0, const Eigen::Vector4d& rpm_cmd, double dt_s,
                        const QuadrotorParams& params, const Environment& env) {
   QuadrotorState x = x0;
-  if (params.motor_time_constant_s <= 0.0) x.motor_rpm = rpm_cmd;  // no lag: speeds set directly (§12.5)
+  if (params.motor_time_constant_s <= 0.0) x.motor_rpm = rpm_cmd;  // no lag: speeds set directly
   const QuadrotorStateDot k1 = derivative(x, rpm_cmd, params, env);
   const QuadrotorStateDot k2 = derivative(addScaled(x, k1, 0.5 * dt_s), rpm_cmd, params, env);
   const QuadrotorStateDot k3 = derivative(addScaled(x, k2, 0.5 * dt_s), rpm_cmd, params, env);

@@ -24,9 +24,9 @@ double orthonormalityError(const Eigen::Matrix3d& r) {
   return (r.transpose() * r - Eigen::Matrix3d::Identity()).norm() + std::abs(r.determinant() - 1.0);
 }
 
-TEST(QuadrotorModel, DerivedNumbersMatchTheNotes) {
+TEST(QuadrotorModel, DerivedNumbersMatchTheAuthorsVehicle) {
   const QuadrotorParams p;
-  EXPECT_NEAR(p.hoverRpm(), 16359.0, 2.0);  // §12.1
+  EXPECT_NEAR(p.hoverRpm(), 16359.0, 2.0);  // the authors' vehicle
   EXPECT_NEAR(p.maxThrust(), 44.0, 0.1);
   EXPECT_NEAR(p.km, 1.1694e-10, 1e-13);
   EXPECT_NEAR(p.drag_coefficient, 0.0212, 1e-4);
@@ -139,7 +139,7 @@ TEST(QuadrotorModel, MomentSignsFollowTheRotorLayout) {
   // Front rotor (1) faster than back (2): nose up is negative pitch about +y.
   w = motorWrench(Eigen::Vector4d(h + 500, h - 500, h, h), p);
   EXPECT_LT(w.moment_Nm.y(), 0.0);
-  // CW pair (1, 2) faster: positive yaw moment (notes §12.1 M_z).
+  // CW pair (1, 2) faster: positive yaw moment (M_z = km (ω1² + ω2² − ω3² − ω4²)).
   w = motorWrench(Eigen::Vector4d(h + 500, h + 500, h - 500, h - 500), p);
   EXPECT_GT(w.moment_Nm.z(), 0.0);
   const QuadrotorState x = QuadrotorState::hover({0, 0, 0}, 0.0, p);

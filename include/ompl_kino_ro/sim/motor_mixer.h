@@ -1,6 +1,6 @@
 #pragma once
 // The mixer: collective thrust and body moment -> four motor speeds, clamped to the motors' range,
-// with the saturation that clamping implies (reference/algorithm-notes.md §12.2).
+// with the saturation that clamping implies (the authors' attitude layer).
 // Units: N, N·m, rpm. Rotor order: 1 front, 2 back, 3 left, 4 right (quadrotor_model.h).
 
 #include <Eigen/Core>
@@ -19,7 +19,7 @@ struct MotorCommand {
   bool anySaturated() const { return saturated.any(); }
 };
 
-/// Notes §12.2: ω1² = f/(4kf) − M_y/(2d kf) + M_z/(4km), ω2² = f/(4kf) + M_y/(2d kf) + M_z/(4km),
+/// The authors' mixer: ω1² = f/(4kf) − M_y/(2d kf) + M_z/(4km), ω2² = f/(4kf) + M_y/(2d kf) + M_z/(4km),
 /// ω3² = f/(4kf) + M_x/(2d kf) − M_z/(4km), ω4² = f/(4kf) − M_x/(2d kf) − M_z/(4km); clamp ω² >= 0, take
 /// the root, clamp to the rpm range. The exact inverse of motorWrench() inside the range.
 /// Throws std::invalid_argument for a non-finite thrust or moment (rather than quietly idling).
