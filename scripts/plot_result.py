@@ -9,6 +9,7 @@ Run it with /usr/bin/python3 (Debian's, which has matplotlib and numpy).
 import argparse
 import csv
 import json
+import os
 import math
 import sys
 
@@ -107,6 +108,17 @@ def main():
         if rows and "x_m" in rows[0]:
             ax.plot([float(r["x_m"]) for r in rows], [float(r["y_m"]) for r in rows], "k--", lw=0.8, label="flown")
             ax2.plot([float(r["y_m"]) for r in rows], [float(r["z_m"]) for r in rows], "k--", lw=0.8)
+        # The flight's closest approach, from the summary.json beside the log (fly writes both).
+        summary_path = os.path.join(os.path.dirname(args.flight), "summary.json")
+        if os.path.exists(summary_path):
+            with open(summary_path) as f:
+                fl = json.load(f)
+            c = fl.get("closest_approach_position")
+            if c and fl.get("min_clearance_m") is not None:
+                label = (f'closest approach {fl["min_clearance_m"]:.3f} m at t = {fl["closest_approach_t_s"]:.2f} s'
+                         + (" (contact)" if fl.get("contact") else ""))
+                ax.plot(c[0], c[1], "mx", ms=10, mew=2, label=label)
+                ax2.plot(c[1], c[2], "mx", ms=10, mew=2)
     if "start" in scene:
         ax.plot(scene["start"][0], scene["start"][1], "go", ms=8, label="start")
         ax.plot(scene["goal"][0], scene["goal"][1], "r*", ms=12, label="goal")

@@ -2,7 +2,8 @@
 // `ompl_kino_ro fly --scene S --seed N` does with its defaults, and the same planned trajectory flown
 // again with the feed-forward off, with the authors' controller, in a 3 m/s wind with 1 cm position
 // noise, and in that wind without the disturbance observer (with --ablation also with each piece of
-// the controller off in turn). Prints per scene and variant: flights,
+// the controller off in turn; with --slalom the variants fly the tests' 20 s slalom at the paper's
+// limits instead of planned trajectories). Prints per scene and variant: flights,
 // min and median flown clearance, contacts (flown min clearance <= 0), median and worst RMS and max
 // tracking error, median time within 5 cm of an obstacle; and the planned trajectories' min clearance
 // and maxima of |v|, |a|, |j|. A program, not a unit test; ctest runs a one-trial version with
@@ -10,7 +11,7 @@
 // without feed-forward do not track at least twice as badly).
 //
 //   eval_sim_flight_study [--trials 20] [--first-seed 1] [--time 1.0]
-//                         [--scenes forest,cave,corridor,walls] [--json FILE] [--check] [--ablation]
+//                         [--scenes forest,cave,corridor,walls] [--json FILE] [--check] [--ablation] [--slalom]
 #include <ompl/util/Console.h>
 
 #include <algorithm>
@@ -26,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "../../tests/sim/reference_trajectories.h"
 #include "ompl_kino_ro/ompl/kino_setup.h"
 #include "ompl_kino_ro/ompl/trajectory_metrics.h"
 #include "ompl_kino_ro/ompl/trajectory_path.h"
@@ -162,13 +164,28 @@ Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, 
   return plan;
 }
 
+/// --slalom: every variant on the tests' 20 s slalom at the paper's limits (no obstacles).
+void flySlalom(const std::vector<Variant>& variants) {
+  const core::PiecewiseTrajectory ref = sim::test::slalom(14.0);
+  std::printf("slalom at 7 / 5 / 15 (tests/sim/reference_trajectories.h), %.1f s, seed 1\n\n", ref.duration());
+  std::printf("%-24s %9s %9s %9s %9s %8s\n", "variant", "rms (m)", "max (m)", "yaw_rms", "tilt_deg", "sat (s)");
+  for (const Variant& v : variants) {
+    sim::SimOptions o;
+    o.log_rate_hz = 0.0;
+    v.apply(o, 1);
+    const sim::FlightMetrics m = sim::fly(ref, o).metrics;
+    std::printf("%-24s %9.4f %9.4f %9.4f %9.1f %8.3f\n", v.name.c_str(), m.rms_tracking_error_m, m.max_tracking_error_m,
+                m.rms_yaw_error_rad, m.max_tilt_deg, m.motor_saturation_s);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
   int trials = 20;
   double time_s = 1.0;
   unsigned long first_seed = 1;
-  bool check = false, ablation = false;
+  bool check = false, ablation = false, slalom = false;
   std::string json_path, scenes_arg = "forest,cave,corridor,walls";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -190,16 +207,22 @@ int main(int argc, char** argv) try {
       check = true;
     else if (a == "--ablation")
       ablation = true;
+    else if (a == "--slalom")
+      slalom = true;
     else
       throw std::invalid_argument(
           "usage: " + std::string(argv[0]) +
-          " [--trials N] [--first-seed K] [--time S] [--scenes a,b] [--json FILE] [--check] [--ablation]");
+          " [--trials N] [--first-seed K] [--time S] [--scenes a,b] [--json FILE] [--check] [--ablation] [--slalom]");
   }
   if (trials < 1 || !(time_s > 0.0)) throw std::invalid_argument("--trials must be >= 1 and --time > 0");
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
   std::vector<Variant> variants = mainVariants();
   if (ablation) variants.insert(variants.end(), ablationVariants().begin(), ablationVariants().end());
+  if (slalom) {
+    flySlalom(variants);
+    return 0;
+  }
   std::vector<Plan> plans;
   std::vector<Flight> flights;
   const std::vector<std::string> scenes = split(scenes_arg);
