@@ -58,7 +58,14 @@ void windAndNoise(sim::SimOptions& o, unsigned long seed) {
   o.position_noise_std_m = kNoiseM;
 }
 
-/// --ablation: each piece of the controller off (the rest on), on the same trajectories.
+/// Roll and pitch attitude gains (yaw unchanged).
+void attitudeGains(sim::SimOptions& o, double k_rotation, double k_omega) {
+  o.gains.k_rotation.head<2>().setConstant(k_rotation);
+  o.gains.k_omega.head<2>().setConstant(k_omega);
+}
+
+/// --ablation: each piece of the controller off (the rest on), on the same trajectories, and a sweep
+/// of the attitude gains and of the motor response time.
 const std::vector<Variant>& ablationVariants() {
   static const std::vector<Variant> v = {
       {"- drag feed-forward", [](sim::SimOptions& o, unsigned long) { o.gains.drag_feedforward = 0.0; }},
@@ -72,6 +79,13 @@ const std::vector<Variant>& ablationVariants() {
          o.gains.k_omega = sim::Se3Gains::authors().k_omega;
        }},
       {"- observer", [](sim::SimOptions& o, unsigned long) { o.gains.disturbance_observer = false; }},
+      // The attitude gains at ζ ≈ 0.8 for other k_R, and other motor response times.
+      {"k_R 1.5, k_Omega 0.10", [](sim::SimOptions& o, unsigned long) { attitudeGains(o, 1.5, 0.10); }},
+      {"k_R 4, k_Omega 0.165", [](sim::SimOptions& o, unsigned long) { attitudeGains(o, 4.0, 0.165); }},
+      {"k_R 6, k_Omega 0.20", [](sim::SimOptions& o, unsigned long) { attitudeGains(o, 6.0, 0.20); }},
+      {"motor tau_c 0", [](sim::SimOptions& o, unsigned long) { o.gains.motor_response_time_constant_s = 0.0; }},
+      {"motor tau_c 5 ms", [](sim::SimOptions& o, unsigned long) { o.gains.motor_response_time_constant_s = 0.005; }},
+      {"motor tau_c 20 ms", [](sim::SimOptions& o, unsigned long) { o.gains.motor_response_time_constant_s = 0.02; }},
       {"- drag ff - observer",
        [](sim::SimOptions& o, unsigned long) {
          o.gains.drag_feedforward = 0.0;

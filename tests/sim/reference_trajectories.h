@@ -112,6 +112,7 @@ inline core::PiecewiseTrajectory slalom(double slalom_s, double ramp_s = 3.0, do
     state(t1, p1, v1, a1);
     segs.push_back(hermiteQuintic(p0, v0, a0, p1, v1, a1, t1 - t0));
   }
+  state(slalom_s, p1, v1, a1);
   segs.push_back(hermiteQuintic(p1, v1, a1, p1 + 0.5 * ramp_s * v1, z, z, ramp_s));
   return core::PiecewiseTrajectory(std::move(segs));
 }
