@@ -124,7 +124,7 @@ Wrench Se3Controller::desiredWrench(const AttitudeCommand& cmd, const Eigen::Mat
   const Eigen::Vector3d jw = params_.inertia_kgm2.cwiseProduct(w);
   out.moment_Nm = -gains_.k_rotation.cwiseProduct(e_r) - gains_.k_omega.cwiseProduct(e_w) + w.cross(jw);
   if (gains_.angular_acceleration_feedforward) {
-    // Lee et al. 2010 eq. (16): −J(ω × Rᵀ R_d Ω_d − Rᵀ R_d Ω̇_d), with R_d Ω_d, R_d Ω̇_d the world-frame
+    // Lee et al. 2010: −J(ω × Rᵀ R_d Ω_d − Rᵀ R_d Ω̇_d), with R_d Ω_d, R_d Ω̇_d the world-frame
     // ω_d, ω̇_d; the time derivative of Rᵀ ω_d,world seen from the body is −ω × w_d + Rᵀ ω̇_d,world.
     const Eigen::Vector3d alpha_d = r.transpose() * cmd.angular_acceleration_world;
     out.moment_Nm -= params_.inertia_kgm2.cwiseProduct(w.cross(w_d) - alpha_d);

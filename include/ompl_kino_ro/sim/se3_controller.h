@@ -6,7 +6,7 @@
 //    F = feedback + m (a_d + a_drag) + m g e3, the attitude R_d from F and the yaw, and the flatness
 //    feed-forward body rate ω_d (from the jerk) and angular acceleration ω̇_d (from the snap);
 //  - attitudeLoop() (1 kHz): thrust f = F·(R e3), moment
-//    M = −k_R e_R − k_Ω e_Ω + ω × Jω − J([ω]× Rᵀ ω_d − Rᵀ ω̇_d)  (Lee et al. 2010, eq. (16); ω_d, ω̇_d
+//    M = −k_R e_R − k_Ω e_Ω + ω × Jω − J([ω]× Rᵀ ω_d − Rᵀ ω̇_d)  (the moment of Lee et al. 2010; ω_d, ω̇_d
 //    in the world frame here), and the mixer (motor_mixer.h).
 // The authors' controller is the same with no drag, rate or angular-acceleration feed-forward and its
 // own attitude gains (Se3Gains::authors()).
