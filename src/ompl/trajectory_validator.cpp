@@ -13,6 +13,56 @@ bool close(const dynamics::KinoState& x, const dynamics::KinoState& y, double to
   return (x.p - y.p).norm() <= tol && (x.v - y.v).norm() <= tol && (x.a - y.a).norm() <= tol;
 }
 
+// FCL ground truth at samples <= 1 ms and <= 1 mm of arc apart (CollisionCheck::kSampled).
+void sampledCheck(const world::World& world, const core::PiecewiseTrajectory& t, const ValidationOptions& options,
+                  ValidationReport& r) {
+  r.collision_free = true;
+  double t0 = 0.0;
+  for (const auto& s : t.segments()) {
+    const double vmax = std::max(dynamics::maxDerivativeNorm(s, 1), 1e-9);
+    const double step = std::min(options.max_time_step_s, options.max_arc_step_m / vmax);
+    const auto n = static_cast<std::size_t>(std::ceil(s.duration / step));
+    for (std::size_t k = 0; k <= n; ++k) {
+      const double tl = std::min(s.duration, static_cast<double>(k) * s.duration / static_cast<double>(n));
+      ++r.samples;
+      if (!world.isFreeExact(s.position(tl))) {
+        r.collision_free = false;
+        r.first_collision_s = t0 + tl;
+        break;
+      }
+    }
+    if (!r.collision_free) break;
+    t0 += s.duration;
+  }
+}
+
+// Conservative advancement with FCL distances (CollisionCheck::kCertified).
+void certifiedCheck(const world::World& world, const core::PiecewiseTrajectory& t, const ValidationOptions& options,
+                    ValidationReport& r, std::ostringstream& why) {
+  const world::SweepResult sweep = world::certifiedSweep(world, t, options.sweep);
+  r.samples = sweep.queries;
+  r.collision_free = sweep.free();
+  if (r.collision_free) return;
+  r.first_collision_s = sweep.time_s;
+  if (why.tellp() != 0) return;  // an earlier failure is named first
+  const double at = sweep.time_s.value_or(0.0);
+  switch (sweep.verdict) {
+    case world::SweepVerdict::kContact:
+      why << "collision (clearance " << sweep.clearance_m << " m, below the check's tolerance of "
+          << options.sweep.tolerance_m << " m) at t = " << at << " s";
+      break;
+    case world::SweepVerdict::kOutOfBounds:
+      why << "out of bounds at t = " << at << " s";
+      break;
+    case world::SweepVerdict::kUndecided:
+      why << "not certified free within " << options.sweep.max_queries << " FCL queries (stopped at t = " << at
+          << " s)";
+      break;
+    case world::SweepVerdict::kFree:
+      break;
+  }
+}
+
 }  // namespace
 
 TrajectoryValidator::TrajectoryValidator(std::shared_ptr<const world::World> world,
@@ -22,6 +72,7 @@ TrajectoryValidator::TrajectoryValidator(std::shared_ptr<const world::World> wor
   if (!limits_.isValid()) throw std::invalid_argument("TrajectoryValidator: invalid limits");
   if (!(options_.max_time_step_s > 0 && options_.max_arc_step_m > 0))
     throw std::invalid_argument("TrajectoryValidator: sample spacings must be > 0");
+  world::validate(options_.sweep);
 }
 
 ValidationReport TrajectoryValidator::validate(const core::PiecewiseTrajectory& t) const {
@@ -72,25 +123,10 @@ ValidationReport TrajectoryValidator::run(const core::PiecewiseTrajectory& t, co
     why << "limits exceeded: max |v| " << r.maxima.max_speed << ", |a| " << r.maxima.max_acc << ", |j| "
         << r.maxima.max_jerk;
 
-  // Collision: FCL ground truth at samples <= 1 ms and <= 1 mm of arc apart.
-  r.collision_free = true;
-  double t0 = 0.0;
-  for (const auto& s : segs) {
-    const double vmax = std::max(dynamics::maxDerivativeNorm(s, 1), 1e-9);
-    const double step = std::min(options_.max_time_step_s, options_.max_arc_step_m / vmax);
-    const auto n = static_cast<std::size_t>(std::ceil(s.duration / step));
-    for (std::size_t k = 0; k <= n; ++k) {
-      const double tl = std::min(s.duration, static_cast<double>(k) * s.duration / static_cast<double>(n));
-      ++r.samples;
-      if (!world_->isFreeExact(s.position(tl))) {
-        r.collision_free = false;
-        r.first_collision_s = t0 + tl;
-        break;
-      }
-    }
-    if (!r.collision_free) break;
-    t0 += s.duration;
-  }
+  if (options_.collision_check == ValidationOptions::CollisionCheck::kSampled)
+    sampledCheck(*world_, t, options_, r);
+  else
+    certifiedCheck(*world_, t, options_, r, why);
   if (!r.collision_free && why.tellp() == 0)
     why << "collision (or out of bounds) at t = " << *r.first_collision_s << " s";
 

@@ -22,8 +22,13 @@ TEST(TrajectoryValidator, AcceptsAFreeFeasibleTrajectory) {
   const core::PiecewiseTrajectory t({straight({3, 0, 1.5}, {17, 0, 1.5})});  // through the gap
   const auto r = v.validate(t, dynamics::KinoState::atRest({3, 0, 1.5}), dynamics::KinoState::atRest({17, 0, 1.5}));
   EXPECT_TRUE(r.valid) << r.message;
-  EXPECT_GT(r.samples, static_cast<std::size_t>(t.length() / 1e-3));  // <= 1 mm apart
+  EXPECT_GT(r.samples, 0u);  // FCL queries of the certified sweep
   EXPECT_FALSE(r.first_collision_s.has_value());
+  adapters::ValidationOptions sampled;
+  sampled.collision_check = adapters::ValidationOptions::CollisionCheck::kSampled;
+  const auto rs = adapters::TrajectoryValidator(world, {}, sampled).validate(t);
+  EXPECT_TRUE(rs.valid) << rs.message;
+  EXPECT_GT(rs.samples, static_cast<std::size_t>(t.length() / 1e-3));  // <= 1 mm apart
 }
 
 TEST(TrajectoryValidator, FindsCollisionsLimitsAndDiscontinuities) {

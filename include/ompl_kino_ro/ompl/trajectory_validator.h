@@ -3,9 +3,15 @@
 // (no grid, no clearance-certified marching, no conservative limit bounds):
 //  - limits: exact maxima of |v|, |a|, |j| per segment (roots of the derivative of the squared
 //    norm, dynamics::segmentMaxima), compared with the limits;
-//  - collision: World::isFreeExact (FCL ground truth plus the bounds test) at sample times spaced
-//    at most `max_time_step_s` (1 ms) apart and at most `max_arc_step_m` (1 mm) of arc apart
-//    (step = min(1 ms, 1 mm / max speed of the segment)), endpoints included;
+//  - collision (default, CollisionCheck::kCertified): world::certifiedSweep, conservative
+//    advancement with FCL distances and an analytic bounds test; free means certified free with
+//    clearance >= tolerance / 2 everywhere, a contact is a sample with clearance < tolerance
+//    (1e-6 m), so it rejects everything the sampled check rejects and what that misses between
+//    samples (world/certified_sweep.h);
+//  - collision (CollisionCheck::kSampled, kept for comparison): World::isFreeExact (FCL ground
+//    truth plus the bounds test) at sample times spaced at most `max_time_step_s` (1 ms) apart and
+//    at most `max_arc_step_m` (1 mm) of arc apart (step = min(1 ms, 1 mm / max speed of the
+//    segment)), endpoints included;
 //  - continuity: p, v, a continuous across segment joints, and optionally the start and end
 //    states equal to given states.
 // The planners call it before reporting an exact solution; the benchmarks reuse it for every
@@ -18,11 +24,16 @@
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/derivative_limits.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
+#include "ompl_kino_ro/world/certified_sweep.h"
 #include "ompl_kino_ro/world/world.h"
 
 namespace ompl_kino_ro::adapters {
 
 struct ValidationOptions {
+  enum class CollisionCheck { kCertified, kSampled };
+  CollisionCheck collision_check = CollisionCheck::kCertified;
+  world::CertifiedSweepOptions sweep;  ///< kCertified: tolerance and query budget
+  // kSampled only:
   double max_time_step_s = 1e-3;       ///< s between collision samples, at most
   double max_arc_step_m = 1e-3;        ///< m of arc between collision samples, at most
   double limit_tolerance = 1e-9;       ///< relative slack on the limits (floating point only)
@@ -37,7 +48,7 @@ struct ValidationReport {
   bool continuous = false;  ///< joints, and start / end if given
   dynamics::SegmentMaxima maxima;
   std::optional<double> first_collision_s;  ///< global time of the first colliding sample
-  std::size_t samples = 0;                  ///< collision samples checked
+  std::size_t samples = 0;                  ///< FCL queries made by the collision check
   std::string message;                      ///< "" if valid, else the first failure in words
 };
 
