@@ -15,6 +15,14 @@ foreach(_layer core dynamics sim world optimization ompl planners)
   endif()
 endforeach()
 
+# The independent test oracle (tests/oracle/): headers that share no code with the library, and
+# their own tests against hand-computed cases.
+add_executable(test_oracle ${CMAKE_CURRENT_SOURCE_DIR}/oracle/oracle_test.cpp)
+target_link_libraries(test_oracle PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_oracle PRIVATE OKR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+okr_apply_warnings(test_oracle)
+gtest_discover_tests(test_oracle DISCOVERY_TIMEOUT 120 PROPERTIES LABELS oracle)
+
 # Integration tests: the full library, the command-line tool and the demos.
 file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
 if(_srcs)

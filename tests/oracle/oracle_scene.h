@@ -86,7 +86,9 @@ inline double signedDistance(const Scene& scene, const Vec3& p) {
 }
 
 /// Signed distance of the robot sphere at p: > 0 free, <= 0 touching or overlapping.
-inline double robotClearance(const Scene& scene, const Vec3& p) { return signedDistance(scene, p) - scene.robot_radius; }
+inline double robotClearance(const Scene& scene, const Vec3& p) {
+  return signedDistance(scene, p) - scene.robot_radius;
+}
 
 inline bool insideBounds(const Scene& scene, const Vec3& p) {
   for (int k = 0; k < 3; ++k)
