@@ -7,7 +7,7 @@
 
 #include <iostream>
 
-#include "../oracle/oracle.h"
+#include "../oracle/from_library.h"
 #include "ompl_kino_ro/dynamics/bvp_steer.h"
 #include "ompl_kino_ro/ompl/trajectory_validator.h"
 #include "test_util.h"
@@ -31,21 +31,6 @@ core::PolySegment straight(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return dynamics::steer(dynamics::KinoState::atRest(a), dynamics::KinoState::atRest(b), {}).segment;
 }
 
-oracle::Vec3 vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
-oracle::Trajectory toOracle(const core::PiecewiseTrajectory& t) {
-  oracle::Trajectory out;
-  for (const auto& s : t.segments()) {
-    oracle::Segment o;
-    o.duration = s.duration;
-    for (int k = 0; k < 3; ++k)
-      for (int i = 0; i < 6; ++i)
-        o.coefficients[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)] = s.coeffs(k, i);
-    out.push_back(o);
-  }
-  return out;
-}
-
 // A seeded random world, built twice from the same draws: as a library World and as the oracle's
 // own scene. Boxes (with yaw; one in four a plate 0.3-0.9 mm thin), cylinders and spheres.
 struct RandomWorld {
@@ -60,8 +45,8 @@ RandomWorld randomWorld(std::uint64_t seed, double robot_radius, int obstacles) 
   world::Bounds b;
   b.min = {0, -5, 0};
   b.max = {20, 5, 3};
-  rw.scene.bounds_min = vec(b.min);
-  rw.scene.bounds_max = vec(b.max);
+  rw.scene.bounds_min = oracle::fromLibrary(b.min);
+  rw.scene.bounds_max = oracle::fromLibrary(b.max);
   rw.scene.robot_radius = robot_radius;
   std::vector<world::Obstacle> obs;
   for (int i = 0; i < obstacles; ++i) {
@@ -72,15 +57,15 @@ RandomWorld randomWorld(std::uint64_t seed, double robot_radius, int obstacles) 
       if (kind == 1) size.x() = 0.3e-3 + 0.6e-3 * u(rng);  // a thin plate
       const double yaw = 3.14159 * (2 * u(rng) - 1);
       obs.push_back(world::Obstacle::box(c, size, yaw));
-      rw.scene.boxes.push_back({vec(c), vec(size / 2), yaw});
+      rw.scene.boxes.push_back({oracle::fromLibrary(c), oracle::fromLibrary(Eigen::Vector3d(size / 2)), yaw});
     } else if (kind == 2) {
       const double r = 0.05 + 0.6 * u(rng), h = 0.2 + 2.5 * u(rng);
       obs.push_back(world::Obstacle::cylinder(c, r, h));
-      rw.scene.cylinders.push_back({vec(c), r, h});
+      rw.scene.cylinders.push_back({oracle::fromLibrary(c), r, h});
     } else {
       const double r = 0.05 + 0.6 * u(rng);
       obs.push_back(world::Obstacle::sphere(c, r));
-      rw.scene.spheres.push_back({vec(c), r});
+      rw.scene.spheres.push_back({oracle::fromLibrary(c), r});
     }
   }
   world::WorldOptions wo;
@@ -115,7 +100,7 @@ void compare(const RandomWorld& rw, std::uint64_t seed, int trajectories, Tally&
     const core::PiecewiseTrajectory t = randomTrajectory(rng);
     const auto cert = validate(rw.world, t, Check::kCertified);
     const auto samp = validate(rw.world, t, Check::kSampled);
-    const oracle::Report truth = oracle::check(rw.scene, toOracle(t), {1e5, 1e5, 1e5}, {}, {});
+    const oracle::Report truth = oracle::check(rw.scene, oracle::fromLibrary(t), {1e5, 1e5, 1e5}, {}, {});
     // Never accepts what the sampled check or the oracle rejects.
     if (!samp.collision_free || !truth.collision_free || !truth.in_bounds) {
       EXPECT_FALSE(cert.collision_free) << "trajectory " << i << ": sampled " << samp.message << ", oracle "
