@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "../oracle/oracle_scene.h"
 #include "ompl_kino_ro/world/certified_sweep.h"
 #include "world_test_util.h"
 
@@ -39,6 +40,54 @@ std::optional<double> sampledContact(const World& w, const core::PolySegment& s,
 }
 
 }  // namespace
+
+// What the sweep relies on: World::clearanceExact is FCL's distance of the centre minus r, exact
+// outside the obstacles (against the oracle's own closed forms), and on the right side of FCL's
+// collide whenever it is beyond a tolerance; inside an obstacle it is -r.
+TEST(CertifiedSweep, FclDistanceAgreesWithCollideAndClosedForms) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Obstacle> obs;
+  oracle::Scene scene;
+  for (int i = 0; i < 30; ++i) {
+    const Eigen::Vector3d c = okr_test::uniformIn(rng, {1, -4, 0.5}, {19, 4, 2.5});
+    const oracle::Vec3 oc{c.x(), c.y(), c.z()};
+    if (i % 3 == 0) {
+      const Eigen::Vector3d size(0.2 + u(rng), 0.2 + u(rng), 0.2 + u(rng));
+      const double yaw = 3 * u(rng);
+      obs.push_back(Obstacle::box(c, size, yaw));
+      scene.boxes.push_back({oc, {size.x() / 2, size.y() / 2, size.z() / 2}, yaw});
+    } else if (i % 3 == 1) {
+      const double r = 0.1 + 0.5 * u(rng), h = 0.2 + u(rng);
+      obs.push_back(Obstacle::cylinder(c, r, h));
+      scene.cylinders.push_back({oc, r, h});
+    } else {
+      const double r = 0.1 + 0.5 * u(rng);
+      obs.push_back(Obstacle::sphere(c, r));
+      scene.spheres.push_back({oc, r});
+    }
+  }
+  auto w = worldWith(obs);
+  int outside = 0, inside = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double offset = (u(rng) - 0.5) * (k % 2 ? 1e-3 : 1.0);  // m from a surface; half very close
+    const Eigen::Vector3d p = okr_test::nearSurfacePoint(rng, *w, offset);
+    if (!w->bounds().contains(p)) continue;
+    const double c = w->clearanceExact(p), d = oracle::signedDistance(scene, {p.x(), p.y(), p.z()});
+    if (d > 0.0) {
+      ++outside;
+      EXPECT_NEAR(c, d - kRobotRadius, 1e-9) << p.transpose();
+    } else {
+      ++inside;
+      EXPECT_EQ(c, -kRobotRadius) << p.transpose();
+    }
+    if (c >= 1e-9 || c <= -1e-9) {
+      EXPECT_EQ(w->isFreeExact(p), c > 0) << p.transpose();
+    }
+  }
+  EXPECT_GT(outside, 5000);
+  EXPECT_GT(inside, 2000);
+}
 
 TEST(CertifiedSweep, EmptyWorldNeedsOneQueryPerSegment) {
   auto w = worldWith({});
