@@ -99,14 +99,14 @@ void checkSegment(const core::PolySegment& s) {
     throw std::invalid_argument("certifiedSweep: segment with a non-finite coefficient or a negative duration");
 }
 
-// Sweeps local times [0, end] of s; `queries` counts down the budget shared by all segments.
+// Sweeps local times [0, end] of s with at most `max_queries` FCL queries.
 SweepResult sweepSegment(const World& world, const core::PolySegment& s, double end, const CertifiedSweepOptions& o,
-                         std::size_t budget) {
+                         std::size_t max_queries) {
   SweepResult r;
   const double eps = o.tolerance_m;
   double t = 0.0;
   for (;;) {
-    if (r.queries >= budget) {
+    if (r.queries >= max_queries) {
       r.verdict = SweepVerdict::kUndecided;
       r.time_s = t;
       return r;
@@ -127,10 +127,11 @@ SweepResult sweepSegment(const World& world, const core::PolySegment& s, double 
   return r;
 }
 
-SweepResult sweep(const World& world, const core::PolySegment& s, const CertifiedSweepOptions& o, std::size_t budget) {
+SweepResult sweep(const World& world, const core::PolySegment& s, const CertifiedSweepOptions& o,
+                  std::size_t max_queries) {
   checkSegment(s);
   const std::optional<double> exit = firstBoundsExit(s, world.bounds());
-  SweepResult r = sweepSegment(world, s, exit ? *exit : s.duration, o, budget);
+  SweepResult r = sweepSegment(world, s, exit ? *exit : s.duration, o, max_queries);
   if (r.free() && exit) {
     r.verdict = SweepVerdict::kOutOfBounds;
     r.time_s = *exit;

@@ -1,6 +1,7 @@
 #pragma once
 // Independent re-validation of a finished trajectory, sharing nothing with the planners' fast path
-// (no grid, no clearance-certified marching, no conservative limit bounds):
+// (no grid, no candidate lists, none of the planners' trajectory checker or conservative limit
+// bounds):
 //  - limits: exact maxima of |v|, |a|, |j| per segment (roots of the derivative of the squared
 //    norm, dynamics::segmentMaxima), compared with the limits;
 //  - collision (default, CollisionCheck::kCertified): world::certifiedSweep, conservative
@@ -33,9 +34,8 @@ struct ValidationOptions {
   enum class CollisionCheck { kCertified, kSampled };
   CollisionCheck collision_check = CollisionCheck::kCertified;
   world::CertifiedSweepOptions sweep;  ///< kCertified: tolerance and query budget
-  // kSampled only:
-  double max_time_step_s = 1e-3;       ///< s between collision samples, at most
-  double max_arc_step_m = 1e-3;        ///< m of arc between collision samples, at most
+  double max_time_step_s = 1e-3;       ///< kSampled: s between collision samples, at most
+  double max_arc_step_m = 1e-3;        ///< kSampled: m of arc between collision samples, at most
   double limit_tolerance = 1e-9;       ///< relative slack on the limits (floating point only)
   double continuity_tolerance = 1e-6;  ///< on |Δp| (m), |Δv| (m/s), |Δa| (m/s^2) at joints and ends
 };
@@ -47,9 +47,11 @@ struct ValidationReport {
   bool collision_free = false;
   bool continuous = false;  ///< joints, and start / end if given
   dynamics::SegmentMaxima maxima;
-  std::optional<double> first_collision_s;  ///< global time of the first colliding sample
-  std::size_t samples = 0;                  ///< FCL queries made by the collision check
-  std::string message;                      ///< "" if valid, else the first failure in words
+  /// Global time of the first colliding sample (kCertified: of the first sample closer than the
+  /// tolerance, or of the bounds exit).
+  std::optional<double> first_collision_s;
+  std::size_t samples = 0;  ///< FCL queries made by the collision check
+  std::string message;      ///< "" if valid, else the first failure in words
 };
 
 class TrajectoryValidator {

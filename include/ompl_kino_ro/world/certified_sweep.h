@@ -78,7 +78,8 @@ void validate(const CertifiedSweepOptions& options);
 
 /// Times are segment-local.
 SweepResult certifiedSweep(const World& world, const core::PolySegment& s, const CertifiedSweepOptions& options = {});
-/// Times are global; segments are checked in order and the first failure is reported.
+/// Times are global; segments are checked in order and the first failure is reported (an empty
+/// trajectory is free). max_queries holds for the whole trajectory.
 SweepResult certifiedSweep(const World& world, const core::PiecewiseTrajectory& t,
                            const CertifiedSweepOptions& options = {});
 
