@@ -121,9 +121,9 @@ TEST(OracleScene, ParsesTheSceneFile) {
   ASSERT_EQ(s.cylinders.size(), 1u);
   EXPECT_EQ(s.cylinders[0].height, 2.0);
   ASSERT_EQ(s.spheres.size(), 1u);
-  EXPECT_THROW(oracle::loadScene(writeScene("bad", R"({"bounds": {"min": [0, 0], "max": [1, 1, 1]},
-                                                         "obstacles": []})")),
-               std::exception);
+  const std::string bad = writeScene("bad", R"({"bounds": {"min": [0, 0], "max": [1, 1, 1]}, "obstacles": []})");
+  EXPECT_THROW(oracle::loadScene(bad), std::exception);
+  std::remove(bad.c_str());
   std::remove(path.c_str());
 }
 
