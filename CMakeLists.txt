@@ -39,6 +39,10 @@ find_package(octomap REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.71 REQUIRED COMPONENTS serialization filesystem system)
 find_package(Threads REQUIRED)
+# NLopt (Base 3's L-BFGS). Debian ships two builds that both install an "NLoptConfig.cmake"
+# (nlopt, nlopt_cxx), so find_package(NLopt) is ambiguous: pkg-config names the C++ build exactly.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 include(cmake/ompl_kino_ro_ompl_target.cmake)
 include(cmake/layers.cmake)
 
@@ -47,7 +51,7 @@ okr_add_layer(NAME core         LIBS Eigen3::Eigen)
 okr_add_layer(NAME dynamics     DEPENDS core)
 okr_add_layer(NAME sim          DEPENDS core)
 okr_add_layer(NAME world        DEPENDS core LIBS fcl octomap nlohmann_json::nlohmann_json)
-okr_add_layer(NAME optimization DEPENDS core dynamics world)
+okr_add_layer(NAME optimization DEPENDS core dynamics world LIBS PkgConfig::NLOPT)
 okr_add_layer(NAME ompl         DEPENDS core dynamics world optimization LIBS ompl::ompl Boost::serialization Threads::Threads)
 okr_add_layer(NAME planners     DEPENDS core dynamics world optimization ompl)
 
@@ -62,7 +66,7 @@ target_include_directories(ompl_kino_ro PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_kino_ro PUBLIC ompl::ompl Eigen3::Eigen Boost::serialization Threads::Threads
-                                   PRIVATE fcl octomap nlohmann_json::nlohmann_json)
+                                   PRIVATE fcl octomap nlohmann_json::nlohmann_json PkgConfig::NLOPT)
 target_compile_features(ompl_kino_ro PUBLIC cxx_std_17)
 set_target_properties(ompl_kino_ro PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

@@ -31,6 +31,7 @@
 #include "ompl_kino_ro/ompl/trajectory_path.h"
 #include "ompl_kino_ro/optimization/base1_homotopy.h"
 #include "ompl_kino_ro/optimization/base2_fixed_waypoints.h"
+#include "ompl_kino_ro/optimization/base3_bspline.h"
 #include "ompl_kino_ro/optimization/refiner.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/world/scene_generators.h"
@@ -198,6 +199,8 @@ bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, 
   reference_sweep.include_identity = true;
   auto base1_ref = std::make_shared<optimization::Base1Refiner>(world, limits, rho, reference_sweep);
   auto base2 = std::make_shared<optimization::Base2Refiner>(world, limits, rho);
+  // Base 3 builds its distance field here, before any run (reported as "distance field time").
+  auto base3 = std::make_shared<optimization::Base3Refiner>(world, limits, rho);
   std::vector<std::shared_ptr<adapters::RefinerPlanner>> refiners = {
       std::make_shared<adapters::RefinerPlanner>(
           si, "Proposed", [proposed](const core::PiecewiseTrajectory& t) { return proposed->refine(t); }, world, limits,
@@ -208,7 +211,9 @@ bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, 
           si, "Base1_ref", [base1_ref](const core::PiecewiseTrajectory& t) { return base1_ref->refine(t); }, world,
           limits, rho),
       std::make_shared<adapters::RefinerPlanner>(
-          si, "Base2", [base2](const core::PiecewiseTrajectory& t) { return base2->refine(t); }, world, limits, rho)};
+          si, "Base2", [base2](const core::PiecewiseTrajectory& t) { return base2->refine(t); }, world, limits, rho),
+      std::make_shared<adapters::RefinerPlanner>(
+          si, "Base3", [base3](const core::PiecewiseTrajectory& t) { return base3->refine(t); }, world, limits, rho)};
   for (auto& r : refiners) {
     r->setInput(input);
     b.addPlanner(r);

@@ -71,6 +71,7 @@ void RefinerPlanner::getPlannerData(ob::PlannerData& data) const {
   if (!solved_) return;
   data.properties["refine time REAL"] = ::ompl::toString(last_.time_s);
   data.properties["iterations INTEGER"] = std::to_string(last_.iterations);
+  data.properties["distance field time REAL"] = ::ompl::toString(last_.distance_field_time_s);
   data.properties["refine success BOOLEAN"] = last_.success ? "1" : "0";
   data.properties["independent check BOOLEAN"] = last_valid_ ? "1" : "0";
   data.properties["refine status TEXT"] = optimization::toString(last_.status);

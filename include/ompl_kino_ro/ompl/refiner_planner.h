@@ -1,5 +1,5 @@
 #pragma once
-// A back-end refiner (optimization::Refiner "Proposed", Base1Refiner, Base2Refiner, or any function
+// A back-end refiner (optimization::Refiner "Proposed", Base1Refiner, Base2Refiner, Base3Refiner, or any function
 // of the same shape) as an ompl::base::Planner, so that ompl::tools::Benchmark can compare the
 // refiners on one fixed front-end trajectory like planners (the `bench --suite backend` study).
 //
@@ -11,7 +11,8 @@
 //    an exact one;
 //  - refiner failure (it returns its input): no solution, status ABORT.
 // Planner-data properties (Benchmark run columns): "refine time REAL" (s, the refiner's own wall
-// time), "iterations INTEGER" (QP solves), "refine success BOOLEAN", "independent check BOOLEAN",
+// time), "iterations INTEGER" (QP solves; Base 3: objective evaluations), "distance field time REAL"
+// (s, built before the runs; 0 for refiners without one), "refine success BOOLEAN", "independent check BOOLEAN",
 // "refine status TEXT", "input length REAL", "input jerk integral REAL", "input segments INTEGER".
 
 #include <ompl/base/Planner.h>

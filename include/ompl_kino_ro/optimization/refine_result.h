@@ -1,6 +1,6 @@
 #pragma once
 // The result type shared by the back-end refiners (Refiner = "Proposed", Base1Refiner,
-// Base2Refiner): same fields, same meaning, so one study compares them row by row.
+// Base2Refiner, Base3Refiner): same fields, same meaning, so one study compares them row by row.
 
 #include <memory>
 
@@ -27,11 +27,14 @@ struct RefineResult {
   bool success = false;
   /// The refined trajectory, collision-free and within the limits; == the input on failure.
   core::PiecewiseTrajectory trajectory;
-  int iterations = 0;   ///< QP solves
+  int iterations = 0;   ///< QP solves (Base 3: objective evaluations)
   double time_s = 0.0;  ///< wall time of refine()
   RefineStatus status = RefineStatus::kInvalidInput;
   int enlargements = 0;       ///< time enlargements in the returned iterate
   int attracting_points = 0;  ///< attracting-point tuples at the end (Proposed)
+  /// Build time (s) of the distance field the refiner needs before it can run, not part of
+  /// time_s (Base 3; 0 for the refiners without one).
+  double distance_field_time_s = 0.0;
 };
 
 /// Common input check: kSuccess if `t` can be refined, else the reason.
