@@ -43,12 +43,14 @@ PAPER_BACKEND = [
      [(0.47, 1.16, 0.69), (8.1, 10.9, 10.9), (64.3, 72.9, 67.4), (215.3, 584.8, 437.2), (94.67, 76.67, 55.33)]),
     ("Base 2", "Base2", [(0.58, 1.71, 1.04), (2.9, 3.2, 3.5), (64.9, 72.9, 67.8), (171.5, 331.8, 237.4),
                          (97.00, 88.33, 95.67)]),
-    ("Base 3", None, [(12.1, 20.1, 13.0), (8.2, 8.1, 8.9), (65.0, 72.4, 66.9), (573.7, 721.6, 930.4),
-                      (62.33, 92.67, 21.33)]),
+    ("Base 3", "Base3", [(12.1, 20.1, 13.0), (8.2, 8.1, 8.9), (65.0, 72.4, 66.9), (573.7, 721.6, 930.4),
+                         (62.33, 92.67, 21.33)]),
 ]
+# The paper's text: Base 3 "requires a distance field computed a prior (about 150ms in the test cases)".
+PAPER_DISTANCE_FIELD_MS = {"Base 3": "~150"}
 SCENE_COLUMN = {"forest": 0, "cave": 1, "corridor": 2}  # paper F. / C. / W.
 FRONTEND_PLANNERS = ["kRRTstar_RO", "kRRTstar_noRO", "RRT", "SST"]
-BACKEND_PLANNERS = ["Proposed", "Base1", "Base1_ref", "Base2"]
+BACKEND_PLANNERS = ["Proposed", "Base1", "Base1_ref", "Base2", "Base3"]
 
 
 def fmt(v, digits=1):
@@ -241,13 +243,16 @@ def backend_section(runs, skipped, figs, plt, out_dir):
              "Per scene and trial seed the front-end (kRRT\\* with RO, `--time`) plans once; the refiners then "
              "refine that same trajectory as OMPL planners (`adapters::RefinerPlanner`). Time is the refiner's own "
              "wall time (`refine time`); success = refiner success and the independent re-validation passed "
-             "(only then is the solution exact). Iterations = QP solves. Length and ∫|j|² are means over "
-             "successes.", ""]
+             "(only then is the solution exact). Iterations = QP solves (Base 3: NLopt objective evaluations). "
+             "Length and ∫|j|² are means over successes. Distance field = the build time of the distance field a "
+             "refiner needs before it can run (Base 3; built once per world, not part of its refine time), median "
+             "over the trials.", ""]
     if skipped:
         lines += [f"Trials without a validated front-end trajectory (not refined): {len(skipped)} — " +
                   ", ".join(sorted(skipped)), ""]
-    hdr = "| scene | method | n | time median ms | time mean ms | iterations | length m | ∫\\|j\\|² | success % |"
-    sep = "|" + "---|" * 9
+    hdr = ("| scene | method | n | time median ms | time mean ms | iterations | length m | ∫\\|j\\|² | success % "
+           "| distance field ms |")
+    sep = "|" + "---|" * 10
     for scene in scenes_of(runs):
         col = SCENE_COLUMN.get(scene)
         lines += [f"### {scene}", ""]
@@ -267,16 +272,18 @@ def backend_section(runs, skipped, figs, plt, out_dir):
                     continue
                 ok = [r for r in rs if r.get("solved") and r.get("validated")]
                 t = [1e3 * r["refine_time"] for r in rs if r.get("refine_time") is not None]
+                df = [1e3 * r["distance_field_time"] for r in rs if r.get("distance_field_time")]
                 lines.append(f"| {scene} | ours {vlabel} | {len(rs)} | {fmt(median(t), 2)} | {fmt(mean(t), 2)} "
                              f"| {fmt(mean([r.get('iterations') for r in rs]))} "
                              f"| {fmt(mean([r.get('trajectory_length') for r in ok]))} "
                              f"| {fmt(mean([r.get('jerk_integral') for r in ok]))} "
-                             f"| {fmt(rate([r.get('solved') and r.get('validated') for r in rs]))} |")
+                             f"| {fmt(rate([r.get('solved') and r.get('validated') for r in rs]))} "
+                             f"| {fmt(median(df)) if df else '—'} |")
             if not variants:
-                lines.append(f"| {scene} | ours {label} | not implemented | | | | | | |")
+                lines.append(f"| {scene} | ours {label} | not implemented | | | | | | | |")
             if col is not None:
                 lines.append(f"| {scene} | paper {label} | 300 | — | {vals[0][col]} | {vals[1][col]} | {vals[2][col]} "
-                             f"| {vals[3][col]} | {vals[4][col]} |")
+                             f"| {vals[3][col]} | {vals[4][col]} | {PAPER_DISTANCE_FIELD_MS.get(label, '—')} |")
         lines.append("")
     if plt is not None and runs:
         scenes = scenes_of(runs)

@@ -42,23 +42,34 @@ ClearanceField::ClearanceField(const world::World& world, double resolution_m, s
   nz_ = count(2);
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * nz_;
 
-  // Seeds: colliding vertices for the outside distance, free ones for the inside distance.
-  std::vector<std::uint16_t> outside(n), inside(n);
+  std::vector<std::uint8_t> free(n);
   std::size_t i = 0;
   for (int iz = 0; iz < nz_; ++iz)
     for (int iy = 0; iy < ny_; ++iy)
+      for (int ix = 0; ix < nx_; ++ix, ++i) free[i] = world.isFree(vertex(ix, iy, iz).cwiseMax(b.min).cwiseMin(b.max));
+  // One transform serves both signs. Seeds: the colliding vertices with a free 6-neighbour. The
+  // colliding vertex nearest to a free vertex is always such a seed (its neighbour one step
+  // towards the free vertex is nearer, hence free), so free vertices get D+ exactly; a colliding
+  // vertex gets a distance within one cell below its D- (each seed has a free neighbour).
+  const std::size_t sx = 1, sy = static_cast<std::size_t>(nx_), sz = sy * static_cast<std::size_t>(ny_);
+  std::vector<std::uint16_t> d(n, world::detail::kEdtInfinity);
+  i = 0;
+  for (int iz = 0; iz < nz_; ++iz)
+    for (int iy = 0; iy < ny_; ++iy)
       for (int ix = 0; ix < nx_; ++ix, ++i) {
-        const Eigen::Vector3d p = vertex(ix, iy, iz).cwiseMax(b.min).cwiseMin(b.max);
-        const bool free = world.isFree(p);
-        outside[i] = free ? world::detail::kEdtInfinity : 0;
-        inside[i] = free ? 0 : world::detail::kEdtInfinity;
+        if (free[i]) continue;
+        const bool seed = (ix > 0 && free[i - sx]) || (ix + 1 < nx_ && free[i + sx]) || (iy > 0 && free[i - sy]) ||
+                          (iy + 1 < ny_ && free[i + sy]) || (iz > 0 && free[i - sz]) || (iz + 1 < nz_ && free[i + sz]);
+        if (seed) d[i] = 0;
       }
-  world::detail::squaredEdt3d(outside, nx_, ny_, nz_);
-  world::detail::squaredEdt3d(inside, nx_, ny_, nz_);
+  world::detail::squaredEdt3d(d, nx_, ny_, nz_);
+  // The boundary is taken midway between a seed and its free neighbour: free vertices at
+  // h (D+ - 1/2), colliding ones at -h (D + 1/2) (a seed at -h / 2).
   v_.resize(n);
-  for (std::size_t k = 0; k < n; ++k)
-    v_[k] = static_cast<float>(inside[k] == 0 ? h_ * (std::sqrt(double(outside[k])) - 0.5)
-                                              : -h_ * (std::sqrt(double(inside[k])) - 0.5));
+  for (std::size_t k = 0; k < n; ++k) {
+    const double cells = std::sqrt(double(d[k]));
+    v_[k] = static_cast<float>(free[k] ? h_ * (cells - 0.5) : -h_ * (cells + 0.5));
+  }
   build_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

@@ -7,14 +7,15 @@
 // Build: every vertex of a lattice with spacing h (aligned with the world's grid cell centres,
 // covering the bounds plus one vertex beyond every face) is marked colliding or free with
 // World::isFree (robot sphere vs obstacles, the query point clamped into the bounds, so the bounds
-// themselves are no obstacle). An exact squared EDT (Felzenszwalb-Huttenlocher) gives every free
-// vertex the distance D+ to the nearest colliding vertex and every colliding vertex the distance
-// D- to the nearest free one; the field is h (D+ - 1/2) on free and -h (D- - 1/2) on colliding
-// vertices (in cells: the boundary is taken midway between the two kinds). The distance from a
-// free point to the set {clearance <= 0} is exactly its clearance (distance to the nearest
-// obstacle minus the robot radius), so the field approximates World::clearance outside the
-// obstacles to about one cell, and continues it with negative values inside them, so that its
-// gradient points out of the collision region everywhere.
+// themselves are no obstacle). One exact squared EDT (Felzenszwalb-Huttenlocher) from the
+// colliding vertices next to a free one gives every free vertex the distance D+ to the nearest
+// colliding vertex, and every colliding vertex its distance to the collision region's boundary
+// layer (within one cell of the distance D- to the nearest free vertex). The field is h (D+ - 1/2)
+// on free and -h (D + 1/2) on colliding vertices (in cells: the boundary is taken midway between
+// the two kinds). The distance from a free point to the set {clearance <= 0} is exactly its
+// clearance (distance to the nearest obstacle minus the robot radius), so the field approximates
+// World::clearance outside the obstacles to about one cell, and continues it with negative values
+// inside them, so that its gradient points out of the collision region everywhere.
 //
 // Outside the lattice the field reads +infinity with a zero gradient.
 

@@ -105,8 +105,14 @@ TEST(Bench, BackendRefinesOneFrontEndPerTrial) {
   ASSERT_EQ(logsIn(d), (std::vector<std::string>{"backend-forest-seed-1.log"})) << r.output;
   const fs::path db = d / "benchmark.db";
   EXPECT_EQ(query(db, "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT name FROM plannerConfigs ORDER BY name)"),
-            "control_Base1,control_Base1_ref,control_Base2,control_Proposed");
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "4");
+            "control_Base1,control_Base1_ref,control_Base2,control_Base3,control_Proposed");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "5");
+  // Base 3's distance field is built before its run and reported on its own; the others need none.
+  EXPECT_EQ(query(db,
+                  "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id WHERE "
+                  "p.name = 'control_Base3' AND r.distance_field_time > 0"),
+            "1");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs WHERE distance_field_time > 0"), "1");
   // The reference sweep (w up to 100) succeeds on every validated front-end.
   EXPECT_EQ(solvedOf(db, "control_Base1_ref"), "1");
   // Exact only when the independent check passed.
@@ -115,6 +121,8 @@ TEST(Bench, BackendRefinesOneFrontEndPerTrial) {
   EXPECT_EQ(solvedOf(db, "control_Proposed"), "1");
   const std::string report = readFile(d / "report.md");
   EXPECT_NE(report.find("Base 3"), std::string::npos);
+  EXPECT_NE(report.find("| forest | ours Base 3 | 1 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("distance field ms"), std::string::npos);
   EXPECT_NE(report.find("0.27"), std::string::npos);  // the paper's Proposed forest time
   EXPECT_TRUE(fs::exists(d / "backend.png"));
 }

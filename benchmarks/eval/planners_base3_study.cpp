@@ -1,0 +1,168 @@
+// Base 3 (B-spline back-end) parameter study on the `bench --suite backend` front-ends: per scene
+// and seed, kRRT* with RO plans once (the same scene, seed and time budget as the bench), then
+// Base 3 variants refine that trajectory. Every success is re-checked independently (FCL every
+// 1 ms, exact derivative maxima, end states). Prints per scene and variant: success, refine time
+// (per trial the median of --repeats identical refines; then median / mean over trials), objective
+// evaluations (of the last repeat: with a wall-time cap they can differ between repeats), ∫|j|², duration ratio,
+// failure statuses, and the distance-field build time. A program, not a unit test.
+//
+//   eval_planners_base3_study [--runs 20] [--first-seed 1] [--time 1.0] [--scenes forest,cave,corridor]
+//                             [--repeats 3] [--json FILE]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "../../tests/optimization/eval_support.h"
+#include "../../tests/optimization/independent_check.h"
+#include "ompl_kino_ro/ompl/kino_setup.h"
+#include "ompl_kino_ro/ompl/trajectory_path.h"
+#include "ompl_kino_ro/optimization/base3_bspline.h"
+#include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "ompl_kino_ro/world/scene_generators.h"
+
+using namespace ompl_kino_ro;
+
+namespace {
+
+struct Variant {
+  const char* name;
+  std::function<void(optimization::Base3Options&)> set;
+};
+
+// The defaults, then one change each.
+const std::vector<Variant> kVariants = {
+    {"default", [](optimization::Base3Options&) {}},
+    {"time cap 1 ms", [](optimization::Base3Options& o) { o.max_time_s = 1e-3; }},
+    {"time cap 0.1 ms", [](optimization::Base3Options& o) { o.max_time_s = 1e-4; }},
+    {"NLopt memory heuristic", [](optimization::Base3Options& o) { o.lbfgs_memory = 0; }},
+    {"xtol_rel 0 (300 evals)", [](optimization::Base3Options& o) { o.xtol_rel = 0.0; }},
+    {"threshold 0.2 m", [](optimization::Base3Options& o) { o.clearance_threshold_m = 0.2; }},
+    {"threshold 0.4 m", [](optimization::Base3Options& o) { o.clearance_threshold_m = 0.4; }},
+    {"distance weight 50", [](optimization::Base3Options& o) { o.distance_weight = 50.0; }},
+    {"field 0.05 m", [](optimization::Base3Options& o) { o.field_resolution_m = 0.05; }},
+};
+
+struct Row {
+  std::vector<double> time_ms, evals, jerk, duration_ratio;
+  int runs = 0, ok = 0, bad = 0;
+  std::map<std::string, int> statuses;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const okr_test::Args args(argc, argv,
+                            {{"runs", "20"},
+                             {"first-seed", "1"},
+                             {"time", "1.0"},
+                             {"scenes", "forest,cave,corridor"},
+                             {"repeats", "3"},
+                             {"json", ""}});
+  const long runs = args.integer("runs"), first = args.integer("first-seed");
+  const double budget_s = args.num("time");
+  const long repeats = std::max(1L, args.integer("repeats"));
+  nlohmann::json out;
+  out["command"] = "eval_planners_base3_study";
+  out["runs"] = runs;
+  out["first_seed"] = first;
+  out["time_s"] = budget_s;
+  for (const std::string& scene_name : args.list("scenes")) {
+    std::vector<Row> rows(kVariants.size());
+    std::vector<double> field_ms, field_fine_ms;
+    int inputs = 0;
+    for (long seed = first; seed < first + runs; ++seed) {
+      const world::Scene scene = world::makeScene(scene_name, static_cast<unsigned long>(seed));
+      auto ss = adapters::makeSetup(scene);
+      if (!ss->problemError().empty()) continue;
+      auto front = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
+      front->setRegionalOptimization(true);
+      front->setRefine(false);
+      front->setSeed(static_cast<unsigned long>(seed));
+      ss->setPlanner(front);
+      const auto st = ss->solve(budget_s);
+      const auto path = ss->trajectoryPath();
+      if (st != ompl::base::PlannerStatus::EXACT_SOLUTION || !path || !front->statistics().validated) continue;
+      ++inputs;
+      const core::PiecewiseTrajectory in = path->trajectory();
+      const auto world = ss->world();
+      const auto limits = ss->limits();
+      // All variants alive at once, so those with the default field resolution share one field.
+      std::vector<std::unique_ptr<optimization::Base3Refiner>> refiners;
+      for (const Variant& variant : kVariants) {
+        optimization::Base3Options o;
+        variant.set(o);
+        refiners.push_back(std::make_unique<optimization::Base3Refiner>(world, limits, ss->rho(), o));
+        if (refiners.size() == 1) field_ms.push_back(1e3 * refiners.back()->distanceFieldTimeS());
+        if (o.field_resolution_m < refiners.front()->options().field_resolution_m)
+          field_fine_ms.push_back(1e3 * refiners.back()->distanceFieldTimeS());
+      }
+      for (std::size_t v = 0; v < kVariants.size(); ++v) {
+        // Repeats: the median wall time of `repeats` identical refines (the first one is cold).
+        optimization::RefineResult r;
+        std::vector<double> times;
+        for (long k = 0; k < repeats; ++k) {
+          r = refiners[v]->refine(in);
+          times.push_back(1e3 * r.time_s);
+        }
+        Row& row = rows[v];
+        ++row.runs;
+        row.time_ms.push_back(okr_test::summarize(times).median);
+        row.evals.push_back(r.iterations);
+        row.statuses[optimization::toString(r.status)]++;
+        if (!r.success) continue;
+        ++row.ok;
+        const auto& a = r.trajectory.segments();
+        const auto& b = in.segments();
+        const bool valid =
+            okr_test::independentCheck(*world, r.trajectory, limits).ok() &&
+            okr_test::stateDistance(dynamics::stateAt(a.front(), 0.0), dynamics::stateAt(b.front(), 0.0)) < 1e-6 &&
+            okr_test::stateDistance(dynamics::stateAt(a.back(), a.back().duration),
+                                    dynamics::stateAt(b.back(), b.back().duration)) < 1e-6;
+        if (!valid) ++row.bad;
+        row.jerk.push_back(r.trajectory.jerkIntegral());
+        row.duration_ratio.push_back(r.trajectory.duration() / in.duration());
+      }
+    }
+    const auto fs = okr_test::summarize(field_ms);
+    std::printf("\n== %s: %d front-ends (seeds %ld..%ld), distance field build median %.1f ms (mean %.1f)",
+                scene_name.c_str(), inputs, first, first + runs - 1, fs.median, fs.mean);
+    if (!field_fine_ms.empty()) std::printf(", at 0.05 m median %.1f ms", okr_test::summarize(field_fine_ms).median);
+    std::printf("\n%-24s %8s %9s %9s %7s %9s %7s %6s  %s\n", "variant", "success%", "t_med ms", "t_mean ms", "evals",
+                "∫j²", "T/T_in", "indep.x", "statuses");
+    for (std::size_t v = 0; v < kVariants.size(); ++v) {
+      const Row& row = rows[v];
+      const auto t = okr_test::summarize(row.time_ms);
+      std::string st;
+      for (const auto& [k, c] : row.statuses) st += k + ":" + std::to_string(c) + " ";
+      const double rate = row.runs ? 100.0 * row.ok / row.runs : 0.0;
+      std::printf("%-24s %8.1f %9.3f %9.3f %7.1f %9.1f %7.3f %6d  %s\n", kVariants[v].name, rate, t.median, t.mean,
+                  okr_test::summarize(row.evals).mean, okr_test::summarize(row.jerk).mean,
+                  okr_test::summarize(row.duration_ratio).mean, row.bad, st.c_str());
+      out["scenes"][scene_name][kVariants[v].name] = {{"success_rate", rate / 100.0},
+                                                      {"time_ms_median", t.median},
+                                                      {"time_ms_mean", t.mean},
+                                                      {"evaluations_mean", okr_test::summarize(row.evals).mean},
+                                                      {"jerk_integral_mean", okr_test::summarize(row.jerk).mean},
+                                                      {"independent_check_failures", row.bad},
+                                                      {"statuses", row.statuses}};
+    }
+    out["scenes"][scene_name]["inputs"] = inputs;
+    out["scenes"][scene_name]["field_ms_median"] = fs.median;
+  }
+  if (!args.str("json").empty()) {
+    std::ofstream(args.str("json")) << out.dump(2) << "\n";
+    std::printf("wrote %s\n", args.str("json").c_str());
+  }
+  return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "%s\n", e.what());
+  return 2;
+}
