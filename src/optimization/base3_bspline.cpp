@@ -101,19 +101,21 @@ RefineResult Base3Refiner::refine(const core::PiecewiseTrajectory& front_end) co
   lbfgs.variable_box_m = o.variable_box_m;
   lbfgs.memory = o.lbfgs_memory;
 
-  bool optimize = true;
+  bool reshaped = true;  // the curve (not only its timing) changed since the last collision check
   for (int reallocation = 0;; ++reallocation) {
     detail::LbfgsRun run;
-    if (optimize) {
+    if (reshaped) {
       run = detail::minimizeControlPoints(spline, cost, world_->bounds(), lbfgs);
       result.iterations += run.evaluations;
     }
     const core::PiecewiseTrajectory candidate = detail::toPiecewiseTrajectory(spline);
-    if (!checker_.isFree(candidate)) {
+    // After a pure knot-span change the same control points trace the same curve (to rounding):
+    // its collision check stands.
+    if (reshaped && !checker_.isFree(candidate)) {
       // The method has no collision recovery: a colliding optimum is a failure.
-      result.status = !optimize || run.stop == detail::LbfgsStop::kConverged ? RefineStatus::kNoImprovement
-                      : run.stop == detail::LbfgsStop::kBudget               ? RefineStatus::kMaxIterations
-                                                                             : RefineStatus::kSolveFailed;
+      result.status = run.stop == detail::LbfgsStop::kConverged ? RefineStatus::kNoImprovement
+                      : run.stop == detail::LbfgsStop::kBudget  ? RefineStatus::kMaxIterations
+                                                                : RefineStatus::kSolveFailed;
       return finish();
     }
     if (dynamics::withinLimits(candidate, limits_)) {
@@ -141,7 +143,7 @@ RefineResult Base3Refiner::refine(const core::PiecewiseTrajectory& front_end) co
     spline.knot_span_s = next_span;
     // The end control points depend on the span unless the ends are at rest; if they moved, the
     // curve changed near the ends and the free points are re-optimized for it.
-    optimize = detail::imposeEndStates(spline, start, end) > 0.0;
+    reshaped = detail::imposeEndStates(spline, start, end) > 0.0;
   }
 }
 

@@ -7,15 +7,17 @@
 //    control points fixed by the front-end's start and end p, v, a (exactly), the others fitted by
 //    least squares to the front-end's positions at the knots.
 // 2. NLopt L-BFGS on the free control points minimizes smoothness + clearance penalty + feasibility
-//    penalty (bspline_cost.h) with the clearance read from a distance field built once per world
-//    (trilinear interpolation of the world's clearance on a grid; its build time is reported on its
-//    own, `distance_field_time_s`), within an evaluation and a time budget; each control point may
-//    move at most `variable_box_m` and stays inside the world's bounds.
+//    penalty (bspline_cost.h), the clearance read by trilinear interpolation from a signed distance
+//    field of the robot's collision region built once per world on a grid (clearance_field.h; its
+//    build time is reported on its own, `distance_field_time_s`), within an evaluation and a time
+//    budget; each control point may move at most `variable_box_m` and stays inside the bounds.
 // 3. The spline becomes one cubic PolySegment per span. A collision (TrajectoryChecker, exact) is
 //    a failure. A trajectory over the limits (exact maxima) gets its knot span scaled by
 //    margin x max(v / v_max, sqrt(a / a_max), cbrt(j / j_max)) and the end control points re-fixed
-//    for the new span (free points re-optimized, warm-started, if that moved them), at most
-//    `max_reallocations` times and never past `max_duration_ratio` x T: then it fails.
+//    for the new span; if that moved them (ends not at rest), the free points are re-optimized
+//    (warm-started) and the curve checked again, else the curve is the same, only slower, and only
+//    the limits are re-checked. At most `max_reallocations` times and never past
+//    `max_duration_ratio` x T: then it fails.
 // Success = collision-free, within the limits and the end states equal to the front-end's. On
 // failure the result holds the input unchanged. RefineResult::iterations counts objective
 // evaluations (NLopt), summed over the reallocations.
