@@ -7,7 +7,7 @@
 // failure statuses, and the distance-field build time. A program, not a unit test.
 //
 //   eval_planners_base3_study [--runs 20] [--first-seed 1] [--time 1.0] [--scenes forest,cave,corridor]
-//                             [--repeats 3] [--json FILE]
+//                             [--repeats 3] [--variants all|0,5,...] [--json FILE]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -35,7 +35,12 @@ namespace {
 struct Variant {
   const char* name;
   std::function<void(optimization::Base3Options&)> set;
+  /// Drop the jerk limit (refiner and independent check): the reference checks v and a only.
+  bool without_jerk_limit = false;
 };
+
+// A jerk limit that never binds (m/s^3).
+constexpr double kUnboundedJerk = 1e5;
 
 // The defaults, then one change each.
 const std::vector<Variant> kVariants = {
@@ -48,6 +53,7 @@ const std::vector<Variant> kVariants = {
     {"threshold 0.4 m", [](optimization::Base3Options& o) { o.clearance_threshold_m = 0.4; }},
     {"distance weight 50", [](optimization::Base3Options& o) { o.distance_weight = 50.0; }},
     {"field 0.05 m", [](optimization::Base3Options& o) { o.field_resolution_m = 0.05; }},
+    {"no jerk limit (v, a only)", [](optimization::Base3Options&) {}, true},
 };
 
 struct Row {
@@ -65,10 +71,15 @@ int main(int argc, char** argv) try {
                              {"time", "1.0"},
                              {"scenes", "forest,cave,corridor"},
                              {"repeats", "3"},
+                             {"variants", "all"},
                              {"json", ""}});
   const long runs = args.integer("runs"), first = args.integer("first-seed");
   const double budget_s = args.num("time");
   const long repeats = std::max(1L, args.integer("repeats"));
+  // --variants: "all" or comma-separated names' indices into kVariants (0 = default).
+  std::vector<char> wanted(kVariants.size(), args.str("variants") == "all");
+  if (args.str("variants") != "all")
+    for (const std::string& k : args.list("variants")) wanted.at(static_cast<std::size_t>(std::stoul(k))) = 1;
   nlohmann::json out;
   out["command"] = "eval_planners_base3_study";
   out["runs"] = runs;
@@ -93,18 +104,33 @@ int main(int argc, char** argv) try {
       ++inputs;
       const core::PiecewiseTrajectory in = path->trajectory();
       const auto world = ss->world();
-      const auto limits = ss->limits();
+      const auto setup_limits = ss->limits();
+      auto limitsOf = [&](const Variant& variant) {
+        dynamics::DynamicLimits l = setup_limits;
+        if (variant.without_jerk_limit) l.j_max = kUnboundedJerk;
+        return l;
+      };
       // All variants alive at once, so those with the default field resolution share one field.
       std::vector<std::unique_ptr<optimization::Base3Refiner>> refiners;
+      bool default_field_timed = false;
       for (const Variant& variant : kVariants) {
+        if (!wanted[refiners.size()]) {
+          refiners.push_back(nullptr);
+          continue;
+        }
         optimization::Base3Options o;
         variant.set(o);
-        refiners.push_back(std::make_unique<optimization::Base3Refiner>(world, limits, ss->rho(), o));
-        if (refiners.size() == 1) field_ms.push_back(1e3 * refiners.back()->distanceFieldTimeS());
-        if (o.field_resolution_m < refiners.front()->options().field_resolution_m)
-          field_fine_ms.push_back(1e3 * refiners.back()->distanceFieldTimeS());
+        refiners.push_back(std::make_unique<optimization::Base3Refiner>(world, limitsOf(variant), ss->rho(), o));
+        const double field_time_ms = 1e3 * refiners.back()->distanceFieldTimeS();
+        if (o.field_resolution_m != optimization::Base3Options().field_resolution_m) {
+          field_fine_ms.push_back(field_time_ms);
+        } else if (!default_field_timed) {  // built once, shared by the others
+          field_ms.push_back(field_time_ms);
+          default_field_timed = true;
+        }
       }
       for (std::size_t v = 0; v < kVariants.size(); ++v) {
+        if (!refiners[v]) continue;
         // Repeats: the median wall time of `repeats` identical refines (the first one is cold).
         optimization::RefineResult r;
         std::vector<double> times;
@@ -121,12 +147,41 @@ int main(int argc, char** argv) try {
         ++row.ok;
         const auto& a = r.trajectory.segments();
         const auto& b = in.segments();
-        const bool valid =
-            okr_test::independentCheck(*world, r.trajectory, limits).ok() &&
-            okr_test::stateDistance(dynamics::stateAt(a.front(), 0.0), dynamics::stateAt(b.front(), 0.0)) < 1e-6 &&
-            okr_test::stateDistance(dynamics::stateAt(a.back(), a.back().duration),
-                                    dynamics::stateAt(b.back(), b.back().duration)) < 1e-6;
-        if (!valid) ++row.bad;
+        const okr_test::IndependentVerdict verdict =
+            okr_test::independentCheck(*world, r.trajectory, limitsOf(kVariants[v]));
+        const double start_error =
+            okr_test::stateDistance(dynamics::stateAt(a.front(), 0.0), dynamics::stateAt(b.front(), 0.0));
+        const double end_error = okr_test::stateDistance(dynamics::stateAt(a.back(), a.back().duration),
+                                                         dynamics::stateAt(b.back(), b.back().duration));
+        if (!verdict.ok() || !(start_error < 1e-6) || !(end_error < 1e-6)) {
+          ++row.bad;
+          // The deepest FCL-colliding sample, on the independent check's own sampling (each segment
+          // at 1 ms steps and its end).
+          double worst = 0.0, at = -1.0;
+          bool outside = false;
+          double start_time = 0.0;
+          for (const core::PolySegment& seg : a) {
+            const int n = static_cast<int>(std::ceil(seg.duration / 1e-3));
+            for (int k = 0; k <= n; ++k) {
+              const double t = std::min(seg.duration, k * 1e-3);
+              const Eigen::Vector3d p = seg.position(t);
+              if (world->isFreeExact(p)) continue;
+              outside = outside || !world->bounds().contains(p);
+              const double c = world->clearanceExact(p);
+              if (at < 0.0 || c < worst) {
+                worst = c;
+                at = start_time + t;
+              }
+            }
+            start_time += seg.duration;
+          }
+          if (outside) std::fprintf(stderr, "(a colliding sample lies outside the bounds) ");
+          std::fprintf(stderr,
+                       "independent check failed: %s seed %ld variant '%s': collision-free %d (deepest %.2e m at t = "
+                       "%.4f s), v/a/j %.4f %.4f %.4f, end-state errors %.1e %.1e\n",
+                       scene_name.c_str(), seed, kVariants[v].name, verdict.collision_free, worst, at,
+                       verdict.max_speed, verdict.max_acc, verdict.max_jerk, start_error, end_error);
+        }
         row.jerk.push_back(r.trajectory.jerkIntegral());
         row.duration_ratio.push_back(r.trajectory.duration() / in.duration());
       }
@@ -138,6 +193,7 @@ int main(int argc, char** argv) try {
     std::printf("\n%-24s %8s %9s %9s %7s %9s %7s %6s  %s\n", "variant", "success%", "t_med ms", "t_mean ms", "evals",
                 "∫j²", "T/T_in", "indep.x", "statuses");
     for (std::size_t v = 0; v < kVariants.size(); ++v) {
+      if (!wanted[v]) continue;
       const Row& row = rows[v];
       const auto t = okr_test::summarize(row.time_ms);
       std::string st;

@@ -11,6 +11,10 @@ namespace ompl_kino_ro::optimization::detail {
 namespace {
 
 constexpr std::size_t kFirstFree = kBoundaryControlPoints;
+// Free control points stay this far (m) inside the bounds. The curve lies in the convex hull of
+// its control points, but a curve running along a face with its points exactly on it evaluates a
+// rounding error outside (seen: z = -1e-19 on the floor), which the bounds test rejects.
+constexpr double kInsideBoundsM = 1e-3;
 
 struct Objective {
   const BsplineCost* cost;
@@ -45,14 +49,16 @@ LbfgsRun minimizeControlPoints(UniformBspline& b, const BsplineCost& cost, const
   const std::size_t points = b.control_points.size() - 2 * kBoundaryControlPoints;
   const unsigned n = static_cast<unsigned>(3 * points);
   std::vector<double> x(n), lower(n), upper(n);
+  const Eigen::Vector3d inner_min = bounds.min.array() + kInsideBoundsM;
+  const Eigen::Vector3d inner_max = (bounds.max.array() - kInsideBoundsM).max(inner_min.array());
   for (std::size_t k = 0; k < points; ++k) {
     Eigen::Vector3d& q = b.control_points[kFirstFree + k];
-    q = q.cwiseMax(bounds.min).cwiseMin(bounds.max);
+    q = q.cwiseMax(inner_min).cwiseMin(inner_max);
     for (int a = 0; a < 3; ++a) {
       const std::size_t i = 3 * k + static_cast<std::size_t>(a);
       x[i] = q(a);
-      lower[i] = std::max(bounds.min(a), q(a) - limits.variable_box_m);
-      upper[i] = std::min(bounds.max(a), q(a) + limits.variable_box_m);
+      lower[i] = std::max(inner_min(a), q(a) - limits.variable_box_m);
+      upper[i] = std::min(inner_max(a), q(a) + limits.variable_box_m);
     }
   }
   const std::vector<double> start = x;

@@ -32,8 +32,8 @@ struct LbfgsRun {
 };
 
 /// Minimizes `cost` over the free control points of `b` in place, each coordinate kept within
-/// variable_box_m of its starting value and inside `bounds` (a starting value outside `bounds`
-/// is clamped first). On kFailed `b` holds the best point NLopt reported, if finite, else its
+/// variable_box_m of its starting value and 1 mm inside `bounds` (a starting value outside is
+/// clamped first). On kFailed `b` holds the best point NLopt reported, if finite, else its
 /// starting value.
 LbfgsRun minimizeControlPoints(UniformBspline& b, const BsplineCost& cost, const world::Bounds& bounds,
                                const LbfgsLimits& limits);

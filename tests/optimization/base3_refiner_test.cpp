@@ -6,7 +6,10 @@
 
 #include <cstdio>
 #include <random>
+#include <thread>
+#include <vector>
 
+#include "../../src/optimization/bspline_lbfgs.h"
 #include "front_end_generator.h"
 #include "independent_check.h"
 #include "ompl_kino_ro/optimization/base3_bspline.h"
@@ -106,6 +109,58 @@ TEST(Base3Refiner, SingleSegmentAndInvalidInput) {
     EXPECT_TRUE(okr_test::independentCheck(*w, r.trajectory, {}).ok());
   }
   EXPECT_EQ(refiner.refine(core::PiecewiseTrajectory()).status, optimization::RefineStatus::kInvalidInput);
+}
+
+TEST(Base3Refiner, ConcurrentRefinesGiveTheSameResults) {
+  // Without a wall-time cap the method is deterministic; one refiner (and its shared distance
+  // field) serves two threads.
+  const auto w = pillarWorld();
+  const optimization::Base3Refiner refiner(w, {}, 50.0);
+  std::mt19937_64 rng(23);
+  std::vector<core::PiecewiseTrajectory> inputs;
+  for (int attempt = 0; attempt < 10 && inputs.size() < 4; ++attempt)
+    if (auto in = okr_test::makeFrontEnd(w, Eigen::Vector3d(1.0, 2.0, 1.5), Eigen::Vector3d(19.0, 7.0, 1.5), rng))
+      inputs.push_back(*in);
+  ASSERT_GE(inputs.size(), 2u);
+  std::vector<optimization::RefineResult> serial, parallel(inputs.size());
+  for (const auto& in : inputs) serial.push_back(refiner.refine(in));
+  auto work = [&](std::size_t begin) {
+    for (std::size_t i = begin; i < inputs.size(); i += 2) parallel[i] = refiner.refine(inputs[i]);
+  };
+  std::thread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    EXPECT_EQ(serial[i].success, parallel[i].success);
+    EXPECT_EQ(serial[i].iterations, parallel[i].iterations);
+    EXPECT_TRUE(identical(serial[i].trajectory, parallel[i].trajectory));
+  }
+}
+
+TEST(Base3Refiner, ControlPointsStayInsideTheBounds) {
+  // A low ceiling obstacle and a large clearance threshold push the control points onto the
+  // floor: they must stop 1 mm above it, so that no rounding puts the curve outside the bounds.
+  world::Bounds b;
+  b.min = Eigen::Vector3d(0, 0, 0);
+  b.max = Eigen::Vector3d(10, 4, 3);
+  const world::World w(b, {world::Obstacle::box(Eigen::Vector3d(5, 2, 1.8), Eigen::Vector3d(10, 4, 2.4))});
+  const optimization::detail::ClearanceField field(w, 0.05, 1'000'000);
+  optimization::detail::BsplineCostParams params;
+  params.clearance_threshold_m = 1.0;
+  params.distance_weight = 100.0;
+  const optimization::detail::BsplineCost cost(field, params);
+  optimization::detail::UniformBspline spline;
+  spline.knot_span_s = 0.1;
+  for (int i = 0; i < 30; ++i) spline.control_points.emplace_back(1.0 + 0.25 * i, 2.0, i < 3 || i >= 27 ? 0.2 : 0.0);
+  optimization::detail::minimizeControlPoints(spline, cost, b, {});
+  for (std::size_t i = 3; i + 3 < spline.control_points.size(); ++i)
+    EXPECT_GE(spline.control_points[i].z(), 1e-3 - 1e-12) << i;
+  const core::PiecewiseTrajectory t = optimization::detail::toPiecewiseTrajectory(spline);
+  double lowest = 1.0;
+  for (const auto& s : t.segments())
+    for (double u = 0.0; u <= s.duration + 1e-12; u += s.duration / 8) lowest = std::min(lowest, s.position(u).z());
+  EXPECT_GT(lowest, 0.0);
+  EXPECT_LT(lowest, 0.01);  // the penalty did push the curve down to the floor
 }
 
 TEST(Base3Refiner, BadOptionsAreRejected) {

@@ -1,7 +1,7 @@
 #pragma once
-// A back-end refiner (optimization::Refiner "Proposed", Base1Refiner, Base2Refiner, Base3Refiner, or any function
-// of the same shape) as an ompl::base::Planner, so that ompl::tools::Benchmark can compare the
-// refiners on one fixed front-end trajectory like planners (the `bench --suite backend` study).
+// A back-end refiner (optimization::Refiner "Proposed", Base1Refiner, Base2Refiner, Base3Refiner,
+// or any function of the same shape) as an ompl::base::Planner, so that ompl::tools::Benchmark can
+// compare the refiners on one fixed front-end trajectory like planners (`bench --suite backend`).
 //
 // solve() refines the input trajectory once (the termination condition is not polled: a refine
 // takes milliseconds), re-validates the result independently (adapters::TrajectoryValidator, with
@@ -11,9 +11,10 @@
 //    an exact one;
 //  - refiner failure (it returns its input): no solution, status ABORT.
 // Planner-data properties (Benchmark run columns): "refine time REAL" (s, the refiner's own wall
-// time), "iterations INTEGER" (QP solves; Base 3: objective evaluations), "distance field time REAL"
-// (s, built before the runs; 0 for refiners without one), "refine success BOOLEAN", "independent check BOOLEAN",
-// "refine status TEXT", "input length REAL", "input jerk integral REAL", "input segments INTEGER".
+// time), "iterations INTEGER" (QP solves; Base 3: objective evaluations), "distance field time
+// REAL" (s, built before the runs; 0 for refiners without one), "refine success BOOLEAN",
+// "independent check BOOLEAN", "refine status TEXT", "input length REAL", "input jerk integral
+// REAL", "input segments INTEGER".
 
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
