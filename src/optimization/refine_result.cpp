@@ -37,11 +37,17 @@ RefineStatus checkRefineInput(const core::PiecewiseTrajectory& t) {
 }
 
 void checkRefinerArguments(const char* who, const std::shared_ptr<const collision::World>& world,
-                           const dynamics::DynamicLimits& limits, double rho, const SolveLoopOptions& loop) {
+                           const dynamics::DynamicLimits& limits, double rho) {
   const std::string name(who);
   if (!world) throw std::invalid_argument(name + ": null world");
   if (!limits.isValid()) throw std::invalid_argument(name + ": invalid dynamic limits");
   if (!(rho > 0.0) || !std::isfinite(rho)) throw std::invalid_argument(name + ": rho must be finite and > 0");
+}
+
+void checkRefinerArguments(const char* who, const std::shared_ptr<const collision::World>& world,
+                           const dynamics::DynamicLimits& limits, double rho, const SolveLoopOptions& loop) {
+  checkRefinerArguments(who, world, limits, rho);
+  const std::string name(who);
   try {
     loop.validate();
   } catch (const std::invalid_argument& e) {

@@ -15,7 +15,11 @@ namespace ompl_kino_ro::optimization {
 RefineStatus checkRefineInput(const core::PiecewiseTrajectory& t);
 
 /// Constructor checks shared by the refiners: throws std::invalid_argument naming `who` on a null
-/// world, invalid limits, rho <= 0, or loop options that cannot work (SolveLoopOptions::validate).
+/// world, invalid limits or rho <= 0.
+void checkRefinerArguments(const char* who, const std::shared_ptr<const collision::World>& world,
+                           const dynamics::DynamicLimits& limits, double rho);
+/// The same for a refiner built on the solve loop, and also on loop options that cannot work
+/// (SolveLoopOptions::validate).
 void checkRefinerArguments(const char* who, const std::shared_ptr<const collision::World>& world,
                            const dynamics::DynamicLimits& limits, double rho, const SolveLoopOptions& loop);
 

@@ -3,13 +3,14 @@
 
 #include "ompl_kino_ro/optimization/base1_homotopy.h"
 #include "ompl_kino_ro/optimization/base2_fixed_waypoints.h"
+#include "ompl_kino_ro/optimization/base3_bspline.h"
 #include "ompl_kino_ro/optimization/proposed_refiner.h"
 #include "ompl_kino_ro/optimization/trajectory_refiner.h"
 
 namespace ompl_kino_ro::optimization {
 
 const std::vector<std::string>& refinerNames() {
-  static const std::vector<std::string> names = {"proposed", "base1", "base1_ref", "base2"};
+  static const std::vector<std::string> names = {"proposed", "base1", "base1_ref", "base2", "base3"};
   return names;
 }
 
@@ -23,6 +24,7 @@ std::unique_ptr<TrajectoryRefiner> makeRefiner(const std::string& name, std::sha
     return std::make_unique<Base1Refiner>(std::move(world), limits, rho, reference_sweep);
   }
   if (name == "base2") return std::make_unique<Base2Refiner>(std::move(world), limits, rho);
+  if (name == "base3") return std::make_unique<Base3Refiner>(std::move(world), limits, rho);
   std::string valid;
   for (const std::string& n : refinerNames()) valid += (valid.empty() ? "" : ", ") + n;
   throw std::invalid_argument("makeRefiner: unknown refiner \"" + name + "\" (valid: " + valid + ")");

@@ -1,8 +1,9 @@
 #pragma once
 // The interface of the back-end refiners (paper "Integrating Fast Regional Optimization into
 // Sampling-based Kinodynamic Planning for Multirotor Flight", §III-E and §IV-D, Table II):
-// ProposedRefiner, Base1Refiner and Base2Refiner implement it, so a caller (the planner's refine
-// step, adapters::RefinerPlanner, the CLI, the benchmarks) holds any of them the same way.
+// ProposedRefiner, Base1Refiner, Base2Refiner and Base3Refiner implement it, so a caller (the
+// planner's refine step, adapters::RefinerPlanner, the CLI, the benchmarks) holds any of them the
+// same way.
 // makeRefiner() builds one by name.
 
 #include <memory>
@@ -22,12 +23,13 @@ class TrajectoryRefiner {
   /// Refines a collision-free front-end trajectory; on failure the result holds the input
   /// unchanged and success = false. Thread-safe (const, no shared scratch).
   virtual RefineResult refine(const core::PiecewiseTrajectory& front_end) const = 0;
-  /// The name in reports and benchmark logs ("Proposed", "Base1", "Base1_ref", "Base2").
+  /// The name in reports and benchmark logs ("Proposed", "Base1", "Base1_ref", "Base2", "Base3").
   virtual std::string name() const = 0;
 };
 
 /// The names makeRefiner() accepts: "proposed", "base1", "base1_ref" (Base 1 with the identity
-/// weight at the end of its sweep, as the paper's table counts it), "base2".
+/// weight at the end of its sweep, as the paper's table counts it), "base2", "base3" (which builds
+/// its distance field here, RefineResult::distance_field_time_s).
 const std::vector<std::string>& refinerNames();
 
 /// The refiner called `name` (see refinerNames()) with its default options. Throws

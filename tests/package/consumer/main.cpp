@@ -3,11 +3,13 @@
 // the independent validator and a refiner.
 #include <cmath>
 #include <iostream>
+#include <memory>
 
 #include <ompl_kino_ro/adapters/kino_setup.h>
 #include <ompl_kino_ro/adapters/trajectory_path.h>
 #include <ompl_kino_ro/dynamics/bvp_steer.h>
 #include <ompl_kino_ro/evaluation/trajectory_validator.h>
+#include <ompl_kino_ro/optimization/base3_bspline.h>
 #include <ompl_kino_ro/optimization/trajectory_refiner.h>
 #include <ompl_kino_ro/planners/kino_rrt_star.h>
 #include <ompl_kino_ro/scenes/scene_generators.h>
@@ -43,7 +45,16 @@ int main() {
   const optimization::RefineResult rr = refiner->refine(path->trajectory());
   if (rr.success && !validator.validate(rr.trajectory, ss->startState(), ss->goalState()).valid)
     return fail("refined trajectory failed the independent check");
+  // Base 3 runs NLopt inside the library (a private dependency): a consumer needs no NLopt itself.
+  collision::Bounds bounds;
+  bounds.min = Eigen::Vector3d(-1, -3, -1);
+  bounds.max = Eigen::Vector3d(11, 3, 1);
+  const auto empty = std::make_shared<const collision::World>(bounds, std::vector<collision::Obstacle>{});
+  const optimization::Base3Refiner base3(empty, {}, 50.0);
+  const optimization::RefineResult refined = base3.refine(core::PiecewiseTrajectory({r.segment}));
+  if (!refined.success || refined.iterations < 1) return fail("Base 3 failed on a straight flight in free space");
   std::cout << "consumer: ok (tau* = " << r.duration << " s, " << path->trajectory().size() << " segments, "
-            << refiner->name() << " " << optimization::toString(rr.status) << ")\n";
+            << refiner->name() << " " << optimization::toString(rr.status) << ", Base 3 " << refined.iterations
+            << " evaluations)\n";
   return 0;
 }
