@@ -18,7 +18,11 @@ using namespace ompl_kino_ro;
 
 namespace {
 
-constexpr double kSolveTimeS = 0.5;
+constexpr double kSolveTimeS = 1.0;
+// The guide search stops at a wall-clock cap (0.25 s by default); on a loaded machine it can stop
+// before it finds the corridor's guide, and the test is about what an exact answer satisfies, not
+// about speed, so the cap is lifted to the whole solve time.
+constexpr double kGuideTimeS = kSolveTimeS;
 
 // Problem limits below the planner's defaults (7 / 5 / 15), so that obeying the problem is visible.
 adapters::SetupOptions problemOptions() {
@@ -53,6 +57,9 @@ Planned plan(const SceneFile& file, const adapters::SetupOptions& options, unsig
              double planner_v_max = 0.0) {
   auto ss = adapters::makeSetup(scenes::loadSceneJson(file.path), options);
   auto p = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
+  planners::KinoRRTstarOptions planner_options = p->options();
+  planner_options.guide_path.max_time_s = kGuideTimeS;
+  p->setOptions(planner_options);
   p->setSeed(seed);
   p->setRegionalOptimization(ro);
   p->setRefine(refine);
