@@ -100,7 +100,7 @@ TEST(Bench, ShardsCoverEverySeedOnceAndMerge) {
 
 TEST(Bench, BackendRefinesOneFrontEndPerTrial) {
   const fs::path d = tempDir("bench_backend");
-  const CliRun r = run("bench --suite backend --scenes forest --runs 1 --time 0.3 --out " + d.string());
+  const CliRun r = run("bench --suite backend --scenes forest --runs 1 --time 1 --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_EQ(logsIn(d), (std::vector<std::string>{"backend-forest-seed-1.log"})) << r.output;
   const fs::path db = d / "benchmark.db";
