@@ -37,11 +37,17 @@ if(_srcs)
   gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
 endif()
 
-# Every demo runs and exits 0.
+# Every demo runs and exits 0 (each exits non-zero when its plan fails).
 foreach(_demo ${OKR_DEMOS})
   add_test(NAME ${_demo} COMMAND ${_demo} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   set_tests_properties(${_demo} PROPERTIES LABELS demo TIMEOUT 300)
 endforeach()
+# Demo 06's result folder opens in the viewer.
+if(TARGET demo_06_plan_and_fly)
+  set_tests_properties(demo_06_plan_and_fly PROPERTIES FIXTURES_SETUP demo_06_out)
+  add_test(NAME demo_06_view COMMAND ompl_kino_ro_cli view demo_06_out WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties(demo_06_view PROPERTIES LABELS demo FIXTURES_REQUIRED demo_06_out)
+endif()
 
 # The installed package works for a separate project: install into a temporary prefix, then
 # configure, build and run tests/package/consumer against it.
@@ -63,3 +69,13 @@ add_test(NAME planner_params_doc
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:ompl_kino_ro_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_params_doc.cmake)
 set_tests_properties(planner_params_doc PROPERTIES LABELS docs)
+
+# The README's five-minute tour, run from the README's own text (needs octomap-tools' graph2tree).
+find_program(OKR_GRAPH2TREE graph2tree)
+if(OKR_GRAPH2TREE)
+  add_test(NAME readme_tour COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tour/run_readme_tour.sh ${PROJECT_SOURCE_DIR}/README.md
+                                    $<TARGET_FILE_DIR:ompl_kino_ro_cli> ${PROJECT_BINARY_DIR}/readme_tour)
+  set_tests_properties(readme_tour PROPERTIES LABELS integration TIMEOUT 600)
+else()
+  message(STATUS "graph2tree (octomap-tools) not found: the readme_tour test is not built")
+endif()

@@ -11,7 +11,7 @@
 //     ...
 //   }
 //
-// (compiled and run as demos/03_setup_usage.cpp). The planner is left unset (the planners layer
+// (compiled and run as demos/01_plan_builtin_scene.cpp). The planner is left unset (the planners layer
 // sits above this one).
 
 #include <ompl/control/SimpleSetup.h>

@@ -1,5 +1,5 @@
 #pragma once
-// The result type shared by the back-end refiners (Refiner = "Proposed", Base1Refiner,
+// The result type shared by the back-end refiners (ProposedRefiner, Base1Refiner,
 // Base2Refiner): same fields, same meaning, so one study compares them row by row.
 
 #include <memory>
