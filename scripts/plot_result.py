@@ -1,5 +1,8 @@
 #!/usr/bin/python3
-"""Draws a scene (top view and side view) with planned trajectories and an optional flight log.
+"""Draws a plan: the scene's top and side views with the trajectory coloured by speed (a result's
+front-end trajectory, when it has one, thin beside it; further --result files in their own colours),
+|v|, |a|, |j| over time against the result's limits, and for a flight the flown path and the
+tracking error over time.
 
 usage: plot_result.py --scene SCENE.json --result RESULT.json [--result OTHER.json ...]
                       [--flight FLIGHT_LOG.csv] --out PICTURE.png
@@ -17,19 +20,42 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
 
 
-def sample_trajectory(result, dt=0.02):
-    pts = []
-    for seg in result["trajectory"]["segments"]:
+def derivative(c, order, t):
+    """d^order/dt^order of sum c_i t^i (ascending powers) at t."""
+    total = 0.0
+    for i in range(order, len(c)):
+        total += math.perm(i, order) * c[i] * t ** (i - order)
+    return total
+
+
+def sample_trajectory(trajectory, dt=0.02):
+    """Samples (time, position, |v|, |a|, |j|) every ~dt s along a result's trajectory object."""
+    out = []
+    t0 = 0.0
+    for seg in trajectory["segments"]:
         T = seg["duration"]
         c = seg["coefficients"]
         n = max(2, int(math.ceil(T / dt)) + 1)
         for k in range(n):
             t = T * k / (n - 1)
-            pts.append([sum(ci * t**i for i, ci in enumerate(c[axis])) for axis in range(3)])
-    return pts
+            norms = [math.sqrt(sum(derivative(c[axis], order, t) ** 2 for axis in range(3))) for order in (1, 2, 3)]
+            out.append((t0 + t, [derivative(c[axis], 0, t) for axis in range(3)], *norms))
+        t0 += T
+    return out
+
+
+def speed_line(ax, xs, ys, speeds, vmax, lw):
+    """A polyline coloured by speed (0 .. vmax m/s)."""
+    points = list(zip(xs, ys))
+    segments = [[points[i], points[i + 1]] for i in range(len(points) - 1)]
+    lc = LineCollection(segments, cmap="viridis", norm=plt.Normalize(0.0, vmax), linewidths=lw)
+    lc.set_array(speeds[:-1])
+    ax.add_collection(lc)
+    return lc
 
 
 def z_extent(ob):
@@ -85,29 +111,63 @@ def main():
     with open(args.scene) as f:
         scene = json.load(f)
     lo, hi = scene["bounds"]["min"], scene["bounds"]["max"]
-    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(12, 8), gridspec_kw={"width_ratios": [1, 1.3]})
+    fig = plt.figure(figsize=(13, 10))
+    grid = fig.add_gridspec(2, 2, width_ratios=[1, 1.3], height_ratios=[2.2, 1])
+    ax, ax2 = fig.add_subplot(grid[0, 0]), fig.add_subplot(grid[0, 1])
+    ax_lim, ax_err = fig.add_subplot(grid[1, 0]), fig.add_subplot(grid[1, 1])
     for a, view in ((ax, "xy"), (ax2, "yz")):
         draw_obstacles(a, scene, view)
-    colors = ["tab:blue", "tab:orange", "tab:green", "tab:red"]
+    colors = ["tab:orange", "tab:green", "tab:red", "tab:purple"]
+    colorbar = None
     for i, path in enumerate(args.result):
         with open(path) as f:
             res = json.load(f)
         if not res.get("trajectory", {}).get("segments"):
             continue
-        pts = sample_trajectory(res)
+        samples = sample_trajectory(res["trajectory"])
+        xs, ys, zs = ([p[1][k] for p in samples] for k in range(3))
         label = f'{res.get("planner", "?")} ({res.get("status", "?")})'
         m = res.get("metrics", {})
         if "cost_over_rho" in m:
             label += f', cost/rho {m["cost_over_rho"]:.2f}'
-        col = colors[i % len(colors)]
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], color=col, lw=1.6, label=label)
-        ax2.plot([p[1] for p in pts], [p[2] for p in pts], color=col, lw=1.2)
+        limits = res.get("limits", {})
+        if i == 0:  # the main result: coloured by speed, with its limits panel
+            vmax = limits.get("v_max", max(p[2] for p in samples))
+            speeds = [p[2] for p in samples]
+            lc = speed_line(ax, xs, ys, speeds, vmax, 2.0)
+            speed_line(ax2, ys, zs, speeds, vmax, 1.6)
+            ax.plot([], [], color=plt.get_cmap("viridis")(0.7), lw=2, label=label)
+            colorbar = fig.colorbar(lc, ax=ax2, fraction=0.04, pad=0.02)
+            colorbar.set_label("speed [m/s]")
+            if res.get("front_end_trajectory", {}).get("segments"):
+                fe = sample_trajectory(res["front_end_trajectory"])
+                ax.plot([p[1][0] for p in fe], [p[1][1] for p in fe], color="tab:red", lw=0.8, ls=":",
+                        label="front-end (before refinement)")
+                ax2.plot([p[1][1] for p in fe], [p[1][2] for p in fe], color="tab:red", lw=0.8, ls=":")
+            ts = [p[0] for p in samples]
+            for k, (name, key, col) in enumerate((("|v| [m/s]", "v_max", "tab:blue"), ("|a| [m/s²]", "a_max", "tab:orange"),
+                                                  ("|j| [m/s³]", "j_max", "tab:green"))):
+                ax_lim.plot(ts, [p[2 + k] for p in samples], color=col, lw=1.2, label=name)
+                if key in limits:
+                    ax_lim.axhline(limits[key], color=col, lw=0.8, ls="--")
+            ax_lim.set_xlabel("t [s]")
+            ax_lim.set_title("|v|, |a|, |j| against their limits (dashed)")
+            ax_lim.legend(loc="upper right", fontsize=7)
+        else:
+            col = colors[(i - 1) % len(colors)]
+            ax.plot(xs, ys, color=col, lw=1.2, label=label)
+            ax2.plot(ys, zs, color=col, lw=1.0)
     if args.flight:
         with open(args.flight) as f:
             rows = list(csv.DictReader(f))
         if rows and "x_m" in rows[0]:
             ax.plot([float(r["x_m"]) for r in rows], [float(r["y_m"]) for r in rows], "k--", lw=0.8, label="flown")
             ax2.plot([float(r["y_m"]) for r in rows], [float(r["z_m"]) for r in rows], "k--", lw=0.8)
+        if rows and "tracking_error_m" in rows[0]:
+            ax_err.plot([float(r["t_s"]) for r in rows], [1e3 * float(r["tracking_error_m"]) for r in rows], "k", lw=1.0)
+            ax_err.set_xlabel("t [s]")
+            ax_err.set_ylabel("|p − p_ref| [mm]")
+            ax_err.set_title("flight: tracking error")
         # The flight's closest approach, from the summary.json beside the log (fly writes both).
         summary_path = os.path.join(os.path.dirname(args.flight), "summary.json")
         if os.path.exists(summary_path):
@@ -134,6 +194,8 @@ def main():
     ax2.set_xlabel("y [m]")
     ax2.set_ylabel("z [m]")
     ax2.set_title("side view (obstacles faint)")
+    if not args.flight:
+        ax_err.axis("off")
     fig.tight_layout()
     fig.savefig(args.out, dpi=110)
     print(f"wrote {args.out}")
