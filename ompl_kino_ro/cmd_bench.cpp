@@ -8,6 +8,9 @@
 // one run per planner) on the scene generated with seed k, written to DIR/<experiment>.log. Then the
 // report step (scripts/bench_report.py) builds DIR/benchmark.db with ompl_benchmark_statistics from
 // every DIR/*.log and writes DIR/report.md and its figures.
+#include <ompl/control/planners/est/EST.h>
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/pdst/PDST.h>
 #include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/control/planners/sst/SST.h>
 #include <ompl/util/Console.h>
@@ -146,8 +149,12 @@ bool runPlannerExperiment(const BenchOptions& o, const std::string& scene_name, 
   b.addPlanner(ro);
   b.addPlanner(makeKrrt(si, false, static_cast<unsigned long>(seed)));
   if (o.suite == "frontend") {
+    // OMPL's own control planners, with our propagator and jerk-ball control sampler.
     b.addPlanner(std::make_shared<::ompl::control::RRT>(si));
     b.addPlanner(std::make_shared<::ompl::control::SST>(si));
+    b.addPlanner(std::make_shared<::ompl::control::KPIECE1>(si));
+    b.addPlanner(std::make_shared<::ompl::control::EST>(si));
+    b.addPlanner(std::make_shared<::ompl::control::PDST>(si));
   }
   addCommonParameters(b, o, scene_name, seed, *ss);
   installScoring(b, *ss);

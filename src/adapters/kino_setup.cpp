@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ompl_kino_ro/adapters/jerk_ball_control_sampler.h"
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/adapters/triple_integrator_propagator.h"
@@ -28,12 +29,16 @@ std::shared_ptr<TripleIntegratorStateSpace> makeSpace(const std::shared_ptr<cons
 
 oc::ControlSpacePtr makeControlSpace(const std::shared_ptr<TripleIntegratorStateSpace>& space, const SetupOptions& o) {
   auto cs = std::make_shared<oc::RealVectorControlSpace>(space, 3);
-  // Per-axis box of half-width j_max/√3: every control a native planner samples has |j| <= j_max.
-  const double h = o.limits.j_max / std::sqrt(3.0);
+  // The bounding box of the ball |j| <= j_max; the sampler draws from the ball itself, so every
+  // control a native planner samples is within the limit.
+  const double j_max = o.limits.j_max;
   ob::RealVectorBounds b(3);
-  b.setLow(-h);
-  b.setHigh(h);
+  b.setLow(-j_max);
+  b.setHigh(j_max);
   cs->setBounds(b);
+  cs->setControlSamplerAllocator([j_max](const oc::ControlSpace* space) -> oc::ControlSamplerPtr {
+    return std::make_shared<JerkBallControlSampler>(space, j_max);
+  });
   return cs;
 }
 
