@@ -58,8 +58,9 @@ TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
   const fs::path db = d / "benchmark.db";
   ASSERT_TRUE(fs::exists(db)) << r.output;
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM experiments"), "2");
-  EXPECT_EQ(query(db, "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT name FROM plannerConfigs ORDER BY name)"),
-            "control_EST,control_KPIECE1,control_PDST,control_RRT,control_SST,control_kRRTstar_RO,control_kRRTstar_noRO");
+  EXPECT_EQ(
+      query(db, "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT name FROM plannerConfigs ORDER BY name)"),
+      "control_EST,control_KPIECE1,control_PDST,control_RRT,control_SST,control_kRRTstar_RO,control_kRRTstar_noRO");
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "14");
   EXPECT_EQ(query(db, "SELECT MIN(version) FROM experiments"), "OMPL 1.5.2");
   // Every kRRT* run finds the forest's easy solution within 0.2 s and it is validated.
