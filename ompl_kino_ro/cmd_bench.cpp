@@ -33,6 +33,7 @@
 #include "ompl_kino_ro/adapters/refiner_planner.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/optimization/trajectory_refiner.h"
+#include "ompl_kino_ro/planners/geometric_pipeline.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/scenes/scene_generators.h"
 
@@ -155,6 +156,13 @@ bool runPlannerExperiment(const BenchOptions& o, const std::string& scene_name, 
     b.addPlanner(std::make_shared<::ompl::control::KPIECE1>(si));
     b.addPlanner(std::make_shared<::ompl::control::EST>(si));
     b.addPlanner(std::make_shared<::ompl::control::PDST>(si));
+    // The geometric pipelines (RRT*, Informed RRT*, BIT* on positions -> spline -> refiner -> check):
+    // 80 % of the budget for the geometric planner, the rest for the spline, refiner and check.
+    for (const std::string& g : planners::GeometricPipeline::geometricPlannerNames()) {
+      auto pipeline = std::make_shared<planners::GeometricPipeline>(si, g);
+      pipeline->params().setParam("geometric_time", ::ompl::toString(0.8 * o.time_s));
+      b.addPlanner(pipeline);
+    }
   }
   addCommonParameters(b, o, scene_name, seed, *ss);
   installScoring(b, *ss);

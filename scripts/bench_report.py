@@ -47,7 +47,8 @@ PAPER_BACKEND = [
                       (62.33, 92.67, 21.33)]),
 ]
 SCENE_COLUMN = {"forest": 0, "cave": 1, "corridor": 2}  # paper F. / C. / W.
-FRONTEND_PLANNERS = ["kRRTstar_RO", "kRRTstar_noRO", "RRT", "SST", "KPIECE1", "EST", "PDST"]
+FRONTEND_PLANNERS = ["kRRTstar_RO", "kRRTstar_noRO", "RRT", "SST", "KPIECE1", "EST", "PDST", "pipeline_RRTstar",
+                     "pipeline_InformedRRTstar", "pipeline_BITstar"]
 BACKEND_PLANNERS = ["Proposed", "Base1", "Base1_ref", "Base2"]
 
 
@@ -151,8 +152,9 @@ def frontend_section(runs, figs, plt, out_dir):
              "One experiment per scene and trial seed (the seed draws the obstacles and the start/goal offset; the paper "
              "varied start and goal on fixed maps), one "
              "run per planner. *Time* is the time to the first solution (kRRT\\*'s `first solution time`; "
-             "control::RRT, KPIECE1, EST and PDST stop at their first solution, so their run time; control::SST runs to "
-             "the limit and has no "
+             "control::RRT, KPIECE1, EST and PDST stop at their first solution, so their run time; the geometric "
+             "pipelines run their geometric planner for 80 % of the budget, then spline, refine and check, so their run "
+             "time; control::SST runs to the limit and has no "
              "first-solution time, so its run time is shown in brackets). The paper's *Planning Time* is the "
              "time to a solution too. Exact = OMPL exact solution; validated = it also passed the independent "
              "re-validation (exact limits, FCL every 1 ms, end states). Length, duration, cost/ρ (= paper "

@@ -58,9 +58,11 @@ TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
   const fs::path db = d / "benchmark.db";
   ASSERT_TRUE(fs::exists(db)) << r.output;
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM experiments"), "2");
-  EXPECT_EQ(query(db, "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT name FROM plannerConfigs ORDER BY name)"),
-            "control_EST,control_KPIECE1,control_PDST,control_RRT,control_SST,control_kRRTstar_RO,control_kRRTstar_noRO");
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "14");
+  EXPECT_EQ(
+      query(db, "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT name FROM plannerConfigs ORDER BY name)"),
+      "control_EST,control_KPIECE1,control_PDST,control_RRT,control_SST,control_kRRTstar_RO,control_kRRTstar_noRO,"
+      "control_pipeline_BITstar,control_pipeline_InformedRRTstar,control_pipeline_RRTstar");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "20");
   EXPECT_EQ(query(db, "SELECT MIN(version) FROM experiments"), "OMPL 1.5.2");
   // Every kRRT* run finds the forest's easy solution within 0.2 s and it is validated.
   EXPECT_EQ(query(db,
@@ -94,7 +96,7 @@ TEST(Bench, ShardsCoverEverySeedOnceAndMerge) {
   const fs::path db = merged / "benchmark.db";
   EXPECT_EQ(query(db, "SELECT GROUP_CONCAT(scene_seed) FROM (SELECT scene_seed FROM experiments ORDER BY scene_seed)"),
             "1,2,3");
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "21");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "30");
   EXPECT_TRUE(fs::exists(merged / "report.md"));
 }
 
