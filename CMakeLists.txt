@@ -72,7 +72,21 @@ add_executable(ompl_kino_ro_cli ${_cli_srcs})
 set_target_properties(ompl_kino_ro_cli PROPERTIES OUTPUT_NAME ompl_kino_ro
                                                   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(ompl_kino_ro_cli PRIVATE ompl_kino_ro nlohmann_json::nlohmann_json)
+target_compile_definitions(ompl_kino_ro_cli PRIVATE OKR_VERSION="${PROJECT_VERSION}")
 okr_apply_warnings(ompl_kino_ro_cli)
+# The viewer page's own script and style (ompl_kino_ro/viewer/), compiled into the tool.
+set(_viewer_assets capture_errors.js viewer.js viewer.css)
+set(_viewer_asset_names kCaptureErrorsJs kViewerJs kViewerCss)
+list(TRANSFORM _viewer_assets PREPEND ${PROJECT_SOURCE_DIR}/ompl_kino_ro/viewer/)
+set(_viewer_assets_cpp ${PROJECT_BINARY_DIR}/generated/viewer_assets.cpp)
+string(REPLACE ";" "|" _files_arg "${_viewer_assets}")
+string(REPLACE ";" "|" _names_arg "${_viewer_asset_names}")
+add_custom_command(OUTPUT ${_viewer_assets_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${_viewer_assets_cpp} -DNAMESPACE=ompl_kino_ro::cli::assets
+          -DFILES=${_files_arg} -DNAMES=${_names_arg} -P ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
+  DEPENDS ${_viewer_assets} ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
+  COMMENT "Embedding the viewer page's script and style" VERBATIM)
+target_sources(ompl_kino_ro_cli PRIVATE ${_viewer_assets_cpp})
 
 # Demos, numbered in reading order; each is built and run by the tests.
 file(GLOB _demo_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/demos/*.cpp)

@@ -301,8 +301,6 @@ int runReport(const Args& a, const BenchOptions& o) {
 }
 
 int runBench(const Args& a) {
-  a.rejectUnknown({"suite", "runs", "shard", "out", "time", "scenes", "first-seed", "progress-period", "no-report",
-                   "python", "report-script", "statistics"});
   BenchOptions o;
   o.suite = a.require("suite");
   if (o.suite != "frontend" && o.suite != "backend" && o.suite != "convergence")
@@ -361,10 +359,25 @@ int runBench(const Args& a) {
   return runReport(a, o);
 }
 
-const Registrar kRegistrar{{"bench",
-                            "run a benchmark suite (frontend, backend, convergence): OMPL logs, database, report.md",
-                            {"no-report"},
-                            runBench}};
+const Registrar kRegistrar{
+    {"bench",
+     "run a benchmark suite (frontend, backend, convergence): OMPL logs, database, report.md",
+     "--suite frontend|backend|convergence [options] --out DIR",
+     {{"suite", "frontend|backend|convergence", "the study to run (required; docs/benchmark.md)"},
+      {"runs", "N", "number of trial seeds, >= 1 (default 10)"},
+      {"first-seed", "K", "first trial seed, >= 0: seeds K .. K+N-1 (default 1)"},
+      {"shard", "i/n", "run only the seeds k with (k - K) mod n = i - 1, 1 <= i <= n (default 1/1)"},
+      {"time", "S", "time budget per run, in (0, 3600] s (default 1; 10 for convergence)"},
+      {"scenes", "a,b,...", "scenes (default forest,cave,corridor; walls for convergence)"},
+      {"progress-period", "S", "best-cost sampling period of the convergence suite, s (default 0.05)"},
+      {"out", "DIR", "output folder for the logs, benchmark.db and report.md (required)"},
+      {"no-report", "", "write only the OMPL logs (no database, no report)"},
+      {"python", "PATH", "python for the report step (default /usr/bin/python3)"},
+      {"statistics", "FILE", "ompl_benchmark_statistics script (default /usr/bin/ompl_benchmark_statistics)"},
+      {"report-script", "FILE", "the report script (default: scripts/bench_report.py of the sources)"}},
+     runBench,
+     "Exit status 0 when the suite ran (failed or skipped trials are results), 2 for a usage error, 1 if a log "
+     "cannot be written or the report step fails."}};
 
 }  // namespace
 }  // namespace ompl_kino_ro::cli

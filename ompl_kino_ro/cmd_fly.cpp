@@ -54,8 +54,6 @@ sim::SimOptions simOptions(const Args& a) {
 }
 
 int runFly(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "wind", "wind-force", "trajectory", "time", "margin", "out", "position-noise",
-                   "velocity-noise", "log-rate", "settle", "drag-compensation", "no-rate-feedforward"});
   const fs::path out = a.require("out");
   const sim::SimOptions options = simOptions(a);
   const double margin = marginArg(a);
@@ -78,7 +76,7 @@ int runFly(const Args& a) {
     std::vector<char*> argv;
     for (auto& w : words) argv.push_back(w.data());
     const Command& plan = registry().at("plan");
-    const int rc = plan.run(Args(static_cast<int>(argv.size()), argv.data(), plan.boolean_flags));
+    const int rc = plan.run(Args(static_cast<int>(argv.size()), argv.data(), plan.options));
     if (rc != 0) return rc;
     traj_path = (plan_dir / "result.json").string();
   }
@@ -149,10 +147,30 @@ int runFly(const Args& a) {
   return 0;
 }
 
-const Registrar kRegistrar{{"fly",
-                            "fly a planned trajectory in the quadrotor simulator: summary.json + flight_log.csv",
-                            {"drag-compensation", "no-rate-feedforward"},
-                            runFly}};
+const Registrar kRegistrar{
+    {"fly",
+     "fly a planned trajectory in the quadrotor simulator: summary.json + flight_log.csv",
+     "--scene NAME|FILE [--trajectory RESULT.json] [options] --out DIR",
+     {{"scene", "NAME|FILE",
+       "a built-in scene (forest, cave, corridor, walls; generated with --seed) or a scene file: .json, .bt / .ot "
+       "(OctoMap), .pcd"
+       " (for the clearance; without --trajectory, planned first)"},
+      {"seed", "N", "seed of a built-in scene, of the plan and of the sensor noise (default 1)"},
+      {"trajectory", "RESULT.json", "fly this result's trajectory (default: plan first, as plan --refine does)"},
+      {"time", "S", "planning time budget when planning first, s (default 1)"},
+      {"margin", "M", "planning safety margin when planning first, in [0, 10] m (default 0)"},
+      {"wind", "x,y,z", "wind velocity acting through drag, m/s (default 0,0,0)"},
+      {"wind-force", "x,y,z", "constant external force, N (default 0,0,0)"},
+      {"position-noise", "M", "standard deviation of the position measurement noise, m (default 0)"},
+      {"velocity-noise", "M", "standard deviation of the velocity measurement noise, m/s (default 0)"},
+      {"log-rate", "HZ", "flight-log rate, in (0, 200] Hz (default 200)"},
+      {"settle", "S", "hover time after the trajectory ends, in [0, 60] s (default 1)"},
+      {"drag-compensation", "", "feed the drag model forward in the controller"},
+      {"no-rate-feedforward", "", "turn the body-rate feedforward off"},
+      {"out", "DIR", "output folder; writes DIR/summary.json and DIR/flight_log.csv (required)"}},
+     runFly,
+     "Without --trajectory, plans first exactly as `plan --scene S --seed N --refine --time S [--margin M] --out "
+     "DIR/plan` does, then flies that result. docs/simulator.md describes the model and the controller."}};
 
 }  // namespace
 }  // namespace ompl_kino_ro::cli

@@ -40,7 +40,6 @@ double marginArg(const Args& a) {
 namespace {
 
 int runPlan(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "planner", "no-ro", "refine", "start", "goal", "time", "margin", "out", "verbose"});
   const std::string out = a.require("out");
   const long seed = a.getInt("seed", 1);
   if (seed < 0) throw UsageError("--seed must be >= 0");
@@ -142,10 +141,26 @@ int runPlan(const Args& a) {
   return 0;
 }
 
-const Registrar kRegistrar{{"plan",
-                            "plan with kRRT* (+ regional optimization, --refine) in a scene; writes DIR/result.json",
-                            {"no-ro", "refine", "verbose"},
-                            runPlan}};
+const Registrar kRegistrar{
+    {"plan",
+     "plan with kRRT* (+ regional optimization, --refine) in a scene; writes DIR/result.json",
+     "--scene NAME|FILE [options] --out DIR",
+     {{"scene", "NAME|FILE",
+       "a built-in scene (forest, cave, corridor, walls; generated with --seed) or a scene file: .json, .bt / .ot "
+       "(OctoMap), .pcd"},
+      {"seed", "N", "seed of the scene generator and of the planner (default 1)"},
+      {"planner", "NAME", "the planner: krrtstar (default)"},
+      {"no-ro", "", "turn regional optimization off"},
+      {"refine", "", "post-process the solution with the back-end refiner"},
+      {"start", "x,y,z", "start position at rest, m (default: the scene's start)"},
+      {"goal", "x,y,z", "goal position at rest, m (default: the scene's goal)"},
+      {"time", "SECONDS", "planning time budget, in (0, 3600] s (default 1)"},
+      {"margin", "M", "safety margin in [0, 10] m: plan with the robot radius inflated by M (default 0)"},
+      {"out", "DIR", "output folder; writes DIR/result.json (required)"},
+      {"verbose", "", "print OMPL's informational messages"}},
+     runPlan,
+     "Exit status 0 when the planner ran (its outcome is result.json's status), 2 for a usage error or an "
+     "invalid problem."}};
 
 }  // namespace
 }  // namespace ompl_kino_ro::cli

@@ -20,7 +20,6 @@ namespace {
 using nlohmann::json;
 
 int runRefine(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "trajectory", "out", "rho", "margin"});
   const std::string out = a.require("out");
   const long seed = a.getInt("seed", 1);
   const double rho = a.getDouble("rho", 50.0);
@@ -71,7 +70,20 @@ int runRefine(const Args& a) {
 }
 
 const Registrar kRegistrar{
-    {"refine", "refine a result.json trajectory with the back-end refiner; writes DIR/result.json", {}, runRefine}};
+    {"refine",
+     "refine a result.json trajectory with the back-end refiner; writes DIR/result.json",
+     "--scene NAME|FILE --trajectory RESULT.json [options] --out DIR",
+     {{"scene", "NAME|FILE",
+       "a built-in scene (forest, cave, corridor, walls; generated with --seed) or a scene file: .json, .bt / .ot "
+       "(OctoMap), .pcd"},
+      {"seed", "N", "seed of a built-in scene (default 1)"},
+      {"trajectory", "RESULT.json", "the result whose trajectory is refined (required)"},
+      {"rho", "R", "time weight rho of the cost J = rho T + 1/2 integral |j|^2, > 0 (default 50)"},
+      {"margin", "M", "refine against obstacles inflated by M metres, in [0, 10] (default 0; use the plan's)"},
+      {"out", "DIR", "output folder; writes DIR/result.json (required)"}},
+     runRefine,
+     "The refined trajectory is independently validated: status exact if it passes, failed (input kept) "
+     "otherwise."}};
 
 }  // namespace
 }  // namespace ompl_kino_ro::cli

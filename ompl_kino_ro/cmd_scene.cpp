@@ -37,7 +37,6 @@ std::map<std::string, double> parseOverrides(const std::string& s) {
 }
 
 int runScene(const Args& a) {
-  a.rejectUnknown({"type", "seed", "out", "set", "from", "pcd-resolution", "list-params"});
   if (a.has("list-params")) {
     const std::string type = a.require("type");
     try {
@@ -76,10 +75,21 @@ int runScene(const Args& a) {
   return 0;
 }
 
-const Registrar kRegistrar{{"scene",
-                            "write a built-in scene (forest, cave, corridor, walls) or a converted map as scene JSON",
-                            {"list-params"},
-                            runScene}};
+const Registrar kRegistrar{
+    {"scene",
+     "write a built-in scene (forest, cave, corridor, walls) or a converted map as scene JSON",
+     "--type forest|cave|corridor|walls [--seed N] [--set key=value,...] --out FILE.json\n"
+     "--from MAP.bt|MAP.ot|MAP.pcd|SCENE.json [--pcd-resolution M] --out FILE.json\n"
+     "--type TYPE --list-params",
+     {{"type", "TYPE", "built-in scene type: forest, cave, corridor or walls"},
+      {"seed", "N", "generator seed, >= 0 (default 1)"},
+      {"set", "key=value,...", "override generator parameters (--list-params shows them)"},
+      {"from", "FILE", "convert a map or scene file (.bt, .ot, .pcd, .json) instead of generating"},
+      {"pcd-resolution", "M", "voxel edge for a .pcd cloud, m (default 0.1)"},
+      {"list-params", "", "print the parameters of --type with their defaults and exit"},
+      {"out", "FILE.json", "the scene JSON to write (required unless --list-params)"}},
+     runScene,
+     "docs/scene-format.md describes the scene JSON; maps load as merged voxel boxes at their own resolution."}};
 
 }  // namespace
 }  // namespace ompl_kino_ro::cli

@@ -17,7 +17,6 @@ Eigen::Vector3d triple(const Args& a, const std::string& key, const Eigen::Vecto
 }
 
 int runSteer(const Args& a) {
-  a.rejectUnknown({"from", "to", "from-vel", "to-vel", "from-acc", "to-acc", "rho", "variant", "samples"});
   dynamics::KinoState from(triple(a, "from", {0, 0, 1}), triple(a, "from-vel", {0, 0, 0}),
                            triple(a, "from-acc", {0, 0, 0}));
   dynamics::KinoState to(triple(a, "to", {10, 5, 2}), triple(a, "to-vel", {2, 0, 0}), triple(a, "to-acc", {0, 0, 0}));
@@ -56,7 +55,22 @@ int runSteer(const Args& a) {
   return 0;
 }
 
-const Registrar kRegistrar{{"steer", "optimal-time BVP between two states: tau*, cost, maxima, samples", {}, runSteer}};
+const Registrar kRegistrar{
+    {"steer",
+     "optimal-time BVP between two states: tau*, cost, maxima, samples",
+     "[options]",
+     {{"from", "x,y,z", "start position, m (default 0,0,1)"},
+      {"to", "x,y,z", "end position, m (default 10,5,2)"},
+      {"from-vel", "x,y,z", "start velocity, m/s (default 0,0,0)"},
+      {"to-vel", "x,y,z", "end velocity, m/s (default 2,0,0)"},
+      {"from-acc", "x,y,z", "start acceleration, m/s^2 (default 0,0,0)"},
+      {"to-acc", "x,y,z", "end acceleration, m/s^2 (default 0,0,0)"},
+      {"rho", "R", "time weight rho of the cost, > 0 (default 50)"},
+      {"variant", "full|end-acc-free|start-acc-free", "which boundary accelerations are fixed (default full)"},
+      {"samples", "N", "number of printed samples, in [2, 100000] (default 11)"}},
+     runSteer,
+     "Prints tau*, the cost J and J/rho, the jerk integral, the exact maxima of |v|, |a|, |j| "
+     "against the default limits, and samples of the trajectory."}};
 
 }  // namespace
 }  // namespace ompl_kino_ro::cli

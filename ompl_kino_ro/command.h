@@ -1,7 +1,9 @@
 #pragma once
-// The `ompl_kino_ro` command-line tool: one file per subcommand, each registering itself here.
-// Contract: ../shared/CONTRACT.md (documented in docs/cli.md). Exit status 0 when the command
-// ran; 2 with a one-line message on stderr for a usage error or an invalid input.
+// The `ompl_kino_ro` command-line tool: one file per subcommand, each registering itself here
+// with its options declared once (docs/cli.md). The declaration drives both the parser (which
+// options exist, which take a value) and `--help`. Exit status 0 when the command ran (also for
+// `--help` and `--version`); 2 with a one-line message on stderr for a usage error or an invalid
+// input.
 
 #include <functional>
 #include <map>
@@ -16,13 +18,24 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Parsed `--key value` / `--flag` arguments plus positionals.
+/// One `--name [VALUE]` option of a subcommand.
+struct Option {
+  std::string name;   ///< without the leading "--"
+  std::string value;  ///< placeholder of its value in the usage ("N", "x,y,z"); empty: a flag
+  std::string help;   ///< what it does, with its unit and default
+};
+
+/// Parsed `--key value` / `--key=value` / `--flag` arguments plus positionals. Only declared
+/// options are accepted; an option given twice keeps its last value (all() has every one).
 class Args {
  public:
-  Args(int argc, char** argv, const std::vector<std::string>& boolean_flags);
+  /// Throws UsageError for an undeclared option (naming the valid ones) or a missing value.
+  Args(int argc, char** argv, const std::vector<Option>& options);
   bool has(const std::string& key) const { return values_.count(key) > 0; }
   std::string get(const std::string& key, const std::string& fallback) const;
   std::string require(const std::string& key) const;
+  /// Every value given for `key`, in order (empty if none).
+  std::vector<std::string> all(const std::string& key) const;
   double getDouble(const std::string& key, double fallback) const;
   long getInt(const std::string& key, long fallback) const;
   /// "x,y,z" -> three finite numbers.
@@ -32,18 +45,27 @@ class Args {
   void rejectUnknown(const std::vector<std::string>& known) const;
 
  private:
-  std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string>> values_;
   std::vector<std::string> positionals_;
 };
 
 struct Command {
   std::string name;
-  std::string summary;
-  std::vector<std::string> boolean_flags;
+  std::string summary;   ///< one line, listed by `ompl_kino_ro --help`
+  std::string synopsis;  ///< what follows the command name in the usage line(s); '\n' between forms
+  std::vector<Option> options;
   std::function<int(const Args&)> run;
+  std::string details;  ///< optional paragraph printed after the options by `--help`
 };
 
 std::map<std::string, Command>& registry();
+
+/// The `--help` text of a subcommand: usage line(s), summary, options, details.
+std::string usage(const Command& c);
+/// The `ompl_kino_ro --help` text: every subcommand with its summary.
+std::string toolUsage();
+/// The whole tool: `ompl_kino_ro [--help|--version] | <command> [options]`; returns the exit status.
+int dispatch(int argc, char** argv);
 
 /// `--margin M` (plan, fly): the planning safety margin in metres, default 0; a UsageError unless
 /// M is a finite number in [0, adapters::SetupOptions::kMaxSafetyMarginM]. Defined in cmd_plan.cpp.

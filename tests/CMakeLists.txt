@@ -19,7 +19,9 @@ endforeach()
 file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
 if(_srcs)
   add_executable(test_integration ${_srcs})
-  target_link_libraries(test_integration PRIVATE ompl_kino_ro nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  find_package(ZLIB REQUIRED)  # the browser test reads its PNG screenshots
+  target_link_libraries(test_integration PRIVATE ompl_kino_ro nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest
+                                                 GTest::gtest_main)
   target_compile_definitions(test_integration PRIVATE
     OKR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OKR_BINARY_DIR="${PROJECT_BINARY_DIR}"
     OKR_CLI="$<TARGET_FILE:ompl_kino_ro_cli>")
