@@ -31,8 +31,12 @@ fs::path findResult(const fs::path& dir) {
   if (!fs::is_directory(dir, ec))
     throw UsageError(dir.string() + ": " + (fs::exists(dir, ec) ? "not a folder" : "no such folder") +
                      " (give the --out DIR of plan, refine or fly)");
-  if (isFile(dir / "result.json") || !isFile(dir / "plan" / "result.json")) return dir / "result.json";
-  return dir / "plan" / "result.json";
+  if (isFile(dir / "result.json")) return dir / "result.json";
+  if (isFile(dir / "plan" / "result.json")) return dir / "plan" / "result.json";
+  if (fs::exists(dir / "result.json", ec)) return dir / "result.json";  // a folder or unreadable: say so
+  throw UsageError((dir / "result.json").string() +
+                   ": no such file (give the --out DIR of plan, refine or fly; a fly folder that planned "
+                   "first holds plan/result.json)");
 }
 
 void loadScene(const Args& a, const fs::path& dir, ViewInputs& in) {

@@ -1,5 +1,7 @@
 #include "fly_trajectory_io.h"
 
+#include "../src/world/file_open_error.h"  // header-only: the loaders' wording of file errors
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -73,7 +75,8 @@ core::PiecewiseTrajectory trajectoryFromJson(const json& doc, double max_gap_m) 
 
 core::PiecewiseTrajectory readTrajectoryFile(const std::string& path, double max_gap_m) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read the trajectory file '" + path + "'");
+  if (!in || world::detail::isFolder(path))
+    throw std::invalid_argument("trajectory file " + world::detail::fileOpenError(path));
   json doc;
   try {
     doc = json::parse(in);

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "../src/world/file_open_error.h"  // header-only: the loaders' wording of file errors
+
 namespace ompl_kino_ro::cli {
 
 using nlohmann::json;
@@ -38,11 +40,12 @@ json limitsToJson(const dynamics::DynamicLimits& l) {
 void writeResult(const std::string& dir, const json& result) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir + ": cannot create the output folder (" + ec.message() + ")");
   const std::string path = (std::filesystem::path(dir) / "result.json").string();
   std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) throw std::runtime_error(world::detail::fileWriteError(path));
   out << result.dump(2) << "\n";
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
 }
 
 void printMetrics(const json& result) {

@@ -25,7 +25,7 @@ const char* const kScripts[] = {
 // files of the package): the MIT licence, whose notice must travel with every copy.
 constexpr const char* kNotice = R"(three.js r111 (Debian package libjs-three), including its example
 modules OrbitControls, LineSegmentsGeometry, LineGeometry, LineMaterial, LineSegments2, Line2.
-Copyright (c) 2010-2017 three.js authors (https://github.com/mrdoob/three.js)
+Copyright (c) 2010-2017 three.js authors
 
 Permission is hereby granted, free of charge, to any person obtaining a copy of this software and
 associated documentation files (the "Software"), to deal in the Software without restriction,

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "../src/world/file_open_error.h"  // header-only: the loaders' wording of file errors
 #include "command.h"
 #include "fly_trajectory_io.h"
 
@@ -14,11 +15,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 json readJsonFile(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw UsageError(path.string() + ": cannot read (no such file)");
-  if (fs::is_directory(path, ec)) throw UsageError(path.string() + ": cannot read (a folder, not a file)");
   std::ifstream in(path);
-  if (!in) throw UsageError(path.string() + ": cannot read (permission denied or unreadable)");
+  if (!in || world::detail::isFolder(path.string())) throw UsageError(world::detail::fileOpenError(path.string()));
   try {
     return json::parse(in);
   } catch (const std::exception& e) {
@@ -82,7 +80,8 @@ std::vector<std::array<Eigen::Vector3d, 2>> resultTree(const json& result, const
 
 std::vector<FlightPose> readFlightLog(const fs::path& path) {
   std::ifstream in(path);
-  if (!in) throw UsageError(path.string() + ": cannot read the flight log");
+  if (!in || world::detail::isFolder(path.string()))
+    throw UsageError("flight log " + world::detail::fileOpenError(path.string()));
   std::string line;
   if (!std::getline(in, line)) throw UsageError(path.string() + ": empty flight log (no header line)");
   std::vector<std::string> header;

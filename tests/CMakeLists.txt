@@ -24,7 +24,7 @@ if(_srcs)
                                                  GTest::gtest_main)
   target_compile_definitions(test_integration PRIVATE
     OKR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OKR_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    OKR_CLI="$<TARGET_FILE:ompl_kino_ro_cli>")
+    OKR_CLI="$<TARGET_FILE:ompl_kino_ro_cli>" OKR_VERSION="${PROJECT_VERSION}")
   add_dependencies(test_integration ompl_kino_ro_cli ${OKR_DEMOS})
   okr_apply_warnings(test_integration)
   gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)

@@ -6,11 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "file_open_error.h"
+
 namespace ompl_kino_ro::world::detail {
 
 std::vector<char> readWholeFile(const std::string& path) {
   std::ifstream f(path, std::ios::binary | std::ios::ate);
-  if (!f) throw std::runtime_error(path + ": cannot open");
+  if (!f || isFolder(path)) throw std::runtime_error(fileOpenError(path));
   const std::streamoff size = f.tellg();
   if (size < 0) throw std::runtime_error(path + ": cannot determine the file size");
   std::vector<char> data(static_cast<std::size_t>(size));

@@ -1,8 +1,10 @@
 // loadSceneFile (dispatch on the extension) and loadOrGenerateScene (CONTRACT.md --scene).
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <stdexcept>
 
+#include "file_open_error.h"
 #include "ompl_kino_ro/world/scene_generators.h"
 #include "ompl_kino_ro/world/scene_io.h"
 
@@ -21,6 +23,7 @@ std::string lowerExtension(const std::string& path) {
 }  // namespace
 
 Scene loadSceneFile(const std::string& path, const MapLoadOptions& options) {
+  if (detail::isFolder(path)) throw std::runtime_error(detail::fileOpenError(path));
   const std::string ext = lowerExtension(path);
   if (ext == ".json") return loadSceneJson(path);
   if (ext == ".bt" || ext == ".ot") return loadOctomap(path, options);
@@ -32,6 +35,13 @@ Scene loadSceneFile(const std::string& path, const MapLoadOptions& options) {
 Scene loadOrGenerateScene(const std::string& name_or_path, unsigned long seed) {
   const auto& types = sceneTypes();
   if (std::find(types.begin(), types.end(), name_or_path) != types.end()) return makeScene(name_or_path, seed);
+  std::error_code ec;
+  if (lowerExtension(name_or_path).empty() && !std::filesystem::exists(name_or_path, ec)) {
+    std::string names;
+    for (const auto& t : types) names += (names.empty() ? "" : ", ") + t;
+    throw std::runtime_error("unknown scene '" + name_or_path + "': neither a built-in scene (" + names +
+                             ") nor a scene file (.json, .bt, .ot, .pcd)");
+  }
   return loadSceneFile(name_or_path);
 }
 

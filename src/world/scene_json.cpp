@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "file_open_error.h"
 #include "ompl_kino_ro/world/scene_io.h"
 #include "primitive.h"
 
@@ -149,7 +150,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin) {
 
 void saveSceneJson(const Scene& scene, const std::string& path) {
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  if (!f) throw std::runtime_error(detail::fileWriteError(path));
   f << sceneToJson(scene) << '\n';
   f.close();
   if (!f) throw std::runtime_error(path + ": write failed");
@@ -157,7 +158,7 @@ void saveSceneJson(const Scene& scene, const std::string& path) {
 
 Scene loadSceneJson(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error(path + ": cannot open");
+  if (!f || detail::isFolder(path)) throw std::runtime_error(detail::fileOpenError(path));
   std::ostringstream ss;
   ss << f.rdbuf();
   if (f.bad()) throw std::runtime_error(path + ": read failed");

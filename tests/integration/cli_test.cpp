@@ -56,14 +56,25 @@ TEST(Cli, ViewWritesSelfContainedPage) {
   std::ifstream in(d / "view.html");
   const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(html.find("<svg"), std::string::npos);
-  // No external resources: every URL in the page is the SVG namespace name.
+  // No external resources. The browser enforces it: the page forbids every request (its
+  // Content-Security-Policy; the browser test checks that nothing was blocked).
+  EXPECT_NE(html.find("<meta http-equiv='Content-Security-Policy' content=\"default-src 'none'; script-src "
+                      "'unsafe-inline'; style-src 'unsafe-inline'; img-src data: blob:\">"),
+            std::string::npos);
+  for (const char* loader : {"<script src", "<link", "@import", "url(http", "<iframe", "<img src=\"http"})
+    EXPECT_EQ(html.find(loader), std::string::npos) << loader;
+  // Outside the inlined three.js (whose comments and XML namespace names hold URLs), every URL (of
+  // any scheme) in the page is the SVG namespace name.
+  std::string own = html;
+  const std::size_t vendor = own.find("<script data-vendor='three.js'>");
+  ASSERT_NE(vendor, std::string::npos) << "no 3-D view: is libjs-three installed (scripts/setup)?";
+  own.erase(vendor, own.find("</script>", vendor) - vendor);
   std::size_t urls = 0, namespaces = 0;
-  for (std::size_t i = html.find("http"); i != std::string::npos; i = html.find("http", i + 1)) ++urls;
-  for (std::size_t i = html.find("http://www.w3.org/2000/svg"); i != std::string::npos;
-       i = html.find("http://www.w3.org/2000/svg", i + 1))
+  for (std::size_t i = own.find("://"); i != std::string::npos; i = own.find("://", i + 1)) ++urls;
+  for (std::size_t i = own.find("http://www.w3.org/2000/svg"); i != std::string::npos;
+       i = own.find("http://www.w3.org/2000/svg", i + 1))
     ++namespaces;
   EXPECT_EQ(urls, namespaces);
-  EXPECT_EQ(html.find("<script src"), std::string::npos);
 }
 
 TEST(Cli, ViewOfMissingOrMalformedResultFails) {
