@@ -10,6 +10,9 @@
   var TRAJECTORY_WIDTH_PX = 4;
   var SECOND_WIDTH_PX = 2;
   var XRAY_OPACITY = 0.3;
+  var TREE_WIDTH_PX = 1;
+  var TREE_OPACITY = 0.6;
+  var TRAIL_WIDTH_PX = 1.5;
   var SECOND_COLOR = 0x8a8f96;
   var TREE_COLOR = 0x9aa5b1;
   var TRAIL_COLOR = 0x202020;
@@ -23,6 +26,8 @@
   var DRONE_FRACTION = 0.025;   // smallest drawn vehicle span as a share of the scene diagonal
   var FIT_MARGIN = 0.92;        // the bounds fill this share of the view's half-height / half-width
   var MAX_PROBES = 300;
+  // Voxel boxes drawn as cubes at most; the smaller rest as squares (voxel_map.js).
+  var CUBE_BUDGET = 60000;
   // The vehicle's front arms: magenta, a hue the speed colours never take.
   var DRONE_FRONT_COLOR = 0xd020d0;
 
@@ -85,7 +90,7 @@
   var unitBox = new THREE.BoxBufferGeometry(1, 1, 1);
   var unitCylinder = new THREE.CylinderBufferGeometry(1, 1, 1, 24).rotateX(Math.PI / 2);
   var unitSphere = new THREE.SphereBufferGeometry(1, 12, 8);  // coarse: a forest has thousands
-  var obstacleCount = 0;
+  var obstacleCount = 0, voxels = null;
   if (data.obstacles) {
     var ob = data.obstacles, k, n, m;
     n = ob.boxes.count;
@@ -113,43 +118,36 @@
       instanced(unitSphere, OBSTACLE_COLOR, m, n);
     }
     if (ob.voxel_boxes && ob.voxel_boxes.count > 0) {
-      // Shaded by height band of the box centre: one InstancedMesh per band.
-      var vb = ob.voxel_boxes, cells = decode(vb.u16, Uint16Array), r = vb.resolution, org = vb.origin;
-      var z0 = box.min.z, dz = Math.max(box.max.z - box.min.z, 1e-9), bands = HEIGHT_BANDS.length;
-      var bandOf = new Uint8Array(vb.count), perBand = new Array(bands).fill(0);
-      for (k = 0; k < vb.count; ++k) {
-        var zc = org[2] + (cells[6 * k + 2] + cells[6 * k + 5] / 2) * r;
-        var band = Math.min(bands - 1, Math.max(0, Math.floor((zc - z0) / dz * bands)));
-        bandOf[k] = band;
-        perBand[band]++;
-      }
-      for (var bi = 0; bi < bands; ++bi) {
-        if (perBand[bi] === 0) continue;
-        m = new Float32Array(16 * perBand[bi]);
-        var j = 0;
-        for (k = 0; k < vb.count; ++k) {
-          if (bandOf[k] !== bi) continue;
-          var c6 = 6 * k;
-          writeMatrix(m, 16 * j++, org[0] + (cells[c6] + cells[c6 + 3] / 2) * r, org[1] + (cells[c6 + 1] + cells[c6 + 4] / 2) * r,
-                      org[2] + (cells[c6 + 2] + cells[c6 + 5] / 2) * r, cells[c6 + 3] * r, cells[c6 + 4] * r,
-                      cells[c6 + 5] * r, 0);
-        }
-        instanced(unitBox, HEIGHT_BANDS[bi], m, perBand[bi]);
-      }
+      voxels = okrVoxelMap.draw(scene, ob.voxel_boxes, decode(ob.voxel_boxes.u16, Uint16Array), box.min.z, box.max.z,
+                                HEIGHT_BANDS, CUBE_BUDGET, function (matrices, count, color) {
+                                  return instanced(unitBox, color, matrices, count);
+                                }, writeMatrix);
+      stats.voxel_cubes = voxels.cubes;
+      stats.voxel_points = voxels.points ? voxels.points.geometry.attributes.position.count : 0;
     }
     obstacleCount = ob.boxes.count + ob.cylinders.count + ob.spheres.count + (ob.voxel_boxes ? ob.voxel_boxes.count : 0);
   }
   stats.obstacles = obstacleCount;
 
-  // ---- lines: the trajectory coloured by speed (screen-space width), the second trajectory, the tree
+  // ---- lines, all with one shader program (three.js's screen-space-width lines with vertex
+  // colours; each program costs a software renderer a noticeable compile): the trajectory coloured
+  // by speed, the second trajectory, the tree, the flown trail.
   var fatLines = [];
-  function fatLine(positions, colors, color, width) {
-    var g = new THREE.LineGeometry();
+  // `colors`: per-vertex RGB in [0, 1], or one hex colour for all.
+  function lineOf(positions, colors, width, options) {
+    options = options || {};
+    var g = options.segments ? new THREE.LineSegmentsGeometry() : new THREE.LineGeometry();
     g.setPositions(positions);
-    if (colors) g.setColors(colors);
-    var mat = new THREE.LineMaterial({ color: colors ? 0xffffff : color, linewidth: width,
-                                       vertexColors: colors ? THREE.VertexColors : THREE.NoColors });
-    var line = new THREE.Line2(g, mat);
+    if (typeof colors === 'number') {
+      var c = new THREE.Color(colors), all = new Float32Array(positions.length);
+      for (var i = 0; i < all.length; i += 3) { all[i] = c.r; all[i + 1] = c.g; all[i + 2] = c.b; }
+      colors = all;
+    }
+    g.setColors(colors);
+    var mat = new THREE.LineMaterial({ color: 0xffffff, linewidth: width, vertexColors: THREE.VertexColors,
+                                       transparent: options.opacity !== undefined, opacity: options.opacity === undefined ? 1 : options.opacity,
+                                       depthTest: options.depthTest !== false });
+    var line = options.segments ? new THREE.LineSegments2(g, mat) : new THREE.Line2(g, mat);
     scene.add(line);
     fatLines.push(mat);
     return line;
@@ -163,25 +161,26 @@
       for (var a = 0; a < 3; ++a) col[3 * t + a] = trajRgb[3 * t + a] / 255;
       trajPoints.push(new THREE.Vector3(pos[3 * t], pos[3 * t + 1], pos[3 * t + 2]));
     }
-    var main = fatLine(pos, col, 0, TRAJECTORY_WIDTH_PX);
+    lineOf(pos, col, TRAJECTORY_WIDTH_PX);
     // Faintly also where obstacles hide it, so that the whole path can be followed.
-    var xray = new THREE.LineMaterial({ color: 0xffffff, linewidth: TRAJECTORY_WIDTH_PX / 2, vertexColors: THREE.VertexColors,
-                                        transparent: true, opacity: XRAY_OPACITY, depthTest: false });
-    scene.add(new THREE.Line2(main.geometry, xray));
-    fatLines.push(xray);
+    lineOf(pos, col, TRAJECTORY_WIDTH_PX / 2, { opacity: XRAY_OPACITY, depthTest: false });
   }
-  if (data.second && data.second.count >= 2) fatLine(decode(data.second.f32, Float32Array), null, SECOND_COLOR, SECOND_WIDTH_PX);
-  if (data.tree && data.tree.count > 0) {
-    var tg = new THREE.BufferGeometry();
-    tg.setAttribute('position', new THREE.BufferAttribute(decode(data.tree.f32, Float32Array), 3));
-    scene.add(new THREE.LineSegments(tg, new THREE.LineBasicMaterial({ color: TREE_COLOR, transparent: true, opacity: 0.6 })));
-  }
+  if (data.second && data.second.count >= 2) lineOf(decode(data.second.f32, Float32Array), SECOND_COLOR, SECOND_WIDTH_PX);
+  if (data.tree && data.tree.count > 0)
+    lineOf(decode(data.tree.f32, Float32Array), TREE_COLOR, TREE_WIDTH_PX, { segments: true, opacity: TREE_OPACITY });
 
-  // ---- start, goal and the vehicle
+  // ---- start, goal and the vehicle: single-instance meshes, to share the obstacles' program
+  var identity = new THREE.Matrix4();
+  function single(geometry, material) {
+    var mesh = new THREE.InstancedMesh(geometry, material, 1);
+    mesh.setMatrixAt(0, identity);
+    return mesh;
+  }
+  var lambert = function (color, extra) { return new THREE.MeshLambertMaterial(Object.assign({ color: color }, extra || {})); };
   var markerRadius = Math.max(data.robot_radius || 0.3, MARKER_FRACTION * diagonal);
   [['start', START_COLOR], ['goal', GOAL_COLOR]].forEach(function (e) {
     if (!data[e[0]]) return;
-    var s = new THREE.Mesh(new THREE.SphereBufferGeometry(markerRadius, 20, 14), new THREE.MeshLambertMaterial({ color: e[1] }));
+    var s = single(new THREE.SphereBufferGeometry(markerRadius, 20, 14), lambert(e[1]));
     s.position.copy(v3(data[e[0]]));
     scene.add(s);
   });
@@ -190,23 +189,21 @@
   // enlarged in big scenes so that it stays visible; the translucent sphere is the true R.
   var R = data.robot_radius || 0.3;
   var drone = new THREE.Group(), body = new THREE.Group();
-  var dark = new THREE.MeshLambertMaterial({ color: 0x333a40 }), nose = new THREE.MeshLambertMaterial({ color: DRONE_FRONT_COLOR });
-  body.add(new THREE.Mesh(new THREE.BoxBufferGeometry(0.5 * R, 0.5 * R, 0.2 * R), dark));
+  var dark = lambert(0x333a40), nose = lambert(DRONE_FRONT_COLOR), grey = lambert(0x9aa0a6);
+  body.add(single(new THREE.BoxBufferGeometry(0.5 * R, 0.5 * R, 0.2 * R), dark));
   for (var arm = 0; arm < 4; ++arm) {
     var ang = Math.PI / 4 + arm * Math.PI / 2, front = arm === 0 || arm === 3;
-    var am = new THREE.Mesh(new THREE.BoxBufferGeometry(R, 0.12 * R, 0.08 * R), front ? nose : dark);
+    var am = single(new THREE.BoxBufferGeometry(R, 0.12 * R, 0.08 * R), front ? nose : dark);
     am.position.set(0.5 * R * Math.cos(ang), 0.5 * R * Math.sin(ang), 0);
     am.rotation.z = ang;
     body.add(am);
-    var rotor = new THREE.Mesh(new THREE.CylinderBufferGeometry(0.38 * R, 0.38 * R, 0.03 * R, 20).rotateX(Math.PI / 2),
-                               new THREE.MeshLambertMaterial({ color: front ? DRONE_FRONT_COLOR : 0x9aa0a6 }));
+    var rotor = single(new THREE.CylinderBufferGeometry(0.38 * R, 0.38 * R, 0.03 * R, 20).rotateX(Math.PI / 2), front ? nose : grey);
     rotor.position.set(R * Math.cos(ang), R * Math.sin(ang), 0.06 * R);
     body.add(rotor);
   }
   body.scale.setScalar(Math.max(1, DRONE_FRACTION * diagonal / (2 * R)));
   drone.add(body);
-  drone.add(new THREE.Mesh(new THREE.SphereBufferGeometry(R, 20, 14),
-                           new THREE.MeshLambertMaterial({ color: 0x4080ff, transparent: true, opacity: 0.18, depthWrite: false })));
+  drone.add(single(new THREE.SphereBufferGeometry(R, 20, 14), lambert(0x4080ff, { transparent: true, opacity: 0.18, depthWrite: false })));
   scene.add(drone);
 
   // Poses over time: the flight log (t, x, y, z, roll, pitch, yaw), else the planned trajectory
@@ -225,14 +222,11 @@
       poses.push({ t: traj[5 * s], p: trajPoints[s], rpy: [0, 0, yaw] });
     }
   }
-  var trail = null;
-  if (flown) {
+  var trail = null;  // the flown path up to the current time
+  if (flown && poses.length >= 2) {
     var trailPos = new Float32Array(3 * poses.length);
     poses.forEach(function (p, i) { trailPos[3 * i] = p.p.x; trailPos[3 * i + 1] = p.p.y; trailPos[3 * i + 2] = p.p.z; });
-    var trg = new THREE.BufferGeometry();
-    trg.setAttribute('position', new THREE.BufferAttribute(trailPos, 3));
-    trail = new THREE.Line(trg, new THREE.LineBasicMaterial({ color: TRAIL_COLOR }));
-    scene.add(trail);
+    trail = lineOf(trailPos, TRAIL_COLOR, TRAIL_WIDTH_PX);
   }
   function angleLerp(a, b, w) {
     var d = b - a;
@@ -249,13 +243,21 @@
     var w = span > 0 ? Math.min(1, Math.max(0, (time - a.t) / span)) : 0;
     drone.position.copy(a.p).lerp(b.p, w);
     body.rotation.set(angleLerp(a.rpy[0], b.rpy[0], w), angleLerp(a.rpy[1], b.rpy[1], w), angleLerp(a.rpy[2], b.rpy[2], w), 'ZYX');
-    if (trail) trail.geometry.setDrawRange(0, lo + 1);
+    if (trail) {
+      trail.visible = lo > 0;
+      trail.geometry.maxInstancedCount = Math.max(lo, 1);  // segments 0 .. lo - 1
+    }
   }
+
+  stats.scene_built_ms = Math.round(performance.now());  // data decoded, meshes made
 
   // ---- renderer, camera, orbit controls
   var renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   stage.insertBefore(renderer.domElement, stage.firstChild);
+  var gl = renderer.getContext(), pixel = new Uint8Array(4);
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);  // waits for the GPU process to be up
+  stats.context_ready_ms = Math.round(performance.now());
   var camera = new THREE.PerspectiveCamera(45, 1, diagonal / 2000, diagonal * 20);
   var size = box.getSize(new THREE.Vector3()), centre = box.getCenter(new THREE.Vector3());
   // Look across the longer horizontal side, from above at 50 degrees.
@@ -285,14 +287,20 @@
   function render() {
     renderer.render(scene, camera);
   }
-  function resize() {
-    var w = stage.clientWidth, h = stage.clientHeight;
-    if (w === 0 || h === 0) return;  // the tab is hidden
+  // Canvas size, camera aspect, the lines' and squares' pixel scales; the camera is re-framed
+  // until the user moves it.
+  function layout(w, h) {
     renderer.setSize(w, h);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
     fatLines.forEach(function (mat) { mat.resolution.set(w, h); });
+    if (voxels) voxels.resize(h, camera.fov);
     if (!userMoved) { fitCamera(); controls.update(); }
+  }
+  function resize() {
+    var w = stage.clientWidth, h = stage.clientHeight;
+    if (w === 0 || h === 0) return;  // the tab is hidden
+    layout(w, h);
     render();
     if (stats.first_frame_ms) publishProbe();
   }
@@ -347,18 +355,12 @@
   document.getElementById('okr-tab-2d').addEventListener('click', function () { showTab('2d'); });
 
   // ---- first frame, then where things landed on screen (for the browser test)
-  stats.scene_built_ms = Math.round(performance.now());
-  var w0 = stage.clientWidth, h0 = stage.clientHeight;
-  renderer.setSize(w0, h0);
-  camera.aspect = w0 / h0;
-  camera.updateProjectionMatrix();
-  fatLines.forEach(function (mat) { mat.resolution.set(w0, h0); });
-  fitCamera();
-  controls.update();
+  layout(stage.clientWidth, stage.clientHeight);
+  renderer.compile(scene, camera);  // the shader programs, timed apart from drawing
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+  stats.shaders_compiled_ms = Math.round(performance.now());
   var initial = /(?:^#|&)t=([0-9.]+)/.exec(location.hash);  // view.html#t=12.5 opens at 12.5 s
   showTime(initial ? Math.min(tEnd, parseFloat(initial[1])) : 0);
-  stats.render_called_ms = Math.round(performance.now());
-  var gl = renderer.getContext(), pixel = new Uint8Array(4);
   gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);  // waits until the frame is drawn
   stats.first_frame_ms = Math.round(performance.now());
 
@@ -389,13 +391,21 @@
         if (oat) probe.obstacles.push(oat);
       }
     });
+    if (voxels && voxels.points) {
+      var cloud = voxels.points.geometry.attributes.position, pstride = Math.max(1, Math.ceil(cloud.count / MAX_PROBES));
+      for (var pi = 0; pi < cloud.count; pi += pstride) {
+        var pat = onScreen(centreOf.fromBufferAttribute(cloud, pi));
+        if (pat) probe.obstacles.push(pat);
+      }
+    }
     if (poses.length && drone.visible) probe.drone = onScreen(drone.position);
     probe.time_s = currentTime;
     document.getElementById('okr-probe').textContent = JSON.stringify(probe);
     console.log('okr-probe ' + JSON.stringify(probe));  // also in the browser's log (--enable-logging)
   }
   publishProbe();
-  document.getElementById('okr-stats').textContent = obstacleCount + ' obstacles drawn, ' + trajCount + ' trajectory samples' +
+  document.getElementById('okr-stats').textContent = obstacleCount + ' obstacles drawn' +
+      (stats.voxel_points ? ' (' + stats.voxel_points + ' small voxel boxes as squares)' : '') + ', ' + trajCount + ' trajectory samples' +
       (data.tree ? ', ' + data.tree.count + ' tree edges' : '') + (flown ? ', ' + poses.length + ' flight samples' : '') +
       '; first frame after ' + stats.first_frame_ms + ' ms. Drag to orbit, right-drag to pan, wheel to zoom.';
   document.body.setAttribute('data-okr-ready', '1');

@@ -243,4 +243,30 @@ TEST(ViewerBrowser, MapResultIsDrawn) {
   expectPageDrawn(d, -1.0);
 }
 
+// The log check can fail: a page that throws and requests a URL (blocked by the page's policy) is
+// caught. The page is a real view.html with both injected before its end.
+TEST(ViewerBrowser, ErrorsAndBlockedRequestsInThePageAreCaught) {
+  std::string why;
+  const std::string chromium = findChromium(why);
+  if (chromium.empty()) {
+    if (skipAllowed()) GTEST_SKIP() << why << "; skipped because OKR_SKIP_BROWSER_TESTS=1";
+    FAIL() << why << " (set OKR_SKIP_BROWSER_TESTS=1 to skip locally)";
+  }
+  const fs::path d = tempDir("viewer_browser_errors");
+  std::ofstream(d / "result.json") << R"({"status":"exact","planner":"x","trajectory":{"segments":[
+      {"duration":1.0,"coefficients":[[0,1,0,0,0,0],[0,0,0,0,0,0],[1,0,0,0,0,0]]}]}})";
+  ASSERT_EQ(run("view " + d.string()).status, 0);
+  std::ifstream in(d / "view.html");
+  std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t end = html.rfind("</body>");
+  ASSERT_NE(end, std::string::npos);
+  // 192.0.2.1 is a documentation address (RFC 5737): never a real host.
+  html.insert(end, "<img src='http://192.0.2.1/x.png'><script>noSuchFunction();</script>");
+  std::ofstream(d / "broken.html") << html;
+  const BrowserRun b = openInBrowser(chromium, d / "broken.html", "", d);
+  EXPECT_NE(b.problems.find("noSuchFunction is not defined"), std::string::npos) << b.log;
+  EXPECT_NE(b.problems.find("192.0.2.1"), std::string::npos) << b.log;
+  EXPECT_FALSE(b.probe.is_null()) << "the viewer itself should still have drawn";
+}
+
 }  // namespace
