@@ -54,7 +54,7 @@ def open_once(chromium, page, window):
         cmd = [chromium] + FLAGS + [f"--user-data-dir={tmp}/profile", f"--window-size={window}",
                                     f"--screenshot={tmp}/shot.png", "file://" + os.path.abspath(page)]
         t0 = time.monotonic()
-        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        proc = subprocess.Popen(["timeout", "300"] + cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         last_cpu = {}
         while proc.poll() is None:
             table = process_table()
@@ -74,9 +74,9 @@ def open_once(chromium, page, window):
         wall, cpu = time.monotonic() - t0, sum(last_cpu.values())
     stats = None
     for line in log.splitlines():
-        start = line.find('"okr-probe ')
+        start = line.find('"okr-probe stats ')
         if start >= 0:
-            stats = json.loads(line[start + 11:line.rfind('", source:')])["stats"]
+            stats = json.loads(line[start + 17:line.rfind('", source:')])
     if stats is None:
         sys.exit(f"{page}: the page did not report its first frame; browser log:\n{log}")
     return stats["first_frame_ms"] / 1000.0, wall, cpu, stats.get("obstacles", 0)

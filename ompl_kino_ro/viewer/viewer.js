@@ -25,7 +25,7 @@
   var MARKER_FRACTION = 0.006;  // start/goal marker radius as a share of the scene diagonal
   var DRONE_FRACTION = 0.025;   // smallest drawn vehicle span as a share of the scene diagonal
   var FIT_MARGIN = 0.92;        // the bounds fill this share of the view's half-height / half-width
-  var MAX_PROBES = 300;
+  var MAX_PROBES = 200;  // screen points reported per kind
   // Voxel boxes drawn as cubes at most; the smaller rest as squares (voxel_map.js).
   var CUBE_BUDGET = 60000;
   // The vehicle's front arms: magenta, a hue the speed colours never take.
@@ -89,7 +89,7 @@
   }
   var unitBox = new THREE.BoxBufferGeometry(1, 1, 1);
   var unitCylinder = new THREE.CylinderBufferGeometry(1, 1, 1, 24).rotateX(Math.PI / 2);
-  var unitSphere = new THREE.SphereBufferGeometry(1, 12, 8);  // coarse: a forest has thousands
+  var unitSphere = new THREE.IcosahedronBufferGeometry(1, 1);  // 80 faces: a forest has thousands
   var obstacleCount = 0, voxels = null;
   if (data.obstacles) {
     var ob = data.obstacles, k, n, m;
@@ -284,8 +284,9 @@
   var controls = new THREE.OrbitControls(camera, renderer.domElement);
   controls.target.copy(centre);
 
+  var drawing = false;  // no frame before the first one is due (controls.update() asks for one)
   function render() {
-    renderer.render(scene, camera);
+    if (drawing) renderer.render(scene, camera);
   }
   // Canvas size, camera aspect, the lines' and squares' pixel scales; the camera is re-framed
   // until the user moves it.
@@ -360,6 +361,7 @@
   gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
   stats.shaders_compiled_ms = Math.round(performance.now());
   var initial = /(?:^#|&)t=([0-9.]+)/.exec(location.hash);  // view.html#t=12.5 opens at 12.5 s
+  drawing = true;
   showTime(initial ? Math.min(tEnd, parseFloat(initial[1])) : 0);
   gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);  // waits until the frame is drawn
   stats.first_frame_ms = Math.round(performance.now());
@@ -372,7 +374,8 @@
     function onScreen(v) {
       projected.copy(v).project(camera);
       if (projected.z < -1 || projected.z > 1 || Math.abs(projected.x) > 1 || Math.abs(projected.y) > 1) return null;
-      return [rect.left + (projected.x + 1) / 2 * rect.width, rect.top + (1 - projected.y) / 2 * rect.height];
+      var round = function (v) { return Math.round(10 * v) / 10; };  // 0.1 px
+      return [round(rect.left + (projected.x + 1) / 2 * rect.width), round(rect.top + (1 - projected.y) / 2 * rect.height)];
     }
     var probe = { canvas: [rect.left, rect.top, rect.width, rect.height],
                   background: new THREE.Color(BACKGROUND).toArray().map(function (c) { return Math.round(255 * c); }),
@@ -401,7 +404,9 @@
     if (poses.length && drone.visible) probe.drone = onScreen(drone.position);
     probe.time_s = currentTime;
     document.getElementById('okr-probe').textContent = JSON.stringify(probe);
-    console.log('okr-probe ' + JSON.stringify(probe));  // also in the browser's log (--enable-logging)
+    // Also in the browser's log (--enable-logging), one line a key: the log cuts long lines.
+    Object.keys(probe).forEach(function (key) { console.log('okr-probe ' + key + ' ' + JSON.stringify(probe[key])); });
+    console.log('okr-probe end');
   }
   publishProbe();
   document.getElementById('okr-stats').textContent = obstacleCount + ' obstacles drawn' +

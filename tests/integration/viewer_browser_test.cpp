@@ -97,12 +97,21 @@ BrowserRun openInBrowser(const std::string& chromium, const fs::path& page, cons
   b.screenshot = okr_test::readPng(png.string());
   // Console lines look like: [..:INFO:CONSOLE:12] "message", source: file:///.../view.html (12)
   std::istringstream lines(b.log);
+  json pending = json::object();
   for (std::string line; std::getline(lines, line);) {
     if (line.find(":CONSOLE") == std::string::npos) continue;
     const std::size_t tag = line.find("\"okr-probe ");
     if (tag != std::string::npos) {
-      const std::size_t start = tag + 11, end = line.rfind("\", source:");
-      b.probe = json::parse(line.substr(start, end - start));
+      // "okr-probe KEY JSON" lines, then "okr-probe end"; the last complete set counts.
+      const std::size_t key = tag + 11, space = line.find(' ', key), end = line.rfind("\", source:");
+      if (line.compare(key, 3, "end") == 0) {
+        b.probe = pending;
+        pending = json::object();
+      } else if (space != std::string::npos && end != std::string::npos && space < end) {
+        const json value = json::parse(line.substr(space + 1, end - space - 1), nullptr, false);
+        if (value.is_discarded()) b.problems += "unreadable (cut?) probe line: " + line + "\n";
+        pending[line.substr(key, space - key)] = value;
+      }
     } else if (line.find("GL Driver Message") == std::string::npos) {
       // Any other console line is an error or a warning the page should not have (the page logs
       // nothing else; Chromium's GL performance notes about readPixels are not the page's).
