@@ -1,5 +1,5 @@
 // `ompl_kino_ro fly`: flies a planned trajectory in the quadrotor simulator (docs/simulator.md) and
-// writes DIR/summary.json (CONTRACT.md keys) and the flight log DIR/flight_log.csv.
+// writes DIR/summary.json (keys in docs/cli.md and docs/simulator.md) and the flight log DIR/flight_log.csv.
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -13,8 +13,8 @@
 
 #include "command.h"
 #include "fly_trajectory_io.h"
+#include "ompl_kino_ro/scenes/scene_io.h"
 #include "ompl_kino_ro/sim/simulator.h"
-#include "ompl_kino_ro/world/scene_io.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
@@ -90,8 +90,8 @@ int runFly(const Args& a) {
   json min_clearance = nullptr;
   std::string clearance_note = "not computed: no --scene given";
   if (a.has("scene")) {
-    const world::Scene scene = world::loadOrGenerateScene(a.get("scene", ""), options.seed);
-    const auto w = world::buildWorld(scene);
+    const scenes::Scene scene = scenes::loadOrGenerateScene(a.get("scene", ""), options.seed);
+    const auto w = scenes::buildWorld(scene);
     double c = std::numeric_limits<double>::infinity();
     for (const auto& s : flight.log) c = std::min(c, w->clearanceExact(s.position));
     min_clearance = number(c);
@@ -151,14 +151,11 @@ const Registrar kRegistrar{
     {"fly",
      "fly a planned trajectory in the quadrotor simulator: summary.json + flight_log.csv",
      "--scene NAME|FILE [--trajectory RESULT.json] [options] --out DIR",
-     {{"scene", "NAME|FILE",
-       "a built-in scene (forest, cave, corridor, walls; generated with --seed) or a scene file: .json, .bt / .ot "
-       "(OctoMap), .pcd"
-       " (for the clearance; without --trajectory, planned first)"},
+     {sceneOption(" (for the clearance; without --trajectory, planned first)"),
       {"seed", "N", "seed of a built-in scene, of the plan and of the sensor noise (default 1)"},
       {"trajectory", "RESULT.json", "fly this result's trajectory (default: plan first, as plan --refine does)"},
       {"time", "S", "planning time budget when planning first, s (default 1)"},
-      {"margin", "M", "planning safety margin when planning first, in [0, 10] m (default 0)"},
+      marginOption("planning safety margin when planning first"),
       {"wind", "x,y,z", "wind velocity acting through drag, m/s (default 0,0,0)"},
       {"wind-force", "x,y,z", "constant external force, N (default 0,0,0)"},
       {"position-noise", "M", "standard deviation of the position measurement noise, m (default 0)"},

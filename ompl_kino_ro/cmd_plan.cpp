@@ -1,16 +1,16 @@
 // `ompl_kino_ro plan`: plans in a scene with kRRT* (regional optimization on unless --no-ro,
-// optionally refined) and writes DIR/result.json (CONTRACT.md; docs/result-format.md).
+// optionally refined) and writes DIR/result.json (docs/result-format.md).
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
 #include <cmath>
 #include <cstdio>
 
 #include "command.h"
-#include "ompl_kino_ro/ompl/kino_setup.h"
-#include "ompl_kino_ro/ompl/trajectory_metrics.h"
-#include "ompl_kino_ro/ompl/trajectory_path.h"
+#include "ompl_kino_ro/adapters/kino_setup.h"
+#include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/evaluation/trajectory_metrics.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
-#include "ompl_kino_ro/world/scene_io.h"
+#include "ompl_kino_ro/scenes/scene_io.h"
 #include "result_json.h"
 
 namespace ompl_kino_ro::cli {
@@ -25,20 +25,6 @@ Eigen::Vector3d positionArg(const Args& a, const std::string& key, const Eigen::
   return {t[0], t[1], t[2]};
 }
 
-}  // namespace
-
-double marginArg(const Args& a) {
-  const double m = a.getDouble("margin", 0.0);
-  if (!(m >= 0.0 && m <= adapters::SetupOptions::kMaxSafetyMarginM)) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "--margin must be in [0, %g] m", adapters::SetupOptions::kMaxSafetyMarginM);
-    throw UsageError(buf);
-  }
-  return m;
-}
-
-namespace {
-
 int runPlan(const Args& a) {
   const std::string out = a.require("out");
   const long seed = a.getInt("seed", 1);
@@ -52,9 +38,9 @@ int runPlan(const Args& a) {
   const bool ro = !a.has("no-ro"), refine = a.has("refine");
   if (!a.has("verbose")) ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
 
-  world::Scene scene;
+  scenes::Scene scene;
   try {
-    scene = world::loadOrGenerateScene(a.require("scene"), static_cast<unsigned long>(seed));
+    scene = scenes::loadOrGenerateScene(a.require("scene"), static_cast<unsigned long>(seed));
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
@@ -64,7 +50,7 @@ int runPlan(const Args& a) {
   adapters::SetupOptions options;
   options.safety_margin_m = margin;
   auto ss = adapters::makeSetup(scene, dynamics::KinoState::atRest(start), dynamics::KinoState::atRest(goal), options);
-  const std::shared_ptr<const world::World> world = margin > 0.0 ? world::buildWorld(scene) : ss->world();
+  const std::shared_ptr<const collision::World> world = margin > 0.0 ? scenes::buildWorld(scene) : ss->world();
 
   json result = {{"planner", planner_name},
                  {"seed", seed},
@@ -124,7 +110,7 @@ int runPlan(const Args& a) {
     metrics["refined"] = st.refined;
   }
   if (auto path = ss->trajectoryPath()) {
-    const adapters::TrajectoryMetrics m = adapters::computeMetrics(path->trajectory(), ss->rho(), world);
+    const evaluation::TrajectoryMetrics m = evaluation::computeMetrics(path->trajectory(), ss->rho(), world);
     metrics.update(metricsToJson(m));
     result["trajectory"] = trajectoryToJson(path->trajectory());
     if (st.refined) result["front_end_trajectory"] = trajectoryToJson(planner->frontEndTrajectory());
@@ -145,9 +131,7 @@ const Registrar kRegistrar{
     {"plan",
      "plan with kRRT* (+ regional optimization, --refine) in a scene; writes DIR/result.json",
      "--scene NAME|FILE [options] --out DIR",
-     {{"scene", "NAME|FILE",
-       "a built-in scene (forest, cave, corridor, walls; generated with --seed) or a scene file: .json, .bt / .ot "
-       "(OctoMap), .pcd"},
+     {sceneOption(),
       {"seed", "N", "seed of the scene generator and of the planner (default 1)"},
       {"planner", "NAME", "the planner: krrtstar (default)"},
       {"no-ro", "", "turn regional optimization off"},
@@ -155,7 +139,7 @@ const Registrar kRegistrar{
       {"start", "x,y,z", "start position at rest, m (default: the scene's start)"},
       {"goal", "x,y,z", "goal position at rest, m (default: the scene's goal)"},
       {"time", "SECONDS", "planning time budget, in (0, 3600] s (default 1)"},
-      {"margin", "M", "safety margin in [0, 10] m: plan with the robot radius inflated by M (default 0)"},
+      marginOption("safety margin: plan with the robot radius inflated by M"),
       {"out", "DIR", "output folder; writes DIR/result.json (required)"},
       {"verbose", "", "print OMPL's informational messages"}},
      runPlan,

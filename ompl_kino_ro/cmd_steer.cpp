@@ -21,7 +21,7 @@ int runSteer(const Args& a) {
                            triple(a, "from-acc", {0, 0, 0}));
   dynamics::KinoState to(triple(a, "to", {10, 5, 2}), triple(a, "to-vel", {2, 0, 0}), triple(a, "to-acc", {0, 0, 0}));
   dynamics::SteerOptions o;
-  o.rho = a.getDouble("rho", 50.0);
+  o.rho = a.getDouble("rho", dynamics::kDefaultRho);
   if (!(o.rho > 0)) throw UsageError("--rho must be > 0");
   const std::string v = a.get("variant", "full");
   if (v == "full")
@@ -65,7 +65,7 @@ const Registrar kRegistrar{
       {"to-vel", "x,y,z", "end velocity, m/s (default 2,0,0)"},
       {"from-acc", "x,y,z", "start acceleration, m/s^2 (default 0,0,0)"},
       {"to-acc", "x,y,z", "end acceleration, m/s^2 (default 0,0,0)"},
-      {"rho", "R", "time weight rho of the cost, > 0 (default 50)"},
+      rhoOption("time weight rho of the cost"),
       {"variant", "full|end-acc-free|start-acc-free", "which boundary accelerations are fixed (default full)"},
       {"samples", "N", "number of printed samples, in [2, 100000] (default 11)"}},
      runSteer,

@@ -11,7 +11,7 @@
 #include <iostream>
 
 #include "command.h"
-#include "ompl_kino_ro/world/scene_io.h"
+#include "ompl_kino_ro/scenes/scene_io.h"
 #include "three_js.h"
 #include "view_inputs.h"
 #include "view_page.h"
@@ -45,7 +45,7 @@ void loadScene(const Args& a, const fs::path& dir, ViewInputs& in) {
     const long seed = a.getInt("seed", in.result.value("seed", 1L));
     if (seed < 0) throw UsageError("--seed must be >= 0");
     try {
-      in.scene = world::loadOrGenerateScene(name, static_cast<unsigned long>(seed));
+      in.scene = scenes::loadOrGenerateScene(name, static_cast<unsigned long>(seed));
     } catch (const std::exception& e) {
       throw UsageError(std::string("--scene: ") + e.what());
     }
@@ -56,7 +56,7 @@ void loadScene(const Args& a, const fs::path& dir, ViewInputs& in) {
   const fs::path p = dir / "scene.json";
   if (!isFile(p)) return;
   try {
-    in.scene = world::loadSceneJson(p.string());
+    in.scene = scenes::loadSceneJson(p.string());
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }

@@ -187,14 +187,6 @@ std::vector<double> Args::getTriple(const std::string& key) const {
   return out;
 }
 
-void Args::rejectUnknown(const std::vector<std::string>& known) const {
-  for (const auto& [k, v] : values_) {
-    bool ok = false;
-    for (const auto& n : known) ok = ok || n == k;
-    if (!ok) throw UsageError("unknown option --" + k + optionHint(k, known));
-  }
-}
-
 std::string usage(const Command& c) {
   std::ostringstream out;
   std::istringstream forms(c.synopsis);

@@ -1,9 +1,9 @@
 #pragma once
 // The `ompl_kino_ro` command-line tool: one file per subcommand, each registering itself here
-// with its options declared once (docs/cli.md). The declaration drives both the parser (which
-// options exist, which take a value) and `--help`. Exit status 0 when the command ran (also for
-// `--help` and `--version`); 2 with a one-line message on stderr for a usage error or an invalid
-// input.
+// with its options declared once. The declaration drives both the parser (which options exist,
+// which take a value) and `--help`. Names and behaviour are a stable interface, documented in
+// docs/cli.md. Exit status 0 when the command ran (also for `--help` and `--version`); 2 with a
+// one-line message on stderr for a usage error or an invalid input.
 
 #include <functional>
 #include <map>
@@ -41,8 +41,6 @@ class Args {
   /// "x,y,z" -> three finite numbers.
   std::vector<double> getTriple(const std::string& key) const;
   const std::vector<std::string>& positionals() const { return positionals_; }
-  /// Throws UsageError naming any key not in `known`.
-  void rejectUnknown(const std::vector<std::string>& known) const;
 
  private:
   std::map<std::string, std::vector<std::string>> values_;
@@ -67,8 +65,17 @@ std::string toolUsage();
 /// The whole tool: `ompl_kino_ro [--help|--version] | <command> [options]`; returns the exit status.
 int dispatch(int argc, char** argv);
 
-/// `--margin M` (plan, fly): the planning safety margin in metres, default 0; a UsageError unless
-/// M is a finite number in [0, adapters::SetupOptions::kMaxSafetyMarginM]. Defined in cmd_plan.cpp.
+// Options several subcommands declare, once (shared_options.cpp).
+/// `v` as printf's "%g" (defaults and ranges in help texts).
+std::string numberText(double v);
+/// `--scene NAME|FILE`: a built-in scene or a scene file; `extra` is appended to the help.
+Option sceneOption(const std::string& extra = "");
+/// `--margin M`, in [0, adapters::SetupOptions::kMaxSafetyMarginM] m, default 0; `what` it does.
+Option marginOption(const std::string& what);
+/// `--rho R`, > 0, default dynamics::kDefaultRho; `what` it weighs.
+Option rhoOption(const std::string& what);
+/// The value of `--margin` (default 0); a UsageError unless it is a finite number in the range of
+/// marginOption.
 double marginArg(const Args& a);
 
 /// Registers a subcommand at static-initialisation time: `static Registrar r{{...}};`.

@@ -1,6 +1,6 @@
 #include "fly_trajectory_io.h"
 
-#include "../src/world/file_open_error.h"  // header-only: the loaders' wording of file errors
+#include "../src/scenes/file_open_error.h"  // header-only: the loaders' wording of file errors
 
 #include <cmath>
 #include <fstream>
@@ -75,8 +75,8 @@ core::PiecewiseTrajectory trajectoryFromJson(const json& doc, double max_gap_m) 
 
 core::PiecewiseTrajectory readTrajectoryFile(const std::string& path, double max_gap_m) {
   std::ifstream in(path);
-  if (!in || world::detail::isFolder(path))
-    throw std::invalid_argument("trajectory file " + world::detail::fileOpenError(path));
+  if (!in || scenes::detail::isFolder(path))
+    throw std::invalid_argument("trajectory file " + scenes::detail::fileOpenError(path));
   json doc;
   try {
     doc = json::parse(in);

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "../src/world/file_open_error.h"  // header-only: the loaders' wording of file errors
+#include "../src/scenes/file_open_error.h"  // header-only: the loaders' wording of file errors
 
 namespace ompl_kino_ro::cli {
 
@@ -27,7 +27,7 @@ json trajectoryToJson(const core::PiecewiseTrajectory& t) {
   return {{"segments", segs}};
 }
 
-json metricsToJson(const adapters::TrajectoryMetrics& m) {
+json metricsToJson(const evaluation::TrajectoryMetrics& m) {
   return {{"cost", m.cost},         {"cost_over_rho", m.cost_over_rho}, {"duration_s", m.duration_s},
           {"length_m", m.length_m}, {"jerk_integral", m.jerk_integral}, {"max_speed", m.max_speed},
           {"max_acc", m.max_acc},   {"max_jerk", m.max_jerk},           {"min_clearance_m", m.min_clearance_m}};
@@ -43,7 +43,7 @@ void writeResult(const std::string& dir, const json& result) {
   if (ec) throw std::runtime_error(dir + ": cannot create the output folder (" + ec.message() + ")");
   const std::string path = (std::filesystem::path(dir) / "result.json").string();
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(world::detail::fileWriteError(path));
+  if (!out) throw std::runtime_error(scenes::detail::fileWriteError(path));
   out << result.dump(2) << "\n";
   if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
 }

@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "../src/world/file_open_error.h"  // header-only: the loaders' wording of file errors
+#include "../src/scenes/file_open_error.h"  // header-only: the loaders' wording of file errors
 #include "command.h"
 #include "fly_trajectory_io.h"
 
@@ -16,7 +16,7 @@ using nlohmann::json;
 
 json readJsonFile(const fs::path& path) {
   std::ifstream in(path);
-  if (!in || world::detail::isFolder(path.string())) throw UsageError(world::detail::fileOpenError(path.string()));
+  if (!in || scenes::detail::isFolder(path.string())) throw UsageError(scenes::detail::fileOpenError(path.string()));
   try {
     return json::parse(in);
   } catch (const std::exception& e) {
@@ -80,8 +80,8 @@ std::vector<std::array<Eigen::Vector3d, 2>> resultTree(const json& result, const
 
 std::vector<FlightPose> readFlightLog(const fs::path& path) {
   std::ifstream in(path);
-  if (!in || world::detail::isFolder(path.string()))
-    throw UsageError("flight log " + world::detail::fileOpenError(path.string()));
+  if (!in || scenes::detail::isFolder(path.string()))
+    throw UsageError("flight log " + scenes::detail::fileOpenError(path.string()));
   std::string line;
   if (!std::getline(in, line)) throw UsageError(path.string() + ": empty flight log (no header line)");
   std::vector<std::string> header;

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
-#include "ompl_kino_ro/world/scene.h"
+#include "ompl_kino_ro/scenes/scene.h"
 
 namespace ompl_kino_ro::cli {
 
@@ -32,7 +32,7 @@ struct FlightPose {
 struct ViewInputs {
   std::filesystem::path result_path;
   nlohmann::json result;
-  std::optional<world::Scene> scene;
+  std::optional<scenes::Scene> scene;
   std::string scene_source;                  ///< where the scene came from (for the page)
   std::vector<TrajectorySample> trajectory;  ///< the result's trajectory (empty if it has none)
   std::vector<TrajectorySample> second;      ///< the front-end (refined plan) or input (refine) trajectory

@@ -10,8 +10,8 @@
 namespace ompl_kino_ro::cli {
 namespace {
 
+using collision::Obstacle;
 using nlohmann::json;
-using world::Obstacle;
 
 /// A lattice coordinate must be this close to an integer (in voxels) to count as one.
 constexpr double kLatticeTolerance = 1e-4;
@@ -38,7 +38,7 @@ bool onLattice(const Obstacle& o, double res, std::array<long, 6>& cell) {
   return true;
 }
 
-json obstaclesData(const world::Scene& scene) {
+json obstaclesData(const scenes::Scene& scene) {
   std::vector<float> boxes, cylinders, spheres;
   std::vector<std::array<long, 6>> cells;
   std::vector<const Obstacle*> lattice_boxes, free_boxes;

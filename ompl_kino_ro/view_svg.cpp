@@ -11,7 +11,7 @@
 namespace ompl_kino_ro::cli {
 namespace {
 
-using world::Obstacle;
+using collision::Obstacle;
 
 constexpr double kTopWidthPx = 360.0, kSideWidthPx = 700.0;
 constexpr double kMarkerRadiusPx = 5.0, kTrajectoryStrokePx = 2.0;
@@ -88,7 +88,7 @@ void drawObstacle(std::ostringstream& o, const Obstacle& ob, const Frame& f, boo
 
 }  // namespace
 
-std::string svgView(const world::Scene& scene, const std::vector<TrajectorySample>& trajectory,
+std::string svgView(const scenes::Scene& scene, const std::vector<TrajectorySample>& trajectory,
                     const Eigen::Vector3d* start, const Eigen::Vector3d* goal, bool top, double vmax) {
   const Eigen::Vector3d& lo = scene.bounds.min;
   const Eigen::Vector3d& hi = scene.bounds.max;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ompl_kino_ro/world/scene.h"
+#include "ompl_kino_ro/scenes/scene.h"
 #include "view_inputs.h"
 
 namespace ompl_kino_ro::cli {
@@ -18,7 +18,7 @@ constexpr std::size_t kMaxSvgObstacles = 4000;
 /// One <svg> element. Top view: obstacles entirely above or below the bounds' heights (a floor or
 /// ceiling slab) are left out, as they would cover the whole map; the others are shaded by height.
 /// The side view draws obstacles faint. `vmax` is the top of the speed colour scale (m/s).
-std::string svgView(const world::Scene& scene, const std::vector<TrajectorySample>& trajectory,
+std::string svgView(const scenes::Scene& scene, const std::vector<TrajectorySample>& trajectory,
                     const Eigen::Vector3d* start, const Eigen::Vector3d* goal, bool top, double vmax);
 
 }  // namespace ompl_kino_ro::cli

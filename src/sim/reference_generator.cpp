@@ -17,7 +17,7 @@ FlatReference sampleTrajectory(const core::PiecewiseTrajectory& traj, double t) 
   FlatReference r;
   const double T = traj.duration();
   if (t >= T) {
-    r.position = traj.position(T);  // HOVER at the end (notes §12.4); v, a, j stay 0
+    r.position = traj.position(T);  // hover at the end (docs/reference.md §12.4); v, a, j stay 0
     return r;
   }
   t = std::max(t, 0.0);
@@ -35,7 +35,8 @@ ReferenceGenerator::ReferenceGenerator(const core::PiecewiseTrajectory& traj, co
 }
 
 double ReferenceGenerator::lookAheadHeading(double t, double fallback) const {
-  // Notes §12.4: Δ = min(1/|v|, remaining − 0.02 s), here also <= max_lookahead; ψ* = atan2 of p(t + Δ) − p(t).
+  // docs/reference.md §12.4: Δ = min(1/|v|, remaining − 0.02 s), here also <= max_lookahead;
+  // ψ* = atan2 of p(t + Δ) − p(t).
   const double remaining = traj_.duration() - t - options_.end_margin_s;
   const double speed = traj_.velocity(std::max(t, 0.0)).norm();
   const double dt = std::min(

@@ -63,7 +63,7 @@ TEST(CliHelp, ToolHelpListsEverySubcommandAndExitsZero) {
     EXPECT_EQ(r.output.rfind("usage: ompl_kino_ro <command>", 0), 0u) << r.output;
   }
   const auto names = listedCommands();
-  for (const char* required : {"scene", "plan", "refine", "fly", "bench", "view", "steer"})
+  for (const char* required : {"scene", "plan", "refine", "fly", "bench", "view", "steer", "params"})
     EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required << " missing from --help";
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Back-end baseline "Base 1" (paper §IV-D, Table II): TGK-Planner's "homotopy cost" refinement —
 // the same free-junction QP with smoothness and resemblance only, no obstacle information
-// (notes §8.4). Weights (λs, λr) = (100 - w, w) for w = w_first, w_first + w_step, ... < 100: the
+//. Weights (λs, λr) = (100 - w, w) for w = w_first, w_first + w_step, ... < 100: the
 // first (smoothest) collision-free iterate is taken, durations enlarged with fixed boundary states
 // if it is over the limits. w = 100 would reproduce the input exactly (λs = 0), which is the
 // failure fallback, not a refinement, so the sweep stops before it.
@@ -12,35 +12,42 @@
 
 #include <memory>
 
+#include "ompl_kino_ro/collision/trajectory_checker.h"
+#include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 #include "ompl_kino_ro/optimization/refine_result.h"
-#include "ompl_kino_ro/world/trajectory_checker.h"
-#include "ompl_kino_ro/world/world.h"
+#include "ompl_kino_ro/optimization/solve_loop_options.h"
+#include "ompl_kino_ro/optimization/trajectory_refiner.h"
 
 namespace ompl_kino_ro::optimization {
 
 struct Base1Options {
-  double w_first = 90.0;  ///< first resemblance weight of the sweep (notes §8.4: 90)
-  double w_step = 1.0;    ///< sweep step (notes §8.4: 1): 10 QPs before enlargements
-  /// Also try w = 100 last, as the reference does (notes §8.4: w = 90 … 100). With λs = 0 that QP
+  double w_first = 90.0;  ///< first resemblance weight of the sweep
+  double w_step = 1.0;    ///< sweep step: 10 QPs before enlargements
+  /// Also try w = 100 last, as the reference does. With λs = 0 that QP
   /// reproduces the input, so a feasible input then always "succeeds" unchanged: the paper's Base 1
   /// success rates count these. Off by default (a refinement that changes nothing is a failure
   /// here); `ompl_kino_ro bench` turns it on to compare with the paper's table.
   bool include_identity = false;
-  double enlarge_factor = 1.0 / 0.9;
-  int max_enlargements = 8;
+  /// Time enlargement of the first collision-free iterate (loop.max_iterations is not used: each
+  /// weight gets one solve, then at most loop.max_enlargements enlargement re-solves).
+  SolveLoopOptions loop;
+
+  /// Throws std::invalid_argument unless 0 < w_first < 100, w_step > 0 and the loop is valid.
+  void validate() const;
 };
 
-class Base1Refiner {
+class Base1Refiner : public TrajectoryRefiner {
  public:
-  Base1Refiner(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits, double rho,
+  Base1Refiner(std::shared_ptr<const collision::World> world, const dynamics::DynamicLimits& limits, double rho,
                const Base1Options& options = {});
-  RefineResult refine(const core::PiecewiseTrajectory& front_end) const;
+  RefineResult refine(const core::PiecewiseTrajectory& front_end) const override;
+  std::string name() const override;
   const Base1Options& options() const { return options_; }
 
  private:
-  std::shared_ptr<const world::World> world_;
-  world::TrajectoryChecker checker_;
+  std::shared_ptr<const collision::World> world_;
+  collision::TrajectoryChecker checker_;
   dynamics::DynamicLimits limits_;
   Base1Options options_;
 };
