@@ -104,7 +104,7 @@ TEST(CliHelp, MisspelledOptionsAndCommandsGetASuggestion) {
   const CliRun cmd = run("plna");
   EXPECT_EQ(cmd.status, 2);
   EXPECT_NE(cmd.output.find("did you mean plan?"), std::string::npos) << cmd.output;
-  EXPECT_NE(cmd.output.find("commands: bench, fly, plan"), std::string::npos) << cmd.output;
+  EXPECT_NE(cmd.output.find("commands: bench, fly, params, plan"), std::string::npos) << cmd.output;
   const CliRun flag = run("plan --refine=yes --scene forest --out /tmp/x");
   EXPECT_EQ(flag.status, 2);
   EXPECT_NE(flag.output.find("--refine is a flag and takes no value"), std::string::npos) << flag.output;

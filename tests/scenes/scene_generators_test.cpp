@@ -49,7 +49,8 @@ TEST(SceneGenerators, StartAndGoalAreFreeInTheWorld) {
     }
 }
 
-TEST(SceneGenerators, ForestMatchesTheNotes) {
+// The forest of docs/reference.md §10.1: square pillars of side 0.4 .. 2 m, rings as spheres.
+TEST(SceneGenerators, ForestMatchesTheReference) {
   const Scene s = makeScene("forest", 3);
   int boxes = 0, spheres = 0;
   for (const auto& o : s.obstacles) {

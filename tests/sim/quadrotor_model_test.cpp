@@ -24,7 +24,7 @@ double orthonormalityError(const Eigen::Matrix3d& r) {
   return (r.transpose() * r - Eigen::Matrix3d::Identity()).norm() + std::abs(r.determinant() - 1.0);
 }
 
-TEST(QuadrotorModel, DerivedNumbersMatchTheNotes) {
+TEST(QuadrotorModel, DerivedNumbersMatchTheReference) {
   const QuadrotorParams p;
   EXPECT_NEAR(p.hoverRpm(), 16359.0, 2.0);  // docs/reference.md §12.1
   EXPECT_NEAR(p.maxThrust(), 44.0, 0.1);
