@@ -1,11 +1,10 @@
 #include "three_js.h"
 
-#include <algorithm>
-#include <cctype>
 #include <fstream>
 #include <sstream>
 
 #include "command.h"
+#include "html_script_text.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
@@ -56,10 +55,7 @@ std::optional<ThreeJs> loadThreeJs(const std::filesystem::path& dir, std::string
     }
     std::ostringstream text;
     text << in.rdbuf();
-    // Inlined into <script>: the text must not close the element early.
-    std::string lower = text.str();
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (lower.find("</script") != std::string::npos)
+    if (closesScriptElement(text.str()))
       throw UsageError(p.string() + ": contains '</script', cannot be inlined into the page");
     out.scripts.push_back(text.str());
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "html_script_text.h"
 #include "view_colors.h"
 #include "view_scene_data.h"
 #include "view_svg.h"
@@ -121,11 +122,13 @@ std::string viewerPage(const ViewInputs& in, const std::optional<ThreeJs>& three
   }
   html << "</section>\n";
 
-  // Tab 2-D.
-  html << "<section class='okr-tab' id='okr-2d'" << (three ? " hidden" : "") << ">";
+  // Tab 2-D. Behind the 3-D tab its markup (two SVG drawings of every obstacle: about 10 000
+  // elements for a forest) waits as inert text that viewer.js turns into elements when the tab is
+  // first shown, so that parsing it does not delay the 3-D view's first frame.
+  std::ostringstream views;
   if (!three)
-    html << "<p class='okr-note'>3-D view left out: " << escapeHtml(three_missing)
-         << " not found (install Debian's libjs-three, or give view --three-js DIR).</p>";
+    views << "<p class='okr-note'>3-D view left out: " << escapeHtml(three_missing)
+          << " not found (install Debian's libjs-three, or give view --three-js DIR).</p>";
   if (in.scene) {
     auto point = [&](const char* key) {
       const json& p = data[key];
@@ -135,14 +138,19 @@ std::string viewerPage(const ViewInputs& in, const std::optional<ThreeJs>& three
     const Eigen::Vector3d g = data.contains("goal") ? point("goal") : Eigen::Vector3d::Zero();
     const Eigen::Vector3d* start = data.contains("start") ? &s : nullptr;
     const Eigen::Vector3d* goal = data.contains("goal") ? &g : nullptr;
-    html << "<p>Scene " << escapeHtml(in.scene->name) << " (seed " << in.scene->seed << ", from "
-         << escapeHtml(in.scene_source) << "). Trajectory coloured by speed: blue at rest, red " << number(vmax)
-         << " m/s.</p><div class='okr-views'>" << svgView(*in.scene, in.trajectory, start, goal, true, vmax)
-         << svgView(*in.scene, in.trajectory, start, goal, false, vmax) << "</div>";
+    views << "<p>Scene " << escapeHtml(in.scene->name) << " (seed " << in.scene->seed << ", from "
+          << escapeHtml(in.scene_source) << "). Trajectory coloured by speed: blue at rest, red " << number(vmax)
+          << " m/s.</p><div class='okr-views'>" << svgView(*in.scene, in.trajectory, start, goal, true, vmax)
+          << svgView(*in.scene, in.trajectory, start, goal, false, vmax) << "</div>";
   } else {
-    html << "<p>No scene.json next to result.json (give --scene NAME|FILE): obstacles not drawn.</p>";
+    views << "<p>No scene.json next to result.json (give --scene NAME|FILE): obstacles not drawn.</p>";
   }
-  html << "</section>\n<div class='okr-tables'>";
+  const std::string markup = views.str();
+  const bool deferred = three && !closesScriptElement(markup);
+  html << "<section class='okr-tab' id='okr-2d'" << (three ? " hidden" : "") << ">" << (deferred ? "" : markup)
+       << "</section>\n";
+  if (deferred) html << "<script type='text/html' id='okr-2d-markup'>" << markup << "</script>\n";
+  html << "<div class='okr-tables'>";
   if (r.contains("metrics") && r["metrics"].is_object()) html << metricsTable(r["metrics"], "Metrics");
   if (in.flight_summary && in.flight_summary->is_object()) html << metricsTable(*in.flight_summary, "Flight");
   html << "</div>\n";
@@ -153,7 +161,8 @@ std::string viewerPage(const ViewInputs& in, const std::optional<ThreeJs>& three
     // The vendor scripts, the licence notice at their head.
     html << "<script data-vendor='three.js'>/*!\n" << three->notice << "\n*/\n";
     for (const auto& s : three->scripts) html << s << "\n;\n";
-    html << "</script>\n<script>" << assets::kVoxelMapJs << "</script>\n<script>" << assets::kViewerJs << "</script>\n";
+    html << "</script>\n<script>" << assets::kShadedMaterialJs << "</script>\n<script>" << assets::kVoxelMapJs
+         << "</script>\n<script>" << assets::kViewerJs << "</script>\n";
     html << "<details class='okr-tables'><summary>Licence of the inlined three.js</summary><pre>"
          << escapeHtml(three->notice) << "</pre></details>\n";
   }

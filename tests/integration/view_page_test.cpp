@@ -133,6 +133,29 @@ TEST(ViewPage, ABuiltInSceneIsGeneratedWithTheResultsSeed) {
   EXPECT_NE(readText(d / "view.html").find("scene walls (seed 7,"), std::string::npos);
 }
 
+// Behind the 3-D tab, the 2-D views wait as inert text (a script element the browser does not run
+// or parse as markup); the 2-D section itself is empty until shown.
+TEST(ViewPage, TheTwoDViewsBehindTheThreeDTabAreInertText) {
+  const fs::path d = tempDir("view_deferred_2d");
+  writeSmallResult(d);
+  writeSmallScene(d);
+  ASSERT_EQ(run("view " + d.string()).status, 0);
+  const std::string html = readText(d / "view.html");
+  ASSERT_NE(html.find("okr-data"), std::string::npos) << "no 3-D tab (libjs-three installed?)";
+  EXPECT_NE(html.find("<section class='okr-tab' id='okr-2d' hidden></section>"), std::string::npos);
+  const std::string tag = "<script type='text/html' id='okr-2d-markup'>";
+  const std::size_t a = html.find(tag);
+  ASSERT_NE(a, std::string::npos);
+  const std::size_t b = html.find("</script>", a);
+  const std::string markup = html.substr(a + tag.size(), b - a - tag.size());
+  std::size_t svgs = 0;
+  for (std::size_t i = markup.find("<svg"); i != std::string::npos; i = markup.find("<svg", i + 1)) ++svgs;
+  EXPECT_EQ(svgs, 2u);  // top and side views, whole
+  EXPECT_NE(markup.rfind("</svg></div>"), std::string::npos);
+  // No SVG markup outside it: the browser builds no SVG element before the 3-D view.
+  EXPECT_EQ(html.find("<svg"), a + tag.size() + markup.find("<svg"));
+}
+
 TEST(ViewPage, WithoutThreeJsThePageKeepsTheTwoDViewsAndSaysWhy) {
   const fs::path d = tempDir("view_no_three");
   writeSmallResult(d);
