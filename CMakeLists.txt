@@ -76,8 +76,8 @@ target_link_libraries(ompl_kino_ro_cli PRIVATE ompl_kino_ro nlohmann_json::nlohm
 target_compile_definitions(ompl_kino_ro_cli PRIVATE OKR_VERSION="${PROJECT_VERSION}")
 okr_apply_warnings(ompl_kino_ro_cli)
 # The viewer page's own script and style (ompl_kino_ro/viewer/), compiled into the tool.
-set(_viewer_assets capture_errors.js shaded_material.js voxel_map.js viewer.js viewer.css)
-set(_viewer_asset_names kCaptureErrorsJs kShadedMaterialJs kVoxelMapJs kViewerJs kViewerCss)
+set(_viewer_assets capture_errors.js voxel_map.js viewer.js viewer.css)
+set(_viewer_asset_names kCaptureErrorsJs kVoxelMapJs kViewerJs kViewerCss)
 list(TRANSFORM _viewer_assets PREPEND ${PROJECT_SOURCE_DIR}/ompl_kino_ro/viewer/)
 set(_viewer_assets_cpp ${PROJECT_BINARY_DIR}/generated/viewer_assets.cpp)
 string(REPLACE ";" "|" _files_arg "${_viewer_assets}")

@@ -161,8 +161,7 @@ std::string viewerPage(const ViewInputs& in, const std::optional<ThreeJs>& three
     // The vendor scripts, the licence notice at their head.
     html << "<script data-vendor='three.js'>/*!\n" << three->notice << "\n*/\n";
     for (const auto& s : three->scripts) html << s << "\n;\n";
-    html << "</script>\n<script>" << assets::kShadedMaterialJs << "</script>\n<script>" << assets::kVoxelMapJs
-         << "</script>\n<script>" << assets::kViewerJs << "</script>\n";
+    html << "</script>\n<script>" << assets::kVoxelMapJs << "</script>\n<script>" << assets::kViewerJs << "</script>\n";
     html << "<details class='okr-tables'><summary>Licence of the inlined three.js</summary><pre>"
          << escapeHtml(three->notice) << "</pre></details>\n";
   }

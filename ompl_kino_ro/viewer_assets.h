@@ -4,10 +4,9 @@
 
 namespace ompl_kino_ro::cli::assets {
 
-extern const char* const kCaptureErrorsJs;   ///< viewer/capture_errors.js: the page's first script
-extern const char* const kShadedMaterialJs;  ///< viewer/shaded_material.js: the meshes' material, for viewer.js
-extern const char* const kVoxelMapJs;        ///< viewer/voxel_map.js: a voxel map's boxes, for viewer.js
-extern const char* const kViewerJs;          ///< viewer/viewer.js: the 3-D tab
-extern const char* const kViewerCss;         ///< viewer/viewer.css
+extern const char* const kCaptureErrorsJs;  ///< viewer/capture_errors.js: the page's first script
+extern const char* const kVoxelMapJs;       ///< viewer/voxel_map.js: a voxel map's boxes, for viewer.js
+extern const char* const kViewerJs;         ///< viewer/viewer.js: the 3-D tab
+extern const char* const kViewerCss;        ///< viewer/viewer.css
 
 }  // namespace ompl_kino_ro::cli::assets

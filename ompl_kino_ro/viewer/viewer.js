@@ -46,7 +46,12 @@
   THREE.Object3D.DefaultUp.set(0, 0, 1);
   var scene = new THREE.Scene();
   scene.background = new THREE.Color(BACKGROUND);
-  // No light objects: the meshes' one material (shaded_material.js) carries its sky and sun.
+  var hemi = new THREE.HemisphereLight(0xffffff, 0x707070, 0.75);
+  hemi.position.set(0, 0, 1);
+  scene.add(hemi);
+  var sun = new THREE.DirectionalLight(0xffffff, 0.55);
+  sun.position.set(-0.4, -0.7, 1.0);
+  scene.add(sun);
 
   // ---- the scene's extent: its bounds, else the trajectory's
   var box = new THREE.Box3();
@@ -66,7 +71,7 @@
   // Each mesh gets its own copy of the geometry: three.js r111 does not re-bind the instance
   // matrices between two draws that share a geometry and a shader program.
   function instanced(geometry, color, matrices, count) {
-    var mesh = new THREE.InstancedMesh(geometry.clone(), okrShadedMaterial(color), count);
+    var mesh = new THREE.InstancedMesh(geometry.clone(), new THREE.MeshLambertMaterial({ color: color }), count);
     mesh.instanceMatrix.array.set(matrices.subarray(0, 16 * count));
     mesh.instanceMatrix.needsUpdate = true;
     mesh.frustumCulled = false;  // the bounding sphere is the unit shape's, not the instances'
@@ -165,18 +170,17 @@
     lineOf(decode(data.tree.f32, Float32Array), TREE_COLOR, TREE_WIDTH_PX, { segments: true, opacity: TREE_OPACITY });
 
   // ---- start, goal and the vehicle: single-instance meshes, to share the obstacles' program
-  // (a program serves either instanced or plain meshes, not both)
   var identity = new THREE.Matrix4();
   function single(geometry, material) {
     var mesh = new THREE.InstancedMesh(geometry, material, 1);
     mesh.setMatrixAt(0, identity);
     return mesh;
   }
-  var shaded = okrShadedMaterial;
+  var lambert = function (color, extra) { return new THREE.MeshLambertMaterial(Object.assign({ color: color }, extra || {})); };
   var markerRadius = Math.max(data.robot_radius || 0.3, MARKER_FRACTION * diagonal);
   [['start', START_COLOR], ['goal', GOAL_COLOR]].forEach(function (e) {
     if (!data[e[0]]) return;
-    var s = single(new THREE.SphereBufferGeometry(markerRadius, 20, 14), shaded(e[1]));
+    var s = single(new THREE.SphereBufferGeometry(markerRadius, 20, 14), lambert(e[1]));
     s.position.copy(v3(data[e[0]]));
     scene.add(s);
   });
@@ -185,7 +189,7 @@
   // enlarged in big scenes so that it stays visible; the translucent sphere is the true R.
   var R = data.robot_radius || 0.3;
   var drone = new THREE.Group(), body = new THREE.Group();
-  var dark = shaded(0x333a40), nose = shaded(DRONE_FRONT_COLOR), grey = shaded(0x9aa0a6);
+  var dark = lambert(0x333a40), nose = lambert(DRONE_FRONT_COLOR), grey = lambert(0x9aa0a6);
   body.add(single(new THREE.BoxBufferGeometry(0.5 * R, 0.5 * R, 0.2 * R), dark));
   for (var arm = 0; arm < 4; ++arm) {
     var ang = Math.PI / 4 + arm * Math.PI / 2, front = arm === 0 || arm === 3;
@@ -199,7 +203,7 @@
   }
   body.scale.setScalar(Math.max(1, DRONE_FRACTION * diagonal / (2 * R)));
   drone.add(body);
-  drone.add(single(new THREE.SphereBufferGeometry(R, 20, 14), shaded(0x4080ff, { opacity: 0.18 })));
+  drone.add(single(new THREE.SphereBufferGeometry(R, 20, 14), lambert(0x4080ff, { transparent: true, opacity: 0.18, depthWrite: false })));
   scene.add(drone);
 
   // Poses over time: the flight log (t, x, y, z, roll, pitch, yaw), else the planned trajectory
