@@ -29,6 +29,9 @@ foreach(_src ${_srcs})
   okr_link_layers(eval_${_name} ${_layer})
   okr_link_layers(eval_${_name} scenes)
   target_link_libraries(eval_${_name} PRIVATE nlohmann_json::nlohmann_json)
+  if(_name STREQUAL "scenes_scan_like_map")
+    target_link_libraries(eval_${_name} PRIVATE octomap)  # writes the OctoMap file it generates
+  endif()
   okr_apply_warnings(eval_${_name})
 endforeach()
 

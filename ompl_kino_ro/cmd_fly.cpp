@@ -104,9 +104,6 @@ sim::SimOptions simOptions(const Args& a) {
 }
 
 int runFly(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "wind", "wind-force", "gusts", "trajectory", "time", "margin", "out",
-                   "position-noise", "velocity-noise", "log-rate", "settle", "controller", "yaw", "drag-compensation",
-                   "no-rate-feedforward"});
   const fs::path out = a.require("out");
   sim::SimOptions options = simOptions(a);
   const double margin = marginArg(a);
@@ -129,7 +126,7 @@ int runFly(const Args& a) {
     std::vector<char*> argv;
     for (auto& w : words) argv.push_back(w.data());
     const Command& plan = registry().at("plan");
-    const int rc = plan.run(Args(static_cast<int>(argv.size()), argv.data(), plan.boolean_flags));
+    const int rc = plan.run(Args(static_cast<int>(argv.size()), argv.data(), plan.options));
     if (rc != 0) return rc;
     traj_path = (plan_dir / "result.json").string();
   }
@@ -222,10 +219,34 @@ int runFly(const Args& a) {
   return 0;
 }
 
-const Registrar kRegistrar{{"fly",
-                            "fly a planned trajectory in the quadrotor simulator: summary.json + flight_log.csv",
-                            {"drag-compensation", "no-rate-feedforward"},
-                            runFly}};
+const Registrar kRegistrar{
+    {"fly",
+     "fly a planned trajectory in the quadrotor simulator: summary.json + flight_log.csv",
+     "--scene NAME|FILE [--trajectory RESULT.json] [options] --out DIR",
+     {sceneOption(" (for the clearance; without --trajectory, planned first)"),
+      {"seed", "N", "seed of a built-in scene, of the plan and of the sensor noise (default 1)"},
+      {"trajectory", "RESULT.json", "fly this result's trajectory (default: plan first, as plan --refine does)"},
+      {"time", "S", "planning time budget when planning first, s (default 1)"},
+      marginOption("planning safety margin when planning first"),
+      {"controller", "full|no-feedforward|authors",
+       "full: flatness feed-forward, motor-lag compensation, disturbance observer; no-feedforward: the same "
+       "without feed-forward; authors: the authors' controller (default full)"},
+      {"yaw", "velocity|trajectory|RAD",
+       "heading along the velocity, the file's yaw polynomials, or fixed at RAD rad (default: trajectory if the "
+       "file has yaw, else velocity)"},
+      {"wind", "x,y,z", "wind velocity acting through drag, m/s (default 0,0,0)"},
+      {"gusts", "STD", "turbulence on top of the wind, m/s per axis, correlated over 2 s, >= 0 (default 0)"},
+      {"wind-force", "x,y,z", "constant external force, N (default 0,0,0)"},
+      {"position-noise", "M", "standard deviation of the position measurement noise, m (default 0)"},
+      {"velocity-noise", "M", "standard deviation of the velocity measurement noise, m/s (default 0)"},
+      {"log-rate", "HZ", "flight-log rate, in (0, 200] Hz (default 200)"},
+      {"settle", "S", "hover time after the trajectory ends, in [0, 60] s (default 1)"},
+      {"drag-compensation", "", "feed the drag model forward (on by default; kept for old command lines)"},
+      {"no-rate-feedforward", "", "turn the body-rate feedforward off"},
+      {"out", "DIR", "output folder; writes DIR/summary.json and DIR/flight_log.csv (required)"}},
+     runFly,
+     "Without --trajectory, plans first exactly as `plan --scene S --seed N --refine --time S [--margin M] --out "
+     "DIR/plan` does, then flies that result. docs/simulator.md describes the model and the controller."}};
 
 }  // namespace
 }  // namespace ompl_kino_ro::cli

@@ -11,7 +11,6 @@ namespace ompl_kino_ro::cli {
 namespace {
 
 int runParams(const Args& a) {
-  a.rejectUnknown({"planner", "markdown"});
   const std::string planner = a.get("planner", "krrtstar");
   if (planner != "krrtstar") throw UsageError("unknown planner \"" + planner + "\" (valid: krrtstar)");
   const auto& table = planners::kinoRRTstarParameters();
@@ -29,8 +28,12 @@ int runParams(const Args& a) {
 const Registrar kRegistrar{
     {"params",
      "a planner's parameters: name, default, range, meaning (--markdown: docs/planner.md's table)",
-     {"markdown"},
-     runParams}};
+     "[--planner krrtstar] [--markdown]",
+     {{"planner", "NAME", "the planner whose parameters to list: krrtstar (default krrtstar)"},
+      {"markdown", "", "print the Markdown table of docs/planner.md instead of one line per parameter"}},
+     runParams,
+     "The parameters are the planner's OMPL parameters (setParam / declareParam names); the table is "
+     "generated from the planner's parameter table, so it lists exactly what the planner accepts."}};
 
 }  // namespace
 }  // namespace ompl_kino_ro::cli

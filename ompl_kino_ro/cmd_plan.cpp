@@ -25,22 +25,7 @@ Eigen::Vector3d positionArg(const Args& a, const std::string& key, const Eigen::
   return {t[0], t[1], t[2]};
 }
 
-}  // namespace
-
-double marginArg(const Args& a) {
-  const double m = a.getDouble("margin", 0.0);
-  if (!(m >= 0.0 && m <= adapters::SetupOptions::kMaxSafetyMarginM)) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "--margin must be in [0, %g] m", adapters::SetupOptions::kMaxSafetyMarginM);
-    throw UsageError(buf);
-  }
-  return m;
-}
-
-namespace {
-
 int runPlan(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "planner", "no-ro", "refine", "start", "goal", "time", "margin", "out", "verbose"});
   const std::string out = a.require("out");
   const long seed = a.getInt("seed", 1);
   if (seed < 0) throw UsageError("--seed must be >= 0");
@@ -142,10 +127,24 @@ int runPlan(const Args& a) {
   return 0;
 }
 
-const Registrar kRegistrar{{"plan",
-                            "plan with kRRT* (+ regional optimization, --refine) in a scene; writes DIR/result.json",
-                            {"no-ro", "refine", "verbose"},
-                            runPlan}};
+const Registrar kRegistrar{
+    {"plan",
+     "plan with kRRT* (+ regional optimization, --refine) in a scene; writes DIR/result.json",
+     "--scene NAME|FILE [options] --out DIR",
+     {sceneOption(),
+      {"seed", "N", "seed of the scene generator and of the planner (default 1)"},
+      {"planner", "NAME", "the planner: krrtstar (default)"},
+      {"no-ro", "", "turn regional optimization off"},
+      {"refine", "", "post-process the solution with the back-end refiner"},
+      {"start", "x,y,z", "start position at rest, m (default: the scene's start)"},
+      {"goal", "x,y,z", "goal position at rest, m (default: the scene's goal)"},
+      {"time", "SECONDS", "planning time budget, in (0, 3600] s (default 1)"},
+      marginOption("safety margin: plan with the robot radius inflated by M"),
+      {"out", "DIR", "output folder; writes DIR/result.json (required)"},
+      {"verbose", "", "print OMPL's informational messages"}},
+     runPlan,
+     "Exit status 0 when the planner ran (its outcome is result.json's status), 2 for a usage error or an "
+     "invalid problem."}};
 
 }  // namespace
 }  // namespace ompl_kino_ro::cli

@@ -1,5 +1,7 @@
 #include "fly_trajectory_io.h"
 
+#include "../src/scenes/file_open_error.h"  // header-only: the loaders' wording of file errors
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -44,7 +46,8 @@ const json& segmentsOf(const json& doc) {
 
 json parseFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read the trajectory file '" + path + "'");
+  if (!in || scenes::detail::isFolder(path))
+    throw std::invalid_argument("trajectory file " + scenes::detail::fileOpenError(path));
   try {
     return json::parse(in);
   } catch (const std::exception& e) {

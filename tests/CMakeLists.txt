@@ -36,10 +36,12 @@ gtest_discover_tests(test_oracle DISCOVERY_TIMEOUT 120 PROPERTIES LABELS oracle)
 file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
 if(_srcs)
   add_executable(test_integration ${_srcs})
-  target_link_libraries(test_integration PRIVATE ompl_kino_ro nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  find_package(ZLIB REQUIRED)  # the browser test reads its PNG screenshots
+  target_link_libraries(test_integration PRIVATE ompl_kino_ro nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest
+                                                 GTest::gtest_main)
   target_compile_definitions(test_integration PRIVATE
     OKR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OKR_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    OKR_CLI="$<TARGET_FILE:ompl_kino_ro_cli>")
+    OKR_CLI="$<TARGET_FILE:ompl_kino_ro_cli>" OKR_VERSION="${PROJECT_VERSION}")
   add_dependencies(test_integration ompl_kino_ro_cli ${OKR_DEMOS})
   okr_apply_warnings(test_integration)
   gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)

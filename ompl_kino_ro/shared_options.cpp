@@ -1,0 +1,40 @@
+// Options several subcommands declare (--scene, --margin, --rho): their help text and parsing
+// live here once, with their defaults and ranges taken from the library's constants.
+#include <cstdio>
+
+#include "command.h"
+#include "ompl_kino_ro/adapters/kino_setup.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
+
+namespace ompl_kino_ro::cli {
+
+std::string numberText(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+Option sceneOption(const std::string& extra) {
+  return {"scene", "NAME|FILE",
+          "a built-in scene (forest, cave, corridor, walls; generated with --seed) or a scene file: .json, .bt / .ot "
+          "(OctoMap), .pcd" +
+              extra};
+}
+
+Option marginOption(const std::string& what) {
+  return {"margin", "M",
+          what + ", in [0, " + numberText(adapters::SetupOptions::kMaxSafetyMarginM) + "] m (default 0)"};
+}
+
+Option rhoOption(const std::string& what) {
+  return {"rho", "R", what + ", > 0 (default " + numberText(dynamics::kDefaultRho) + ")"};
+}
+
+double marginArg(const Args& a) {
+  const double m = a.getDouble("margin", 0.0);
+  if (!(m >= 0.0 && m <= adapters::SetupOptions::kMaxSafetyMarginM))
+    throw UsageError("--margin must be in [0, " + numberText(adapters::SetupOptions::kMaxSafetyMarginM) + "] m");
+  return m;
+}
+
+}  // namespace ompl_kino_ro::cli
