@@ -15,6 +15,7 @@
 #include "ompl_kino_ro/ompl/trajectory_validator.h"
 #include "ompl_kino_ro/ompl/triple_integrator_state_space.h"
 #include "ompl_kino_ro/ompl/world_validity_checker.h"
+#include "ompl_kino_ro/planners/planner_support.h"
 
 #include "ompl_kino_ro/optimization/refiner.h"
 
@@ -25,14 +26,8 @@ namespace oc = ::ompl::control;
 
 namespace {
 
-// Planned edges keep this relative distance from the limits, so that the PathControl states
-// (re-propagated, a few 1e-5 off the exact trajectory) still pass the validity checker.
-constexpr double kLimitMargin = 1e-3;
-
 void requireRange(double v, double lo, double hi, const char* what) {
-  if (!(v >= lo && v <= hi))
-    throw ::ompl::Exception("KinoRRTstar: " + std::string(what) + " must be in [" + ::ompl::toString(lo) + ", " +
-                            ::ompl::toString(hi) + "]");
+  planners::requireRange(v, lo, hi, "KinoRRTstar", what);
 }
 
 }  // namespace
@@ -204,19 +199,10 @@ void KinoRRTstar::setMaxTreeSize(int n) {
 
 void KinoRRTstar::setup() {
   ob::Planner::setup();
-  const auto* checker = dynamic_cast<const adapters::WorldValidityChecker*>(si_->getStateValidityChecker().get());
-  if (!checker)
-    throw ::ompl::Exception(
-        "KinoRRTstar: the state validity checker must be an adapters::WorldValidityChecker "
-        "(build the problem with adapters::KinoSetup)");
-  if (si_->getStateDimension() != 9) throw ::ompl::Exception("KinoRRTstar: needs the 9-D triple-integrator space");
-  world_ = checker->world();
-  limits_ = checker->limits();
-  if (v_max_param_ > 0) limits_.v_max = v_max_param_;
-  if (a_max_param_ > 0) limits_.a_max = a_max_param_;
-  if (j_max_param_ > 0) limits_.j_max = j_max_param_;
-  edge_limits_ = {limits_.v_max * (1 - kLimitMargin), limits_.a_max * (1 - kLimitMargin),
-                  limits_.j_max * (1 - kLimitMargin)};
+  const ProblemWorld pw = problemWorld(*si_, {v_max_param_, a_max_param_, j_max_param_}, "KinoRRTstar");
+  world_ = pw.world;
+  limits_ = pw.limits;
+  edge_limits_ = edgeLimits(limits_);
   resolveProblemSettings();
   EdgeOptions eo;
   eo.limits = edge_limits_;
@@ -230,11 +216,9 @@ void KinoRRTstar::setup() {
 }
 
 void KinoRRTstar::resolveProblemSettings() {
-  std::shared_ptr<adapters::TimeJerkObjective> ours;
-  if (pdef_) ours = std::dynamic_pointer_cast<adapters::TimeJerkObjective>(pdef_->getOptimizationObjective());
-  // control::SST's setup() may have installed PathLength into a shared pdef: fall back to ours.
-  rho_ = rho_param_ > 0 ? rho_param_ : (ours ? ours->rho() : 50.0);
-  objective_ = ours && ours->rho() == rho_ ? ours : std::make_shared<adapters::TimeJerkObjective>(si_, rho_);
+  const ResolvedObjective r = resolveObjective(si_, pdef_, rho_param_);
+  rho_ = r.rho;
+  objective_ = r.objective;
 }
 
 void KinoRRTstar::freeMemory() {
@@ -337,13 +321,7 @@ TreeNode* KinoRRTstar::bestGoal() const {
 }
 
 void KinoRRTstar::publish(const core::PiecewiseTrajectory& t, double cost, bool approximate, double difference) {
-  auto path = std::make_shared<adapters::TrajectoryPath>(std::static_pointer_cast<oc::SpaceInformation>(si_), t, rho_);
-  ob::PlannerSolution sol(path);
-  sol.setPlannerName(getName());
-  if (approximate) sol.setApproximate(difference);
-  // Always: without it, OMPL ranks exact solutions by PathControl::length() (notes §4).
-  sol.setOptimized(objective_, ob::Cost(cost), objective_->isSatisfied(ob::Cost(cost)));
-  pdef_->addSolutionPath(sol);
+  publishTrajectory(pdef_, si_, getName(), {rho_, objective_}, t, cost, approximate, difference);
 }
 
 void KinoRRTstar::publishIfImproved() {

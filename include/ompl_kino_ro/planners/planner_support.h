@@ -1,0 +1,57 @@
+#pragma once
+// What every trajectory planner of this library does the same way around its search: read the
+// world and the limits from the problem's validity checker, resolve ρ and the objective, check a
+// parameter's range, and publish an exact trajectory as a TrajectoryPath solution.
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/control/SpaceInformation.h>
+#include <memory>
+#include <string>
+
+#include "ompl_kino_ro/core/piecewise_trajectory.h"
+#include "ompl_kino_ro/dynamics/triple_integrator.h"
+#include "ompl_kino_ro/world/world.h"
+
+namespace ompl_kino_ro::adapters {
+class TimeJerkObjective;
+}
+
+namespace ompl_kino_ro::planners {
+
+/// Planned edges keep this relative distance from the limits, so that the PathControl states
+/// (re-propagated, a few 1e-5 off the exact trajectory) still pass the validity checker.
+inline constexpr double kLimitMargin = 1e-3;
+
+/// Throws ompl::Exception("<who>: <what> must be in [lo, hi]") unless lo <= v <= hi.
+void requireRange(double v, double lo, double hi, const std::string& who, const char* what);
+
+/// The world and the limits of a problem built by adapters::KinoSetup, each limit replaced by its
+/// override when that is > 0. Throws ompl::Exception (naming `who`) unless the validity checker is
+/// an adapters::WorldValidityChecker and the space is the 9-D triple integrator.
+struct ProblemWorld {
+  std::shared_ptr<const world::World> world;
+  dynamics::DynamicLimits limits;
+};
+ProblemWorld problemWorld(const ::ompl::base::SpaceInformation& si, const dynamics::DynamicLimits& overrides,
+                          const std::string& who);
+
+/// `limits` shrunk by kLimitMargin (what planned edges must satisfy).
+dynamics::DynamicLimits edgeLimits(const dynamics::DynamicLimits& limits);
+
+/// ρ: `rho_param` if > 0, else the problem's TimeJerkObjective's ρ, else 50. The objective is the
+/// problem's when its ρ matches (control::SST may have installed PathLength into a shared problem:
+/// then a TimeJerkObjective of ρ is made).
+struct ResolvedObjective {
+  double rho = 50.0;
+  std::shared_ptr<adapters::TimeJerkObjective> objective;
+};
+ResolvedObjective resolveObjective(const ::ompl::base::SpaceInformationPtr& si,
+                                   const ::ompl::base::ProblemDefinitionPtr& pdef, double rho_param);
+
+/// Adds `t` to the problem's solutions as an adapters::TrajectoryPath with cost `cost` (set
+/// explicitly: without it OMPL ranks exact solutions by PathControl::length()).
+void publishTrajectory(const ::ompl::base::ProblemDefinitionPtr& pdef, const ::ompl::base::SpaceInformationPtr& si,
+                       const std::string& planner_name, const ResolvedObjective& objective,
+                       const core::PiecewiseTrajectory& t, double cost, bool approximate, double difference);
+
+}  // namespace ompl_kino_ro::planners

@@ -1,0 +1,312 @@
+// KinodynamicAstar: the search (best-first over constant-jerk primitives, lazy edge checks,
+// hashed closed cells, one-shot goal edges, stop when nothing open can beat the incumbent).
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/util/Console.h>
+#include <algorithm>
+#include <cmath>
+
+#include "kinodynamic_astar_search.h"
+#include "ompl_kino_ro/dynamics/cost_lower_bound.h"
+#include "ompl_kino_ro/dynamics/derivative_limits.h"
+#include "ompl_kino_ro/ompl/triple_integrator_state_space.h"
+#include "ompl_kino_ro/planners/kinodynamic_astar.h"
+#include "ompl_kino_ro/planners/planner_support.h"
+
+namespace ompl_kino_ro::planners {
+
+namespace ob = ::ompl::base;
+
+namespace {
+// Goal states drawn from a sampleable goal region at initialization (a GoalState gives one).
+constexpr unsigned kMaxGoalSamples = 8;
+// The termination condition is polled every this many pops (a pop costs ~10-100 µs).
+constexpr unsigned long kPollPeriod = 16;
+// Primitives keep |j| <= j_max up to rounding (the levels are exact multiples of J).
+constexpr double kJerkRounding = 1e-12;
+// Expanded nodes reserved up front (~80 bytes each), so early growth does not copy.
+constexpr std::size_t kInitialNodeCapacity = 1u << 16;
+// The geodesic field's grid is bounded (4 bytes + 2 per cell).
+constexpr std::size_t kMaxFieldCells = 20'000'000;
+}  // namespace
+
+ob::PlannerStatus KinodynamicAstar::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  solve_start_ = Clock::now();
+  ob::PlannerStatus status;
+  if (!initialize(ptc, status)) return status;
+  if (!search_->done) runSearch(ptc);
+  return finish();
+}
+
+bool KinodynamicAstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::PlannerStatus& status) {
+  if (search_) return true;  // resume the search of an earlier solve()
+  const ResolvedObjective r = resolveObjective(si_, pdef_, options_.rho);
+  rho_ = r.rho;
+  objective_ = r.objective;
+  stats_ = Statistics{};
+  EdgeOptions eo;
+  eo.limits = edge_limits_;
+  eo.rho = rho_;
+  eo.time_enlargement = options_.time_enlargement;
+  auto s = std::make_unique<Search>(world_, eo, options_.position_cell, options_.velocity_cell);
+  const double axis_jerk = options_.primitive_jerk > 0 ? options_.primitive_jerk : limits_.j_max;
+  s->primitives = makeJerkPrimitives(options_.jerk_levels, axis_jerk, limits_.j_max * (1 + kJerkRounding),
+                                     options_.primitive_duration, options_.duration_levels, rho_);
+  if (s->primitives.empty() || s->primitives.size() > std::numeric_limits<std::uint16_t>::max()) {
+    OMPL_ERROR("%s: no primitive has |j| <= j_max = %g (primitive_jerk %g, jerk_levels %d)", getName().c_str(),
+               limits_.j_max, axis_jerk, options_.jerk_levels);
+    status = ob::PlannerStatus::ABORT;
+    return false;
+  }
+  if (!dynamic_cast<const ob::GoalSampleableRegion*>(pdef_->getGoal().get())) {
+    OMPL_ERROR("%s: the goal must be a GoalState or a GoalSampleableRegion (full goal states)", getName().c_str());
+    status = ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+    return false;
+  }
+  while (const ob::State* st = pis_.nextStart()) {
+    Search::Node root;
+    root.x = adapters::toKinoState(st);
+    s->nodes.push_back(root);
+  }
+  if (s->nodes.empty()) {
+    OMPL_ERROR("%s: no valid start state", getName().c_str());
+    status = ob::PlannerStatus::INVALID_START;
+    return false;
+  }
+  while (s->goals.size() < kMaxGoalSamples && pis_.haveMoreGoalStates()) {
+    const ob::State* g = s->goals.empty() ? pis_.nextGoal(ptc) : pis_.nextGoal();
+    if (!g) break;
+    s->goals.push_back(adapters::toKinoState(g));
+  }
+  if (s->goals.empty()) {
+    OMPL_ERROR("%s: no valid goal state", getName().c_str());
+    status = ob::PlannerStatus::INVALID_GOAL;
+    return false;
+  }
+  if (options_.geodesic_guidance)
+    for (const dynamics::KinoState& g : s->goals)
+      s->fields.push_back(std::make_unique<GeodesicField>(*world_, g.p, options_.geodesic_cell, kMaxFieldCells));
+  s->scratch = si_->allocState();
+  s->nodes.reserve(kInitialNodeCapacity);
+  search_ = std::move(s);
+  for (std::uint32_t id = 0; id < search_->nodes.size(); ++id) {
+    const Search::Node& root = search_->nodes[id];
+    const int level = cellLevel(root.x.p);
+    CellEntry& c = search_->cells.findOrInsert(search_->cells.cellOf(root.x.p, root.x.v, level));
+    c.best_g = 0.0;
+    search_->open.push({options_.heuristic_weight * heuristic(root.x), 0.0, search_->sequence++, id,
+                        Search::kRootPrimitive, static_cast<std::uint8_t>(level)});
+  }
+  return true;
+}
+
+double KinodynamicAstar::goalBound(const dynamics::KinoState& x, std::size_t goal) const {
+  const dynamics::KinoState& g = search_->goals[goal];
+  return options_.limit_aware_heuristic ? dynamics::costLowerBound(x, g, rho_, limits_)
+                                        : search_->connector.steerCost(x, g);
+}
+
+double KinodynamicAstar::guidanceEstimate(const dynamics::KinoState& x, std::size_t goal) const {
+  const dynamics::KinoState& g = search_->goals[goal];
+  const GeodesicField& field = *search_->fields[goal];
+  const double d = field.distance(x.p);
+  if (!std::isfinite(d)) return std::numeric_limits<double>::infinity();
+  Eigen::Vector3d u = field.direction(x.p);
+  if (u.isZero()) u = (g.p - x.p).normalized();
+  if (!u.allFinite()) u = Eigen::Vector3d::UnitX();
+  // The time of the 1-D double integrator along the grid path (the speed along its first step
+  // counts), or the limit-aware bound if that is longer.
+  const double t = std::max(dynamics::minimumDurationLowerBound(x, g, limits_),
+                            dynamics::minimumTime1D(d, x.v.dot(u), g.v.norm(), limits_.v_max, limits_.a_max));
+  return dynamics::costLowerBoundForDuration(x, g, rho_, t);
+}
+
+void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
+  Search& s = *search_;
+  stats_.interrupted = false;
+  for (;;) {
+    if (s.iterations++ % kPollPeriod == 0 && ptc) {
+      stats_.interrupted = true;
+      break;
+    }
+    if (s.open.empty()) {
+      stats_.exhausted = true;
+      s.done = true;
+      break;
+    }
+    const Search::OpenEntry top = s.open.top();
+    if (!(top.key < s.incumbent.cost)) {  // nothing open can beat the incumbent
+      stats_.converged = true;
+      s.done = true;
+      break;
+    }
+    s.open.pop();
+    const bool root = top.primitive == Search::kRootPrimitive;
+    const dynamics::KinoState x =
+        root ? s.nodes[top.parent].x
+             : dynamics::propagate(s.nodes[top.parent].x, s.primitives[top.primitive].jerk,
+                                   s.primitives[top.primitive].duration_s);
+    CellEntry* cell = s.cells.find(s.cells.cellOf(x.p, x.v, top.level));
+    // Stale: its cell was expanded, or a cheaper child of the cell came later.
+    if (!cell || cell->closed || top.g > cell->best_g) continue;
+    if (!root && !primitiveValid(top.parent, top.primitive)) {
+      // The cell is open again for later arrivals and for costlier entries still queued (children
+      // it pruned at creation are lost: the closed set's resolution).
+      cell->best_g = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    cell->closed = true;
+    std::uint32_t id = top.parent;
+    if (!root) {
+      id = static_cast<std::uint32_t>(s.nodes.size());
+      Search::Node node;
+      node.x = x;
+      node.g = top.g;
+      node.parent = top.parent;
+      node.primitive = top.primitive;
+      s.nodes.push_back(node);
+    }
+    ++stats_.expansions;
+    expansions_ = stats_.expansions;
+    noteClosest(id);
+    tryGoalShots(id);
+    const bool room = expand(id);
+    stats_.max_open_size = std::max(stats_.max_open_size, s.open.size());
+    open_size_ = s.open.size();
+    if (!room) {
+      OMPL_WARN("%s: max_nodes (%d) reached", getName().c_str(), options_.max_nodes);
+      stats_.interrupted = true;
+      s.done = true;
+      break;
+    }
+  }
+  open_size_ = s.open.size();
+}
+
+bool KinodynamicAstar::primitiveValid(std::uint32_t parent, std::uint16_t primitive) {
+  Search& s = *search_;
+  const JerkPrimitive& prim = s.primitives[primitive];
+  const core::PolySegment seg = dynamics::constantJerkSegment(s.nodes[parent].x, prim.jerk, prim.duration_s);
+  // |a(t)|² is a convex quadratic on a constant-jerk segment, so |a| peaks at an end (both were
+  // tested); |j| is within the limit by construction; |v| needs the exact maximum.
+  const dynamics::DynamicLimits speed_only{edge_limits_.v_max, std::numeric_limits<double>::infinity(),
+                                           std::numeric_limits<double>::infinity()};
+  if (!dynamics::withinLimits(seg, speed_only)) {
+    ++stats_.rejected_limits;
+    return false;
+  }
+  if (!s.checker.isFree(seg)) {
+    ++stats_.rejected_collision;
+    return false;
+  }
+  return true;
+}
+
+bool KinodynamicAstar::expand(std::uint32_t id) {
+  Search& s = *search_;
+  const dynamics::KinoState x = s.nodes[id].x;
+  const double g = s.nodes[id].g;
+  const double v2 = edge_limits_.v_max * edge_limits_.v_max, a2 = edge_limits_.a_max * edge_limits_.a_max;
+  const world::Bounds& bounds = world_->bounds();
+  s.children.clear();
+  for (std::size_t k = 0; k < s.primitives.size(); ++k) {
+    const JerkPrimitive& prim = s.primitives[k];
+    const dynamics::KinoState y = dynamics::propagate(x, prim.jerk, prim.duration_s);
+    // Necessary conditions at the end state (the whole primitive is checked when popped).
+    if (y.a.squaredNorm() > a2 || y.v.squaredNorm() > v2 || !bounds.contains(y.p) || !world_->isFree(y.p)) {
+      ++stats_.rejected_cheap;
+      continue;
+    }
+    const int level = cellLevel(y.p);
+    s.children.push_back(
+        {s.cells.cellOf(y.p, y.v, level), g + prim.cost, static_cast<std::uint16_t>(k), static_cast<std::uint8_t>(level)});
+  }
+  // Siblings in one cell: only the cheapest (then the lowest primitive index) can enter.
+  std::sort(s.children.begin(), s.children.end(), [](const Search::Child& a, const Search::Child& b) {
+    for (int k = 0; k < 7; ++k)
+      if (a.cell.index[k] != b.cell.index[k]) return a.cell.index[k] < b.cell.index[k];
+    if (a.g != b.g) return a.g < b.g;
+    return a.primitive < b.primitive;
+  });
+  for (std::size_t i = 0; i < s.children.size(); ++i) {
+    const Search::Child& c = s.children[i];
+    if (i > 0 && s.children[i - 1].cell == c.cell) {
+      ++stats_.pruned_cell;
+      continue;
+    }
+    CellEntry& cell = s.cells.findOrInsert(c.cell);
+    if (cell.closed) {
+      ++stats_.pruned_closed;
+      continue;
+    }
+    if (cell.best_g <= c.g) {
+      ++stats_.pruned_cell;
+      continue;
+    }
+    const JerkPrimitive& prim = s.primitives[c.primitive];
+    const dynamics::KinoState y = dynamics::propagate(x, prim.jerk, prim.duration_s);
+    double h = std::numeric_limits<double>::infinity();
+    for (std::size_t gi = 0; gi < s.goals.size(); ++gi)
+      h = std::min(h, options_.geodesic_guidance ? guidanceEstimate(y, gi) : goalBound(y, gi));
+    const double key = c.g + options_.heuristic_weight * h;
+    if (!(key < s.incumbent.cost)) {
+      ++stats_.pruned_bound;
+      continue;
+    }
+    if (s.open.size() + s.nodes.size() >= static_cast<std::size_t>(options_.max_nodes)) return false;
+    cell.best_g = c.g;
+    s.open.push({key, c.g, s.sequence++, id, c.primitive, c.level});
+    ++stats_.generated;
+  }
+  return true;
+}
+
+int KinodynamicAstar::cellLevel(const Eigen::Vector3d& p) const {
+  const int max_level = options_.cell_refinement_levels;
+  if (max_level == 0) return 0;
+  const double c = world_->clearanceLowerBound(p);
+  if (c >= options_.position_cell) return 0;
+  if (!(c > 0.0)) return max_level;
+  return std::min(max_level, static_cast<int>(std::ceil(std::log2(options_.position_cell / c))));
+}
+
+void KinodynamicAstar::tryGoalShots(std::uint32_t id) {
+  Search& s = *search_;
+  const dynamics::KinoState x = s.nodes[id].x;
+  const double g = s.nodes[id].g;
+  const double reach2 = options_.goal_shot_distance * options_.goal_shot_distance;
+  for (std::size_t gi = 0; gi < s.goals.size(); ++gi) {
+    const dynamics::KinoState& goal = s.goals[gi];
+    if ((goal.p - x.p).squaredNorm() > reach2) continue;
+    if (!(g + goalBound(x, gi) < s.incumbent.cost)) continue;
+    ++stats_.goal_shots;
+    Edge e;
+    if (s.connector.connect(x, goal, e) != ConnectOutcome::kFeasible) continue;
+    ++stats_.goal_shot_successes;
+    if (!(g + e.cost < s.incumbent.cost)) continue;
+    s.incumbent.cost = g + e.cost;
+    s.incumbent.node = id;
+    s.incumbent.goal = gi;
+    s.incumbent.goal_edge = e.trajectory;
+    best_cost_ = s.incumbent.cost;
+    ++stats_.improvements;
+    if (stats_.first_solution_time_s < 0) {
+      stats_.first_solution_time_s = elapsed();
+      stats_.first_solution_cost = s.incumbent.cost;
+    }
+  }
+}
+
+void KinodynamicAstar::noteClosest(std::uint32_t id) {
+  Search& s = *search_;
+  adapters::fromKinoState(s.nodes[id].x, s.scratch);
+  double d = std::numeric_limits<double>::infinity();
+  pdef_->getGoal()->isSatisfied(s.scratch, &d);
+  if (d < s.closest_distance) {
+    s.closest_distance = d;
+    s.closest = id;
+  }
+}
+
+}  // namespace ompl_kino_ro::planners

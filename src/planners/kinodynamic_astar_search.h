@@ -1,0 +1,100 @@
+#pragma once
+// The search state of KinodynamicAstar (internal): nodes, the open set, the closed cells, the
+// primitives, the goals and the incumbent solution.
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <queue>
+#include <vector>
+
+#include "geodesic_field.h"
+#include "jerk_primitives.h"
+#include "ompl_kino_ro/core/piecewise_trajectory.h"
+#include "ompl_kino_ro/dynamics/triple_integrator.h"
+#include "ompl_kino_ro/planners/edge_connector.h"
+#include "ompl_kino_ro/planners/kinodynamic_astar.h"
+#include "ompl_kino_ro/world/trajectory_checker.h"
+#include "state_cell_table.h"
+
+namespace ompl {
+namespace base {
+class State;
+}
+}  // namespace ompl
+
+namespace ompl_kino_ro::planners {
+
+struct KinodynamicAstar::Search {
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+  static constexpr std::uint16_t kRootPrimitive = std::numeric_limits<std::uint16_t>::max();
+
+  /// An expanded node (or a root): its exact state and how it was reached. Only expanded nodes
+  /// are stored; a child waits in the open set as (parent, primitive) and gets its node when it
+  /// is popped and its primitive passes the checks.
+  struct Node {
+    dynamics::KinoState x;
+    double g = 0.0;  ///< J of the primitive chain from the root
+    std::uint32_t parent = kNone;
+    std::uint16_t primitive = kRootPrimitive;  ///< index into primitives
+  };
+
+  /// Open-set entry: the child of `parent` by `primitive` (or, with kRootPrimitive, the root
+  /// `parent` itself). The heap's top is the smallest key, then the largest g (deeper first),
+  /// then the oldest entry: a total order, so the search is deterministic.
+  struct OpenEntry {
+    double key;  ///< g + w h
+    double g;
+    std::uint32_t sequence;
+    std::uint32_t parent;
+    std::uint16_t primitive;
+    std::uint8_t level;  ///< closed-set refinement level of the child's cell
+  };
+  struct LaterFirst {
+    bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+      if (a.key != b.key) return a.key > b.key;
+      if (a.g != b.g) return a.g < b.g;
+      return a.sequence > b.sequence;
+    }
+  };
+
+  /// A child of the node being expanded, before the closed-set test (siblings that share a cell
+  /// are reduced to the cheapest first, which saves table lookups).
+  struct Child {
+    StateCell cell;
+    double g;
+    std::uint16_t primitive;
+    std::uint8_t level;
+  };
+
+  struct Incumbent {
+    double cost = std::numeric_limits<double>::infinity();
+    std::uint32_t node = kNone;
+    std::size_t goal = 0;
+    core::PiecewiseTrajectory goal_edge;
+  };
+
+  Search(std::shared_ptr<const world::World> world, const EdgeOptions& edge_options, double position_cell,
+         double velocity_cell)
+      : connector(world, edge_options, false), checker(std::move(world)), cells(position_cell, velocity_cell) {}
+
+  std::vector<JerkPrimitive> primitives;
+  std::vector<Node> nodes;
+  std::priority_queue<OpenEntry, std::vector<OpenEntry>, LaterFirst> open;
+  std::uint32_t sequence = 0;  ///< of the next open entry
+  std::vector<Child> children;  ///< scratch of expand()
+  EdgeConnector connector;  ///< the one-shot goal edges
+  world::TrajectoryChecker checker;
+  StateCellTable cells;
+  std::vector<dynamics::KinoState> goals;
+  std::vector<std::unique_ptr<GeodesicField>> fields;  ///< per goal, with geodesic guidance
+  Incumbent incumbent;
+  std::uint32_t closest = kNone;  ///< expanded node nearest to the goal (approximate solutions)
+  double closest_distance = std::numeric_limits<double>::infinity();
+  ::ompl::base::State* scratch = nullptr;  ///< for the goal's distance test
+  bool done = false;                       ///< converged or exhausted: solve() only re-reports
+  unsigned long iterations = 0;            ///< pops, for the termination-condition polling
+};
+
+}  // namespace ompl_kino_ro::planners

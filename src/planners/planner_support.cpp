@@ -1,0 +1,62 @@
+#include "ompl_kino_ro/planners/planner_support.h"
+
+#include <ompl/util/Exception.h>
+#include <ompl/util/String.h>
+
+#include "ompl_kino_ro/ompl/time_jerk_objective.h"
+#include "ompl_kino_ro/ompl/trajectory_path.h"
+#include "ompl_kino_ro/ompl/world_validity_checker.h"
+
+namespace ompl_kino_ro::planners {
+
+namespace ob = ::ompl::base;
+namespace oc = ::ompl::control;
+
+void requireRange(double v, double lo, double hi, const std::string& who, const char* what) {
+  if (!(v >= lo && v <= hi))
+    throw ::ompl::Exception(who + ": " + std::string(what) + " must be in [" + ::ompl::toString(lo) + ", " +
+                            ::ompl::toString(hi) + "]");
+}
+
+ProblemWorld problemWorld(const ob::SpaceInformation& si, const dynamics::DynamicLimits& overrides,
+                          const std::string& who) {
+  const auto* checker = dynamic_cast<const adapters::WorldValidityChecker*>(si.getStateValidityChecker().get());
+  if (!checker)
+    throw ::ompl::Exception(who +
+                            ": the state validity checker must be an adapters::WorldValidityChecker "
+                            "(build the problem with adapters::KinoSetup)");
+  if (si.getStateDimension() != 9) throw ::ompl::Exception(who + ": needs the 9-D triple-integrator space");
+  ProblemWorld w{checker->world(), checker->limits()};
+  if (overrides.v_max > 0) w.limits.v_max = overrides.v_max;
+  if (overrides.a_max > 0) w.limits.a_max = overrides.a_max;
+  if (overrides.j_max > 0) w.limits.j_max = overrides.j_max;
+  return w;
+}
+
+dynamics::DynamicLimits edgeLimits(const dynamics::DynamicLimits& l) {
+  return {l.v_max * (1 - kLimitMargin), l.a_max * (1 - kLimitMargin), l.j_max * (1 - kLimitMargin)};
+}
+
+ResolvedObjective resolveObjective(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
+                                   double rho_param) {
+  std::shared_ptr<adapters::TimeJerkObjective> ours;
+  if (pdef) ours = std::dynamic_pointer_cast<adapters::TimeJerkObjective>(pdef->getOptimizationObjective());
+  ResolvedObjective r;
+  r.rho = rho_param > 0 ? rho_param : (ours ? ours->rho() : 50.0);
+  r.objective = ours && ours->rho() == r.rho ? ours : std::make_shared<adapters::TimeJerkObjective>(si, r.rho);
+  return r;
+}
+
+void publishTrajectory(const ob::ProblemDefinitionPtr& pdef, const ob::SpaceInformationPtr& si,
+                       const std::string& planner_name, const ResolvedObjective& objective,
+                       const core::PiecewiseTrajectory& t, double cost, bool approximate, double difference) {
+  auto path = std::make_shared<adapters::TrajectoryPath>(std::static_pointer_cast<oc::SpaceInformation>(si), t,
+                                                         objective.rho);
+  ob::PlannerSolution sol(path);
+  sol.setPlannerName(planner_name);
+  if (approximate) sol.setApproximate(difference);
+  sol.setOptimized(objective.objective, ob::Cost(cost), objective.objective->isSatisfied(ob::Cost(cost)));
+  pdef->addSolutionPath(sol);
+}
+
+}  // namespace ompl_kino_ro::planners
