@@ -285,6 +285,11 @@ core::PiecewiseTrajectory KinodynamicAstar::chainTo(std::uint32_t id) const {
 
 ob::PlannerStatus KinodynamicAstar::finish() {
   Search& s = *search_;
+  if (const char* dump = getenv("KA_DUMP")) {
+    FILE* f = fopen(dump, "w");
+    for (const auto& n : s.nodes) fprintf(f, "%g %g %g %g %g %g %g\n", n.x.p.x(), n.x.p.y(), n.x.p.z(), n.x.v.x(), n.x.v.y(), n.x.v.z(), n.g);
+    fclose(f);
+  }
   stats_.nodes = s.nodes.size();
   stats_.search_time_s = elapsed();
   pdef_->clearSolutionPaths();

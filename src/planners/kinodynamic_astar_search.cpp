@@ -49,7 +49,8 @@ bool KinodynamicAstar::initialize(const ob::PlannerTerminationCondition& ptc, ob
   eo.limits = edge_limits_;
   eo.rho = rho_;
   eo.time_enlargement = options_.time_enlargement;
-  auto s = std::make_unique<Search>(world_, eo, options_.position_cell, options_.velocity_cell);
+  auto s = std::make_unique<Search>(world_, eo, options_.position_cell, options_.velocity_cell,
+                                    options_.heuristic_weight);
   const double axis_jerk = options_.primitive_jerk > 0 ? options_.primitive_jerk : limits_.j_max;
   s->primitives = makeJerkPrimitives(options_.jerk_levels, axis_jerk, limits_.j_max * (1 + kJerkRounding),
                                      options_.primitive_duration, options_.duration_levels, rho_);
@@ -95,8 +96,13 @@ bool KinodynamicAstar::initialize(const ob::PlannerTerminationCondition& ptc, ob
     const int level = cellLevel(root.x.p);
     CellEntry& c = search_->cells.findOrInsert(search_->cells.cellOf(root.x.p, root.x.v, level));
     c.best_g = 0.0;
-    search_->open.push({options_.heuristic_weight * heuristic(root.x), 0.0, search_->sequence++, id,
-                        Search::kRootPrimitive, static_cast<std::uint8_t>(level)});
+    FocalEntry e;
+    e.f = heuristic(root.x);
+    e.guide = options_.heuristic_weight * e.f;
+    e.parent = id;
+    e.primitive = Search::kRootPrimitive;
+    e.level = static_cast<std::uint8_t>(level);
+    search_->open.push(e);
   }
   return true;
 }
@@ -122,34 +128,43 @@ double KinodynamicAstar::guidanceEstimate(const dynamics::KinoState& x, std::siz
   return dynamics::costLowerBoundForDuration(x, g, rho_, t);
 }
 
+dynamics::KinoState KinodynamicAstar::entryState(const FocalEntry& e) const {
+  const Search& s = *search_;
+  if (e.primitive == Search::kRootPrimitive) return s.nodes[e.parent].x;
+  const JerkPrimitive& prim = s.primitives[e.primitive];
+  return dynamics::propagate(s.nodes[e.parent].x, prim.jerk, prim.duration_s);
+}
+
 void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
   Search& s = *search_;
   stats_.interrupted = false;
+  // An entry is dead once its cell has been expanded or a cheaper child of the cell is queued.
+  const auto dead = [&](const FocalEntry& e) {
+    const dynamics::KinoState x = entryState(e);
+    const CellEntry* cell = s.cells.find(s.cells.cellOf(x.p, x.v, e.level));
+    return !cell || cell->closed || e.g > cell->best_g;
+  };
   for (;;) {
     if (s.iterations++ % kPollPeriod == 0 && ptc) {
       stats_.interrupted = true;
       break;
     }
-    if (s.open.empty()) {
-      stats_.exhausted = true;
-      s.done = true;
-      break;
-    }
-    const Search::OpenEntry top = s.open.top();
-    if (!(top.key < s.incumbent.cost)) {  // nothing open can beat the incumbent
+    // Nothing open can lead to a solution cheaper than incumbent / w.
+    const double f_min = s.open.fMin(dead);
+    if (std::isfinite(s.incumbent.cost) && !(options_.heuristic_weight * f_min < s.incumbent.cost)) {
       stats_.converged = true;
       s.done = true;
       break;
     }
-    s.open.pop();
+    FocalEntry top;
+    if (!s.open.pop(dead, top)) {
+      stats_.exhausted = true;
+      s.done = true;
+      break;
+    }
     const bool root = top.primitive == Search::kRootPrimitive;
-    const dynamics::KinoState x =
-        root ? s.nodes[top.parent].x
-             : dynamics::propagate(s.nodes[top.parent].x, s.primitives[top.primitive].jerk,
-                                   s.primitives[top.primitive].duration_s);
+    const dynamics::KinoState x = entryState(top);
     CellEntry* cell = s.cells.find(s.cells.cellOf(x.p, x.v, top.level));
-    // Stale: its cell was expanded, or a cheaper child of the cell came later.
-    if (!cell || cell->closed || top.g > cell->best_g) continue;
     if (!root && !primitiveValid(top.parent, top.primitive)) {
       // The cell is open again for later arrivals and for costlier entries still queued (children
       // it pruned at creation are lost: the closed set's resolution).
@@ -172,7 +187,7 @@ void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
     noteClosest(id);
     tryGoalShots(id);
     const bool room = expand(id);
-    stats_.max_open_size = std::max(stats_.max_open_size, s.open.size());
+    stats_.open_entries = s.open.size();
     open_size_ = s.open.size();
     if (!room) {
       OMPL_WARN("%s: max_nodes (%d) reached", getName().c_str(), options_.max_nodes);
@@ -246,17 +261,27 @@ bool KinodynamicAstar::expand(std::uint32_t id) {
     }
     const JerkPrimitive& prim = s.primitives[c.primitive];
     const dynamics::KinoState y = dynamics::propagate(x, prim.jerk, prim.duration_s);
-    double h = std::numeric_limits<double>::infinity();
-    for (std::size_t gi = 0; gi < s.goals.size(); ++gi)
-      h = std::min(h, options_.geodesic_guidance ? guidanceEstimate(y, gi) : goalBound(y, gi));
-    const double key = c.g + options_.heuristic_weight * h;
-    if (!(key < s.incumbent.cost)) {
+    double h = std::numeric_limits<double>::infinity(), guide = h;
+    for (std::size_t gi = 0; gi < s.goals.size(); ++gi) {
+      h = std::min(h, goalBound(y, gi));
+      if (options_.geodesic_guidance) guide = std::min(guide, guidanceEstimate(y, gi));
+    }
+    if (!options_.geodesic_guidance) guide = h;
+    // A child with w f >= incumbent cannot change the w-bounded result.
+    if (!(options_.heuristic_weight * (c.g + h) < s.incumbent.cost) || !std::isfinite(guide)) {
       ++stats_.pruned_bound;
       continue;
     }
     if (s.open.size() + s.nodes.size() >= static_cast<std::size_t>(options_.max_nodes)) return false;
     cell.best_g = c.g;
-    s.open.push({key, c.g, s.sequence++, id, c.primitive, c.level});
+    FocalEntry e;
+    e.f = c.g + h;
+    e.guide = c.g + options_.heuristic_weight * guide;
+    e.g = c.g;
+    e.parent = id;
+    e.primitive = c.primitive;
+    e.level = c.level;
+    s.open.push(e);
     ++stats_.generated;
   }
   return true;

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <queue>
 #include <vector>
 
+#include "focal_open_set.h"
 #include "geodesic_field.h"
 #include "jerk_primitives.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
@@ -40,24 +40,8 @@ struct KinodynamicAstar::Search {
     std::uint16_t primitive = kRootPrimitive;  ///< index into primitives
   };
 
-  /// Open-set entry: the child of `parent` by `primitive` (or, with kRootPrimitive, the root
-  /// `parent` itself). The heap's top is the smallest key, then the largest g (deeper first),
-  /// then the oldest entry: a total order, so the search is deterministic.
-  struct OpenEntry {
-    double key;  ///< g + w h
-    double g;
-    std::uint32_t sequence;
-    std::uint32_t parent;
-    std::uint16_t primitive;
-    std::uint8_t level;  ///< closed-set refinement level of the child's cell
-  };
-  struct LaterFirst {
-    bool operator()(const OpenEntry& a, const OpenEntry& b) const {
-      if (a.key != b.key) return a.key > b.key;
-      if (a.g != b.g) return a.g < b.g;
-      return a.sequence > b.sequence;
-    }
-  };
+  // Open-set entries (focal_open_set.h) are the child of `parent` by `primitive`, or, with
+  // kRootPrimitive, the root `parent` itself.
 
   /// A child of the node being expanded, before the closed-set test (siblings that share a cell
   /// are reduced to the cheapest first, which saves table lookups).
@@ -76,13 +60,15 @@ struct KinodynamicAstar::Search {
   };
 
   Search(std::shared_ptr<const world::World> world, const EdgeOptions& edge_options, double position_cell,
-         double velocity_cell)
-      : connector(world, edge_options, false), checker(std::move(world)), cells(position_cell, velocity_cell) {}
+         double velocity_cell, double weight)
+      : open(weight),
+        connector(world, edge_options, false),
+        checker(std::move(world)),
+        cells(position_cell, velocity_cell) {}
 
   std::vector<JerkPrimitive> primitives;
   std::vector<Node> nodes;
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, LaterFirst> open;
-  std::uint32_t sequence = 0;  ///< of the next open entry
+  FocalOpenSet open;
   std::vector<Child> children;  ///< scratch of expand()
   EdgeConnector connector;  ///< the one-shot goal edges
   world::TrajectoryChecker checker;

@@ -50,6 +50,8 @@ class TimeJerkObjective;
 
 namespace ompl_kino_ro::planners {
 
+struct FocalEntry;
+
 /// Every tunable of KinodynamicAstar with its default (one place); the planner's setters check
 /// the ranges listed in kinodynamic_astar.cpp's parameter table.
 struct KinodynamicAstarOptions {
@@ -86,7 +88,7 @@ class KinodynamicAstar : public ::ompl::base::Planner {
     unsigned long goal_shots = 0;         ///< one-shot steers to the goal tried
     unsigned long goal_shot_successes = 0;
     unsigned long improvements = 0;  ///< incumbent improvements
-    std::size_t max_open_size = 0;
+    std::size_t open_entries = 0;  ///< entries ever queued (live and done)
     std::size_t nodes = 0;  ///< expanded nodes (and roots)
     bool exhausted = false;    ///< the open set ran empty
     bool converged = false;    ///< stopped because no open node could beat the incumbent
@@ -190,6 +192,8 @@ class KinodynamicAstar : public ::ompl::base::Planner {
   double goalBound(const dynamics::KinoState& x, std::size_t goal) const;
   /// The obstacle-aware estimate to goal state `goal` (+inf where the goal cannot be reached).
   double guidanceEstimate(const dynamics::KinoState& x, std::size_t goal) const;
+  /// The state an open entry stands for (its primitive applied to its parent).
+  dynamics::KinoState entryState(const FocalEntry& e) const;
   /// The lazy test of a popped node's primitive: exact |v| maximum, then continuous collision.
   bool primitiveValid(std::uint32_t parent, std::uint16_t primitive);
   /// Children of an expanded node into the open set; false when max_nodes is reached.
