@@ -3,9 +3,12 @@
 //   ompl_kino_ro bench --suite frontend|backend|convergence [--runs N] [--shard i/n] --out DIR
 //                      [--time S] [--scenes a,b] [--first-seed K] [--progress-period S]
 //                      [--no-report] [--python PATH] [--report-script FILE] [--statistics FILE]
+//                      [--kastar-time S]
 //
 // Every trial seed k in [K, K + N) whose (k - K) % n == i - 1 is one experiment ("<suite>-<scene>-seed-<k>",
-// one run per planner) on the scene generated with seed k, written to DIR/<experiment>.log. Then the
+// one run per planner) on the scene generated with seed k, written to DIR/<experiment>.log (the
+// frontend suite's kinodynamic A* runs in a second Benchmark of the same name with its own budget,
+// --kastar-time, default 30 s, 0 = skip it: DIR/<experiment>-kastar.log). Then the
 // report step (scripts/bench_report.py) builds DIR/benchmark.db with ompl_benchmark_statistics from
 // every DIR/*.log and writes DIR/report.md and its figures.
 #include <ompl/control/planners/rrt/RRT.h>
@@ -33,6 +36,7 @@
 #include "ompl_kino_ro/optimization/base2_fixed_waypoints.h"
 #include "ompl_kino_ro/optimization/refiner.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/world/scene_generators.h"
 
 namespace ompl_kino_ro::cli {
@@ -48,6 +52,7 @@ struct BenchOptions {
   long first_seed = 1;
   double time_s = 1.0;
   double progress_period_s = 0.05;
+  double kastar_time_s = 30.0;  ///< frontend: kinodynamic A*'s budget (it runs until it finishes); 0 = not run
   std::vector<std::string> scenes;
   fs::path out;
 };
@@ -157,6 +162,18 @@ bool runPlannerExperiment(const BenchOptions& o, const std::string& scene_name, 
   const double period = o.suite == "convergence" ? o.progress_period_s : 0.05;
   b.benchmark(ot::Benchmark::Request(o.time_s, 4096.0, 1, period, false, false, false));
   if (!save(b, log)) throw std::runtime_error("cannot write " + log.string());
+  if (o.suite == "frontend" && o.kastar_time_s > 0.0) {
+    // Same experiment name, own budget: the logs merge in the database.
+    adapters::KinoBenchmark ka(*ss, name);
+    auto astar = std::make_shared<planners::KinodynamicAstar>(si);
+    ka.addPlanner(astar);
+    addCommonParameters(ka, o, scene_name, seed, *ss);
+    installScoring(ka, *ss);
+    ss->setPlanner(astar);
+    ka.benchmark(ot::Benchmark::Request(o.kastar_time_s, 4096.0, 1, 0.05, false, false, false));
+    const fs::path ka_log = fs::path(log).replace_extension("").string() + "-kastar.log";
+    if (!save(ka, ka_log)) throw std::runtime_error("cannot write " + ka_log.string());
+  }
   return true;
 }
 
@@ -302,7 +319,7 @@ int runReport(const Args& a, const BenchOptions& o) {
 
 int runBench(const Args& a) {
   a.rejectUnknown({"suite", "runs", "shard", "out", "time", "scenes", "first-seed", "progress-period", "no-report",
-                   "python", "report-script", "statistics"});
+                   "python", "report-script", "statistics", "kastar-time"});
   BenchOptions o;
   o.suite = a.require("suite");
   if (o.suite != "frontend" && o.suite != "backend" && o.suite != "convergence")
@@ -318,6 +335,9 @@ int runBench(const Args& a) {
   o.progress_period_s = a.getDouble("progress-period", 0.05);
   if (!(o.progress_period_s >= 0.001) || o.progress_period_s > o.time_s)
     throw UsageError("--progress-period must be in [0.001, --time] seconds");
+  o.kastar_time_s = a.getDouble("kastar-time", o.kastar_time_s);
+  if (!(o.kastar_time_s >= 0.0) || o.kastar_time_s > 3600.0)
+    throw UsageError("--kastar-time must be in [0, 3600] seconds");
   o.scenes = splitList(a.get("scenes", o.suite == "convergence" ? "walls" : "forest,cave,corridor"));
   if (o.scenes.empty()) throw UsageError("--scenes is empty");
   for (const auto& s : o.scenes)

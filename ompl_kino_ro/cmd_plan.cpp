@@ -1,5 +1,6 @@
 // `ompl_kino_ro plan`: plans in a scene with kRRT* (regional optimization on unless --no-ro,
-// optionally refined) and writes DIR/result.json (CONTRACT.md; docs/result-format.md).
+// optionally refined) or kinodynamic A* (--planner kastar) and writes DIR/result.json
+// (CONTRACT.md; docs/result-format.md).
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "ompl_kino_ro/ompl/trajectory_metrics.h"
 #include "ompl_kino_ro/ompl/trajectory_path.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/world/scene_io.h"
 #include "result_json.h"
 
@@ -39,18 +41,58 @@ double marginArg(const Args& a) {
 
 namespace {
 
+/// The common part of every planner's result.json: status, trajectory and its metrics, the
+/// planner data size; then writes DIR/result.json and prints the summary.
+int writePlanResult(adapters::KinoSetup& ss, const ob::PlannerStatus status,
+                    const std::shared_ptr<const world::World>& world, json& result, json metrics,
+                    const std::string& out) {
+  switch (ob::PlannerStatus::StatusType(status)) {
+    case ob::PlannerStatus::EXACT_SOLUTION:
+      result["status"] = "exact";
+      break;
+    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
+      result["status"] = "approximate";
+      break;
+    case ob::PlannerStatus::INVALID_START:
+      result["status"] = "invalid_start";
+      break;
+    case ob::PlannerStatus::INVALID_GOAL:
+      result["status"] = "invalid_goal";
+      break;
+    default:
+      result["status"] = "failed";
+      break;
+  }
+  if (auto path = ss.trajectoryPath()) {
+    const adapters::TrajectoryMetrics m = adapters::computeMetrics(path->trajectory(), ss.rho(), world);
+    metrics.update(metricsToJson(m));
+    result["trajectory"] = trajectoryToJson(path->trajectory());
+    if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+      result["goal_distance"] = ss.getProblemDefinition()->getSolutionDifference();
+  }
+  ob::PlannerData data(ss.getSpaceInformation());
+  ss.getPlanner()->getPlannerData(data);
+  metrics["tree_size"] = data.numVertices();
+  result["metrics"] = metrics;
+  writeResult(out, result);
+  printMetrics(result);
+  return 0;
+}
+
 int runPlan(const Args& a) {
   a.rejectUnknown({"scene", "seed", "planner", "no-ro", "refine", "start", "goal", "time", "margin", "out", "verbose"});
   const std::string out = a.require("out");
   const long seed = a.getInt("seed", 1);
   if (seed < 0) throw UsageError("--seed must be >= 0");
   const std::string planner_name = a.get("planner", "krrtstar");
-  if (planner_name != "krrtstar")
-    throw UsageError("--planner: only krrtstar is available (got '" + planner_name + "')");
+  if (planner_name != "krrtstar" && planner_name != "kastar")
+    throw UsageError("--planner: krrtstar or kastar (got '" + planner_name + "')");
+  const bool kastar = planner_name == "kastar";
   const double time_s = a.getDouble("time", 1.0);
   if (!(time_s > 0 && time_s <= 3600)) throw UsageError("--time must be in (0, 3600] seconds");
   const double margin = marginArg(a);
-  const bool ro = !a.has("no-ro"), refine = a.has("refine");
+  const bool ro = !kastar && !a.has("no-ro"), refine = a.has("refine");
+  if (kastar && refine) throw UsageError("--refine is available with --planner krrtstar only");
   if (!a.has("verbose")) ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
 
   world::Scene scene;
@@ -87,6 +129,25 @@ int runPlan(const Args& a) {
     throw UsageError("invalid problem: " + problem);
   }
 
+  if (kastar) {
+    auto astar = std::make_shared<planners::KinodynamicAstar>(ss->getSpaceInformation());
+    ss->setPlanner(astar);
+    const ob::PlannerStatus status = ss->solve(time_s);
+    const auto& st = astar->statistics();
+    json metrics = {{"planning_time_s", st.solve_time_s},
+                    {"first_solution_time_s", st.first_solution_time_s >= 0 ? json(st.first_solution_time_s) : json()},
+                    {"search_time_s", st.search_time_s},
+                    {"validation_time_s", st.validation_time_s},
+                    {"expansions", st.expansions},
+                    {"generated", st.generated},
+                    {"goal_shots", st.goal_shots},
+                    {"converged", st.converged},
+                    {"open_set_exhausted", st.exhausted},
+                    {"validated", st.validated}};
+    if (!st.validation_message.empty()) result["validation_message"] = st.validation_message;
+    return writePlanResult(*ss, status, world, result, metrics, out);
+  }
+
   auto planner = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
   planner->setRegionalOptimization(ro);
   planner->setRefine(refine);
@@ -95,23 +156,6 @@ int runPlan(const Args& a) {
   const ob::PlannerStatus status = ss->solve(time_s);
   const auto& st = planner->statistics();
 
-  switch (ob::PlannerStatus::StatusType(status)) {
-    case ob::PlannerStatus::EXACT_SOLUTION:
-      result["status"] = "exact";
-      break;
-    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
-      result["status"] = "approximate";
-      break;
-    case ob::PlannerStatus::INVALID_START:
-      result["status"] = "invalid_start";
-      break;
-    case ob::PlannerStatus::INVALID_GOAL:
-      result["status"] = "invalid_goal";
-      break;
-    default:
-      result["status"] = "failed";
-      break;
-  }
   json metrics = {{"planning_time_s", st.solve_time_s},
                   {"first_solution_time_s", st.first_solution_time_s >= 0 ? json(st.first_solution_time_s) : json()},
                   {"ro_calls", st.ro_calls},
@@ -124,28 +168,18 @@ int runPlan(const Args& a) {
     metrics["refine_time_s"] = st.refine_time_s;
     metrics["refined"] = st.refined;
   }
-  if (auto path = ss->trajectoryPath()) {
-    const adapters::TrajectoryMetrics m = adapters::computeMetrics(path->trajectory(), ss->rho(), world);
-    metrics.update(metricsToJson(m));
-    result["trajectory"] = trajectoryToJson(path->trajectory());
-    if (st.refined) result["front_end_trajectory"] = trajectoryToJson(planner->frontEndTrajectory());
-    if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
-      result["goal_distance"] = ss->getProblemDefinition()->getSolutionDifference();
-  }
+  if (st.refined && ss->trajectoryPath())
+    result["front_end_trajectory"] = trajectoryToJson(planner->frontEndTrajectory());
   if (!st.validation_message.empty()) result["validation_message"] = st.validation_message;
-  ob::PlannerData data(ss->getSpaceInformation());
-  planner->getPlannerData(data);
-  metrics["tree_size"] = data.numVertices();
-  result["metrics"] = metrics;
-  writeResult(out, result);
-  printMetrics(result);
-  return 0;
+  return writePlanResult(*ss, status, world, result, metrics, out);
 }
 
-const Registrar kRegistrar{{"plan",
-                            "plan with kRRT* (+ regional optimization, --refine) in a scene; writes DIR/result.json",
-                            {"no-ro", "refine", "verbose"},
-                            runPlan}};
+const Registrar kRegistrar{
+    {"plan",
+     "plan with kRRT* (+ regional optimization, --refine) or kinodynamic A* (--planner kastar) in a "
+     "scene; writes DIR/result.json",
+     {"no-ro", "refine", "verbose"},
+     runPlan}};
 
 }  // namespace
 }  // namespace ompl_kino_ro::cli

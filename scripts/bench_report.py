@@ -31,7 +31,7 @@ PAPER_FRONTEND = [
                                 (22.28, 26.83, 24.82), (81.67, 96.33, 44.00)]),
     ("kFMT*-w/o (Row 4)", None, [(1524.9, 1127.0, 1885.1), (65.0, 67.5, 65.2), (17.6, 20.3, 19.1),
                                  (21.52, 25.40, 23.80), (89.00, 94.67, 32.67)]),
-    ("kA* (Row 5)", None, [(6979.9, 89802.0, 37624.0), (64.1, 71.6, 64.1), (13.1, 16.1, 13.4),
+    ("kA* (Row 5)", "kAstar", [(6979.9, 89802.0, 37624.0), (64.1, 71.6, 64.1), (13.1, 16.1, 13.4),
                            (14.16, 18.71, 14.58), (100.0, 81.00, 98.33)]),
 ]
 # Paper Table "Back-end comparison results" (tab:back-end): time ms, iterations, length m,
@@ -47,7 +47,7 @@ PAPER_BACKEND = [
                       (62.33, 92.67, 21.33)]),
 ]
 SCENE_COLUMN = {"forest": 0, "cave": 1, "corridor": 2}  # paper F. / C. / W.
-FRONTEND_PLANNERS = ["kRRTstar_RO", "kRRTstar_noRO", "RRT", "SST"]
+FRONTEND_PLANNERS = ["kRRTstar_RO", "kRRTstar_noRO", "RRT", "SST", "kAstar"]
 BACKEND_PLANNERS = ["Proposed", "Base1", "Base1_ref", "Base2"]
 
 

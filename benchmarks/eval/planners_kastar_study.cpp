@@ -8,7 +8,10 @@
 //
 //   eval_planners_kastar_study [--trials 20] [--first-seed 1] [--time 30]
 //                              [--scenes forest,cave,corridor,walls] [--set name=value]...
-//                              [--scene-set key=value]... [--json FILE] [--quiet]
+//                              [--scene-set key=value]... [--cpu] [--json FILE] [--quiet]
+//
+// --cpu makes the budget the CPU time of the solving thread instead of wall time (on a shared,
+// loaded machine the wall time mostly measures waiting for a core).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -49,7 +52,7 @@ struct Trial {
   unsigned long seed = 0;
   std::string status;
   bool exact = false, rechecked = false;
-  double time_s = 0, cpu_s = 0, search_s = 0, validation_s = 0, first_s = -1;
+  double time_s = 0, cpu_s = 0, search_s = 0, validation_s = 0, guidance_s = 0, first_s = -1;
   double cost = NAN, duration = NAN, length = NAN;
   unsigned long expansions = 0, generated = 0, shots = 0;
   std::size_t nodes = 0;
@@ -80,7 +83,7 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-Trial runTrial(const std::string& scene_name, unsigned long seed, double time_s,
+Trial runTrial(const std::string& scene_name, unsigned long seed, double time_s, bool cpu_budget,
                const std::vector<std::pair<std::string, std::string>>& params,
                const std::map<std::string, double>& scene_overrides) {
   Trial t;
@@ -96,7 +99,11 @@ Trial runTrial(const std::string& scene_name, unsigned long seed, double time_s,
     }
   ss->setPlanner(p);
   const double cpu0 = threadCpuSeconds();
-  const ob::PlannerStatus st = ss->solve(time_s);
+  // --cpu: the budget is CPU time of this thread (the planner polls the condition from it), so a
+  // loaded machine does not shorten the search.
+  const ob::PlannerStatus st =
+      cpu_budget ? ss->solve(ob::PlannerTerminationCondition([&] { return threadCpuSeconds() - cpu0 > time_s; }))
+                 : ss->solve(time_s);
   t.cpu_s = threadCpuSeconds() - cpu0;
   const auto& s = p->statistics();
   t.status = st.asString();
@@ -104,6 +111,7 @@ Trial runTrial(const std::string& scene_name, unsigned long seed, double time_s,
   t.time_s = s.solve_time_s;
   t.search_s = s.search_time_s;
   t.validation_s = s.validation_time_s;
+  t.guidance_s = s.guidance_time_s;
   t.first_s = s.first_solution_time_s;
   t.expansions = s.expansions;
   t.generated = s.generated;
@@ -134,7 +142,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, std::string>> params;
   std::map<std::string, double> scene_overrides;
   std::string json_file;
-  bool quiet = false;
+  bool quiet = false, cpu_budget = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&]() -> std::string {
@@ -170,12 +178,14 @@ int main(int argc, char** argv) {
       scene_overrides[kv.substr(0, eq)] = std::atof(kv.substr(eq + 1).c_str());
     } else if (a == "--json") {
       json_file = next();
+    } else if (a == "--cpu") {
+      cpu_budget = true;
     } else if (a == "--quiet") {
       quiet = true;
     } else {
       std::fprintf(stderr,
                    "usage: eval_planners_kastar_study [--trials N] [--first-seed K] [--time S] [--scenes a,b] "
-                   "[--set name=value]... [--scene-set key=value]... [--json FILE] [--quiet]\n");
+                   "[--set name=value]... [--scene-set key=value]... [--cpu] [--json FILE] [--quiet]\n");
       return 2;
     }
   }
@@ -184,8 +194,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  std::printf("kinodynamic A* study: %ld trials per scene (seeds %ld..%ld), budget %.1f s", trials, first_seed,
-              first_seed + trials - 1, time_s);
+  std::printf("kinodynamic A* study: %ld trials per scene (seeds %ld..%ld), budget %.1f s (%s)", trials, first_seed,
+              first_seed + trials - 1, time_s, cpu_budget ? "CPU" : "wall");
   for (const auto& [k, v] : params) std::printf(", %s=%s", k.c_str(), v.c_str());
   std::printf("\n");
   nlohmann::json out = nlohmann::json::array();
@@ -193,17 +203,17 @@ int main(int argc, char** argv) {
   for (const std::string& scene : scenes) {
     std::vector<Trial> rows;
     for (long k = 0; k < trials; ++k) {
-      rows.push_back(runTrial(scene, static_cast<unsigned long>(first_seed + k), time_s, params, scene_overrides));
+      rows.push_back(
+          runTrial(scene, static_cast<unsigned long>(first_seed + k), time_s, cpu_budget, params, scene_overrides));
       const Trial& t = rows.back();
       if (!quiet)
         std::printf(
-            "  %-8s seed %3lu  %-22s time %8.1f ms (cpu %8.1f, search %8.1f, check %6.1f)  cost/rho %6.2f  T %5.2f s  "
+            "  %-8s seed %3lu  %-22s time %8.1f ms (cpu %8.1f, search %8.1f, field %5.1f, check %6.1f)  cost/rho %6.2f "
+            " T %5.2f s  "
             "L %5.1f m  exp %8lu  gen %9lu  shots %6lu  end (%.1f, %.1f, %.1f)%s%s\n",
             t.scene.c_str(), t.seed, t.status.c_str(), 1e3 * t.time_s, 1e3 * t.cpu_s, 1e3 * t.search_s,
-            1e3 * t.validation_s,
-            t.cost, t.duration, t.length, t.expansions, t.generated, t.shots, t.end.x(), t.end.y(), t.end.z(),
-            t.converged ? "  converged" : "",
-            t.exhausted ? "  exhausted" : "");
+            1e3 * t.guidance_s, 1e3 * t.validation_s, t.cost, t.duration, t.length, t.expansions, t.generated, t.shots,
+            t.end.x(), t.end.y(), t.end.z(), t.converged ? "  converged" : "", t.exhausted ? "  exhausted" : "");
       std::fflush(stdout);
       out.push_back({{"scene", t.scene},
                      {"seed", t.seed},
@@ -214,6 +224,7 @@ int main(int argc, char** argv) {
                      {"cpu_time_s", t.cpu_s},
                      {"search_time_s", t.search_s},
                      {"validation_time_s", t.validation_s},
+                     {"guidance_time_s", t.guidance_s},
                      {"first_solution_time_s", t.first_s},
                      {"cost_over_rho", t.exact ? nlohmann::json(t.cost) : nlohmann::json()},
                      {"duration_s", t.exact ? nlohmann::json(t.duration) : nlohmann::json()},
@@ -242,8 +253,8 @@ int main(int argc, char** argv) {
                   "| %-8s | %2d/%-3zu (%5.1f %%) | %3d | %3d | %9.1f | %9.1f | %9.1f | %6.2f | %5.2f | %5.1f | %9.0f |",
                   scene.c_str(), solved, rows.size(), 100.0 * solved / static_cast<double>(rows.size()), rechecked,
                   converged, median(time_ms), median(cpu_ms),
-                  time_ms.empty() ? NAN : *std::max_element(time_ms.begin(), time_ms.end()),
-                  median(cost), median(duration), median(length), median(expansions));
+                  time_ms.empty() ? NAN : *std::max_element(time_ms.begin(), time_ms.end()), median(cost),
+                  median(duration), median(length), median(expansions));
     std::string row = line;
     if (const auto it = kPaper.find(scene); it != kPaper.end()) {
       std::snprintf(line, sizeof line, " %8.1f | %5.2f | %5.1f | %5.3f | %6.4f | %6.4f |", it->second.time_ms,
@@ -256,7 +267,8 @@ int main(int argc, char** argv) {
     summary.push_back(row);
   }
   std::printf(
-      "\n| scene | exact | re-checked | converged | median ms | median CPU ms | max ms | median cost/rho | median T s | "
+      "\n| scene | exact | re-checked | converged | median ms | median CPU ms | max ms | median cost/rho | median T s "
+      "| "
       "median L m | median expansions | paper ms | paper cost | paper success %% | cost ratio | time ratio | CPU time "
       "ratio |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& r : summary) std::printf("%s\n", r.c_str());

@@ -23,6 +23,7 @@ struct FocalEntry {
   double g = 0.0;
   std::uint32_t parent = 0;
   std::uint16_t primitive = 0;
+  std::uint8_t repeat = 1;  ///< the primitive applied this many times in a row
   std::uint8_t level = 0;
   bool done = false;
 };
@@ -30,6 +31,17 @@ struct FocalEntry {
 class FocalOpenSet {
  public:
   explicit FocalOpenSet(double w) : w_(w) {}
+
+  /// Empties the set (memory released) for a new search with bound w.
+  void reset(double w) {
+    w_ = w;
+    bound_ = -std::numeric_limits<double>::infinity();
+    std::vector<FocalEntry>().swap(entries_);
+    by_f_ = FHeap(ByF{&entries_});
+    pending_ = FHeap(ByF{&entries_});
+    focal_ = GuideHeap(ByGuide{&entries_});
+  }
+  double weight() const { return w_; }
 
   void push(const FocalEntry& e) {
     const auto i = static_cast<std::uint32_t>(entries_.size());

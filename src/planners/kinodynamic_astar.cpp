@@ -70,6 +70,8 @@ KinodynamicAstar::KinodynamicAstar(const oc::SpaceInformationPtr& si) : ob::Plan
   declareParam<int>("jerk_levels", this, &P::setJerkLevels, &P::getJerkLevels, kJerkLevelsRange.suggestion(true));
   declareParam<double>("primitive_jerk", this, &P::setPrimitiveJerk, &P::getPrimitiveJerk,
                        kPrimitiveJerkRange.suggestion(false));
+  declareParam<double>("primitive_jerk_min", this, &P::setPrimitiveJerkMin, &P::getPrimitiveJerkMin,
+                       kPrimitiveJerkRange.suggestion(false));
   declareParam<double>("primitive_duration", this, &P::setPrimitiveDuration, &P::getPrimitiveDuration,
                        kPrimitiveDurationRange.suggestion(false));
   declareParam<int>("duration_levels", this, &P::setDurationLevels, &P::getDurationLevels,
@@ -81,6 +83,8 @@ KinodynamicAstar::KinodynamicAstar(const oc::SpaceInformationPtr& si) : ob::Plan
   declareParam<int>("cell_refinement_levels", this, &P::setCellRefinementLevels, &P::getCellRefinementLevels,
                     kCellRefinementRange.suggestion(true));
   declareParam<double>("heuristic_weight", this, &P::setHeuristicWeight, &P::getHeuristicWeight,
+                       kHeuristicWeightRange.suggestion(false));
+  declareParam<double>("initial_weight", this, &P::setInitialWeight, &P::getInitialWeight,
                        kHeuristicWeightRange.suggestion(false));
   declareParam<bool>("limit_aware_heuristic", this, &P::setLimitAwareHeuristic, &P::getLimitAwareHeuristic, "0,1");
   declareParam<bool>("geodesic_guidance", this, &P::setGeodesicGuidance, &P::getGeodesicGuidance, "0,1");
@@ -131,6 +135,11 @@ void KinodynamicAstar::setPrimitiveJerk(double j) {
   options_.primitive_jerk = j;
   setup_ = false;
 }
+void KinodynamicAstar::setPrimitiveJerkMin(double j) {
+  kPrimitiveJerkRange.check(j, "primitive_jerk_min");
+  options_.primitive_jerk_min = j;
+  setup_ = false;
+}
 void KinodynamicAstar::setPrimitiveDuration(double s) {
   kPrimitiveDurationRange.check(s, "primitive_duration");
   options_.primitive_duration = s;
@@ -159,6 +168,11 @@ void KinodynamicAstar::setCellRefinementLevels(int n) {
 void KinodynamicAstar::setHeuristicWeight(double w) {
   kHeuristicWeightRange.check(w, "heuristic_weight");
   options_.heuristic_weight = w;
+  setup_ = false;
+}
+void KinodynamicAstar::setInitialWeight(double w) {
+  kHeuristicWeightRange.check(w, "initial_weight");
+  options_.initial_weight = w;
   setup_ = false;
 }
 void KinodynamicAstar::setGeodesicGuidance(bool on) {
@@ -211,9 +225,7 @@ void KinodynamicAstar::clear() {
   open_size_ = 0;
 }
 
-double KinodynamicAstar::elapsed() const {
-  return std::chrono::duration<double>(Clock::now() - solve_start_).count();
-}
+double KinodynamicAstar::elapsed() const { return std::chrono::duration<double>(Clock::now() - solve_start_).count(); }
 
 double KinodynamicAstar::heuristic(const dynamics::KinoState& x) const {
   if (!search_) throw ::ompl::Exception("KinodynamicAstar::heuristic: no search has started");
@@ -229,6 +241,7 @@ void KinodynamicAstar::getPlannerData(ob::PlannerData& data) const {
   data.properties["goal shots INTEGER"] = std::to_string(stats_.goal_shots);
   data.properties["first solution time REAL"] = ::ompl::toString(stats_.first_solution_time_s);
   data.properties["search time REAL"] = ::ompl::toString(stats_.search_time_s);
+  data.properties["guidance time REAL"] = ::ompl::toString(stats_.guidance_time_s);
   data.properties["validation time REAL"] = ::ompl::toString(stats_.validation_time_s);
   data.properties["validated BOOLEAN"] = stats_.validated ? "1" : "0";
   data.properties["converged BOOLEAN"] = stats_.converged ? "1" : "0";
@@ -271,10 +284,11 @@ core::PiecewiseTrajectory KinodynamicAstar::chainTo(std::uint32_t id) const {
     const Search::Node& first = search_->nodes[chain[i]];
     const JerkPrimitive& prim = search_->primitives[first.primitive];
     const dynamics::KinoState& from = search_->nodes[first.parent].x;
-    double duration = prim.duration_s;
+    double duration = prim.duration_s * first.repeat;
     std::size_t k = i + 1;
     while (k < chain.size() && search_->primitives[search_->nodes[chain[k]].primitive].jerk == prim.jerk) {
-      duration += search_->primitives[search_->nodes[chain[k]].primitive].duration_s;
+      const Search::Node& next = search_->nodes[chain[k]];
+      duration += search_->primitives[next.primitive].duration_s * next.repeat;
       ++k;
     }
     t.append(dynamics::constantJerkSegment(from, prim.jerk, duration));
@@ -285,21 +299,15 @@ core::PiecewiseTrajectory KinodynamicAstar::chainTo(std::uint32_t id) const {
 
 ob::PlannerStatus KinodynamicAstar::finish() {
   Search& s = *search_;
-  if (const char* dump = getenv("KA_DUMP")) {
-    FILE* f = fopen(dump, "w");
-    for (const auto& n : s.nodes) fprintf(f, "%g %g %g %g %g %g %g\n", n.x.p.x(), n.x.p.y(), n.x.p.z(), n.x.v.x(), n.x.v.y(), n.x.v.z(), n.g);
-    fclose(f);
-  }
   stats_.nodes = s.nodes.size();
   stats_.search_time_s = elapsed();
   pdef_->clearSolutionPaths();
   solution_ = {};
-  if (s.incumbent.node != Search::kNone) {
-    core::PiecewiseTrajectory t = chainTo(s.incumbent.node);
-    t.append(s.incumbent.goal_edge);
+  if (std::isfinite(s.incumbent.cost)) {
+    const core::PiecewiseTrajectory& t = s.incumbent.trajectory;
     const auto t0 = Clock::now();
     const adapters::TrajectoryValidator validator(world_, limits_);
-    const adapters::ValidationReport report = validator.validate(t, s.nodes.front().x, s.goals[s.incumbent.goal]);
+    const adapters::ValidationReport report = validator.validate(t, s.incumbent.start, s.goals[s.incumbent.goal]);
     stats_.validation_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
     stats_.validation_message = report.message;
     if (report.valid) {

@@ -24,10 +24,22 @@ constexpr unsigned kMaxGoalSamples = 8;
 constexpr unsigned long kPollPeriod = 16;
 // Primitives keep |j| <= j_max up to rounding (the levels are exact multiples of J).
 constexpr double kJerkRounding = 1e-12;
+// A primitive whose end stays in its start's cell is applied up to this many times in a row.
+constexpr int kMaxRepeats = 4;
+// Phase bounds: w_{k+1} = 1 + (w_k - 1) * this, down to the final w.
+constexpr double kWeightDecay = 0.5;
 // Expanded nodes reserved up front (~80 bytes each), so early growth does not copy.
 constexpr std::size_t kInitialNodeCapacity = 1u << 16;
 // The geodesic field's grid is bounded (4 bytes + 2 per cell).
 constexpr std::size_t kMaxFieldCells = 20'000'000;
+// Guidance: a cell that may be narrower than the robot counts this many times its length, so the
+// search is led into doubtful passages only where no open one exists (in the forest, doubtful
+// pockets between pillars trapped it).
+constexpr double kDoubtfulPenalty = 4.0;
+// Guidance: a goal shot is tried only where the field's route to the goal is nearly straight
+// (grid distance <= Euclidean distance + this many cells); elsewhere it would hit the obstacle
+// the route goes around.
+constexpr double kShotDetourCells = 3.0;
 }  // namespace
 
 ob::PlannerStatus KinodynamicAstar::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -49,11 +61,12 @@ bool KinodynamicAstar::initialize(const ob::PlannerTerminationCondition& ptc, ob
   eo.limits = edge_limits_;
   eo.rho = rho_;
   eo.time_enlargement = options_.time_enlargement;
-  auto s = std::make_unique<Search>(world_, eo, options_.position_cell, options_.velocity_cell,
-                                    options_.heuristic_weight);
+  auto s =
+      std::make_unique<Search>(world_, eo, options_.position_cell, options_.velocity_cell, options_.heuristic_weight);
   const double axis_jerk = options_.primitive_jerk > 0 ? options_.primitive_jerk : limits_.j_max;
-  s->primitives = makeJerkPrimitives(options_.jerk_levels, axis_jerk, limits_.j_max * (1 + kJerkRounding),
-                                     options_.primitive_duration, options_.duration_levels, rho_);
+  s->primitives = makeJerkPrimitives(options_.jerk_levels, axis_jerk, options_.primitive_jerk_min,
+                                     limits_.j_max * (1 + kJerkRounding), options_.primitive_duration,
+                                     options_.duration_levels, rho_);
   if (s->primitives.empty() || s->primitives.size() > std::numeric_limits<std::uint16_t>::max()) {
     OMPL_ERROR("%s: no primitive has |j| <= j_max = %g (primitive_jerk %g, jerk_levels %d)", getName().c_str(),
                limits_.j_max, axis_jerk, options_.jerk_levels);
@@ -87,24 +100,38 @@ bool KinodynamicAstar::initialize(const ob::PlannerTerminationCondition& ptc, ob
   }
   if (options_.geodesic_guidance)
     for (const dynamics::KinoState& g : s->goals)
-      s->fields.push_back(std::make_unique<GeodesicField>(*world_, g.p, options_.geodesic_cell, kMaxFieldCells));
+      s->fields.push_back(
+          std::make_unique<GeodesicField>(*world_, g.p, options_.geodesic_cell, kDoubtfulPenalty, kMaxFieldCells));
+  for (const auto& f : s->fields) stats_.guidance_time_s += f->buildTimeSeconds();
   s->scratch = si_->allocState();
   s->nodes.reserve(kInitialNodeCapacity);
+  s->roots = s->nodes.size();
   search_ = std::move(s);
-  for (std::uint32_t id = 0; id < search_->nodes.size(); ++id) {
-    const Search::Node& root = search_->nodes[id];
+  startPhase(std::max(options_.initial_weight, options_.heuristic_weight));
+  return true;
+}
+
+void KinodynamicAstar::startPhase(double w) {
+  Search& s = *search_;
+  ++stats_.phases;
+  s.nodes.resize(s.roots);
+  s.cells.clear();
+  s.open.reset(w);
+  s.closest = Search::kNone;
+  s.closest_distance = std::numeric_limits<double>::infinity();
+  for (std::uint32_t id = 0; id < s.roots; ++id) {
+    const Search::Node& root = s.nodes[id];
     const int level = cellLevel(root.x.p);
-    CellEntry& c = search_->cells.findOrInsert(search_->cells.cellOf(root.x.p, root.x.v, level));
+    CellEntry& c = s.cells.findOrInsert(s.cells.cellOf(root.x.p, root.x.v, level));
     c.best_g = 0.0;
     FocalEntry e;
     e.f = heuristic(root.x);
-    e.guide = options_.heuristic_weight * e.f;
+    e.guide = w * e.f;
     e.parent = id;
     e.primitive = Search::kRootPrimitive;
     e.level = static_cast<std::uint8_t>(level);
-    search_->open.push(e);
+    if (w * e.f < s.incumbent.cost) s.open.push(e);
   }
-  return true;
 }
 
 double KinodynamicAstar::goalBound(const dynamics::KinoState& x, std::size_t goal) const {
@@ -132,7 +159,7 @@ dynamics::KinoState KinodynamicAstar::entryState(const FocalEntry& e) const {
   const Search& s = *search_;
   if (e.primitive == Search::kRootPrimitive) return s.nodes[e.parent].x;
   const JerkPrimitive& prim = s.primitives[e.primitive];
-  return dynamics::propagate(s.nodes[e.parent].x, prim.jerk, prim.duration_s);
+  return dynamics::propagate(s.nodes[e.parent].x, prim.jerk, prim.duration_s * e.repeat);
 }
 
 void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
@@ -149,23 +176,30 @@ void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
       stats_.interrupted = true;
       break;
     }
-    // Nothing open can lead to a solution cheaper than incumbent / w.
-    const double f_min = s.open.fMin(dead);
-    if (std::isfinite(s.incumbent.cost) && !(options_.heuristic_weight * f_min < s.incumbent.cost)) {
-      stats_.converged = true;
-      s.done = true;
-      break;
-    }
+    // A phase ends when nothing open can lead to a solution cheaper than incumbent / w (or
+    // nothing is open); the next one runs with a smaller bound, down to w.
+    const double w = s.open.weight();
     FocalEntry top;
-    if (!s.open.pop(dead, top)) {
-      stats_.exhausted = true;
+    const bool proven = std::isfinite(s.incumbent.cost) && !(w * s.open.fMin(dead) < s.incumbent.cost);
+    if (proven || !s.open.pop(dead, top)) {
+      if (!std::isfinite(s.incumbent.cost)) {  // exhausted without a solution
+        stats_.exhausted = true;
+        s.done = true;
+        break;
+      }
+      stats_.proven_weight = w;
+      if (w > options_.heuristic_weight) {
+        startPhase(std::max(options_.heuristic_weight, 1.0 + (w - 1.0) * kWeightDecay));
+        continue;
+      }
+      stats_.converged = true;
       s.done = true;
       break;
     }
     const bool root = top.primitive == Search::kRootPrimitive;
     const dynamics::KinoState x = entryState(top);
     CellEntry* cell = s.cells.find(s.cells.cellOf(x.p, x.v, top.level));
-    if (!root && !primitiveValid(top.parent, top.primitive)) {
+    if (!root && !primitiveValid(top.parent, top.primitive, top.repeat)) {
       // The cell is open again for later arrivals and for costlier entries still queued (children
       // it pruned at creation are lost: the closed set's resolution).
       cell->best_g = std::numeric_limits<double>::infinity();
@@ -180,6 +214,7 @@ void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
       node.g = top.g;
       node.parent = top.parent;
       node.primitive = top.primitive;
+      node.repeat = top.repeat;
       s.nodes.push_back(node);
     }
     ++stats_.expansions;
@@ -199,10 +234,10 @@ void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
   open_size_ = s.open.size();
 }
 
-bool KinodynamicAstar::primitiveValid(std::uint32_t parent, std::uint16_t primitive) {
+bool KinodynamicAstar::primitiveValid(std::uint32_t parent, std::uint16_t primitive, int repeat) {
   Search& s = *search_;
   const JerkPrimitive& prim = s.primitives[primitive];
-  const core::PolySegment seg = dynamics::constantJerkSegment(s.nodes[parent].x, prim.jerk, prim.duration_s);
+  const core::PolySegment seg = dynamics::constantJerkSegment(s.nodes[parent].x, prim.jerk, prim.duration_s * repeat);
   // |a(t)|² is a convex quadratic on a constant-jerk segment, so |a| peaks at an end (both were
   // tested); |j| is within the limit by construction; |v| needs the exact maximum.
   const dynamics::DynamicLimits speed_only{edge_limits_.v_max, std::numeric_limits<double>::infinity(),
@@ -225,17 +260,25 @@ bool KinodynamicAstar::expand(std::uint32_t id) {
   const double v2 = edge_limits_.v_max * edge_limits_.v_max, a2 = edge_limits_.a_max * edge_limits_.a_max;
   const world::Bounds& bounds = world_->bounds();
   s.children.clear();
+  const StateCell own = s.cells.cellOf(x.p, x.v, cellLevel(x.p));
   for (std::size_t k = 0; k < s.primitives.size(); ++k) {
     const JerkPrimitive& prim = s.primitives[k];
-    const dynamics::KinoState y = dynamics::propagate(x, prim.jerk, prim.duration_s);
+    dynamics::KinoState y = dynamics::propagate(x, prim.jerk, prim.duration_s);
+    int level = cellLevel(y.p);
+    StateCell cell = s.cells.cellOf(y.p, y.v, level);
+    int repeat = 1;
+    for (; repeat < kMaxRepeats && cell == own; ++repeat) {
+      y = dynamics::propagate(x, prim.jerk, prim.duration_s * (repeat + 1));
+      level = cellLevel(y.p);
+      cell = s.cells.cellOf(y.p, y.v, level);
+    }
     // Necessary conditions at the end state (the whole primitive is checked when popped).
     if (y.a.squaredNorm() > a2 || y.v.squaredNorm() > v2 || !bounds.contains(y.p) || !world_->isFree(y.p)) {
       ++stats_.rejected_cheap;
       continue;
     }
-    const int level = cellLevel(y.p);
-    s.children.push_back(
-        {s.cells.cellOf(y.p, y.v, level), g + prim.cost, static_cast<std::uint16_t>(k), static_cast<std::uint8_t>(level)});
+    s.children.push_back({cell, g + prim.cost * repeat, static_cast<std::uint16_t>(k),
+                          static_cast<std::uint8_t>(repeat), static_cast<std::uint8_t>(level)});
   }
   // Siblings in one cell: only the cheapest (then the lowest primitive index) can enter.
   std::sort(s.children.begin(), s.children.end(), [](const Search::Child& a, const Search::Child& b) {
@@ -260,7 +303,7 @@ bool KinodynamicAstar::expand(std::uint32_t id) {
       continue;
     }
     const JerkPrimitive& prim = s.primitives[c.primitive];
-    const dynamics::KinoState y = dynamics::propagate(x, prim.jerk, prim.duration_s);
+    const dynamics::KinoState y = dynamics::propagate(x, prim.jerk, prim.duration_s * c.repeat);
     double h = std::numeric_limits<double>::infinity(), guide = h;
     for (std::size_t gi = 0; gi < s.goals.size(); ++gi) {
       h = std::min(h, goalBound(y, gi));
@@ -268,7 +311,7 @@ bool KinodynamicAstar::expand(std::uint32_t id) {
     }
     if (!options_.geodesic_guidance) guide = h;
     // A child with w f >= incumbent cannot change the w-bounded result.
-    if (!(options_.heuristic_weight * (c.g + h) < s.incumbent.cost) || !std::isfinite(guide)) {
+    if (!(s.open.weight() * (c.g + h) < s.incumbent.cost) || !std::isfinite(guide)) {
       ++stats_.pruned_bound;
       continue;
     }
@@ -276,10 +319,11 @@ bool KinodynamicAstar::expand(std::uint32_t id) {
     cell.best_g = c.g;
     FocalEntry e;
     e.f = c.g + h;
-    e.guide = c.g + options_.heuristic_weight * guide;
+    e.guide = c.g + s.open.weight() * guide;
     e.g = c.g;
     e.parent = id;
     e.primitive = c.primitive;
+    e.repeat = c.repeat;
     e.level = c.level;
     s.open.push(e);
     ++stats_.generated;
@@ -304,6 +348,9 @@ void KinodynamicAstar::tryGoalShots(std::uint32_t id) {
   for (std::size_t gi = 0; gi < s.goals.size(); ++gi) {
     const dynamics::KinoState& goal = s.goals[gi];
     if ((goal.p - x.p).squaredNorm() > reach2) continue;
+    if (options_.geodesic_guidance &&
+        s.fields[gi]->distance(x.p) > (goal.p - x.p).norm() + kShotDetourCells * options_.geodesic_cell)
+      continue;
     if (!(g + goalBound(x, gi) < s.incumbent.cost)) continue;
     ++stats_.goal_shots;
     Edge e;
@@ -311,9 +358,12 @@ void KinodynamicAstar::tryGoalShots(std::uint32_t id) {
     ++stats_.goal_shot_successes;
     if (!(g + e.cost < s.incumbent.cost)) continue;
     s.incumbent.cost = g + e.cost;
-    s.incumbent.node = id;
     s.incumbent.goal = gi;
-    s.incumbent.goal_edge = e.trajectory;
+    std::uint32_t root = id;
+    while (s.nodes[root].parent != Search::kNone) root = s.nodes[root].parent;
+    s.incumbent.start = s.nodes[root].x;
+    s.incumbent.trajectory = chainTo(id);
+    s.incumbent.trajectory.append(e.trajectory);
     best_cost_ = s.incumbent.cost;
     ++stats_.improvements;
     if (stats_.first_solution_time_s < 0) {

@@ -38,6 +38,7 @@ struct KinodynamicAstar::Search {
     double g = 0.0;  ///< J of the primitive chain from the root
     std::uint32_t parent = kNone;
     std::uint16_t primitive = kRootPrimitive;  ///< index into primitives
+    std::uint8_t repeat = 1;                   ///< times the primitive is applied in a row
   };
 
   // Open-set entries (focal_open_set.h) are the child of `parent` by `primitive`, or, with
@@ -49,14 +50,16 @@ struct KinodynamicAstar::Search {
     StateCell cell;
     double g;
     std::uint16_t primitive;
+    std::uint8_t repeat;
     std::uint8_t level;
   };
 
+  /// The best solution so far: it outlives the search phase that found it.
   struct Incumbent {
     double cost = std::numeric_limits<double>::infinity();
-    std::uint32_t node = kNone;
     std::size_t goal = 0;
-    core::PiecewiseTrajectory goal_edge;
+    dynamics::KinoState start;
+    core::PiecewiseTrajectory trajectory;  ///< primitives (merged) + goal edge
   };
 
   Search(std::shared_ptr<const world::World> world, const EdgeOptions& edge_options, double position_cell,
@@ -70,7 +73,7 @@ struct KinodynamicAstar::Search {
   std::vector<Node> nodes;
   FocalOpenSet open;
   std::vector<Child> children;  ///< scratch of expand()
-  EdgeConnector connector;  ///< the one-shot goal edges
+  EdgeConnector connector;      ///< the one-shot goal edges
   world::TrajectoryChecker checker;
   StateCellTable cells;
   std::vector<dynamics::KinoState> goals;
@@ -79,6 +82,7 @@ struct KinodynamicAstar::Search {
   std::uint32_t closest = kNone;  ///< expanded node nearest to the goal (approximate solutions)
   double closest_distance = std::numeric_limits<double>::infinity();
   ::ompl::base::State* scratch = nullptr;  ///< for the goal's distance test
+  std::size_t roots = 0;                   ///< nodes[0, roots) are the start states
   bool done = false;                       ///< converged or exhausted: solve() only re-reports
   unsigned long iterations = 0;            ///< pops, for the termination-condition polling
 };

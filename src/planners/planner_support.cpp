@@ -50,8 +50,8 @@ ResolvedObjective resolveObjective(const ob::SpaceInformationPtr& si, const ob::
 void publishTrajectory(const ob::ProblemDefinitionPtr& pdef, const ob::SpaceInformationPtr& si,
                        const std::string& planner_name, const ResolvedObjective& objective,
                        const core::PiecewiseTrajectory& t, double cost, bool approximate, double difference) {
-  auto path = std::make_shared<adapters::TrajectoryPath>(std::static_pointer_cast<oc::SpaceInformation>(si), t,
-                                                         objective.rho);
+  auto path =
+      std::make_shared<adapters::TrajectoryPath>(std::static_pointer_cast<oc::SpaceInformation>(si), t, objective.rho);
   ob::PlannerSolution sol(path);
   sol.setPlannerName(planner_name);
   if (approximate) sol.setApproximate(difference);

@@ -1,28 +1,38 @@
 #pragma once
 // Kinodynamic A* (kA*): a best-first search over constant-jerk motion primitives of the triple
 // integrator that returns the cheapest trajectory it can build from primitives plus one optimal
-// steer to the goal; with heuristic weight 1 it is the optimal-cost reference for the sampling
-// planners (optimal up to the primitive set and the closed-set resolution).
+// steer to the goal, within a proven factor w of the cheapest such trajectory (w = 1: the
+// cheapest; it is the optimal-cost reference for the sampling planners, up to the primitive set
+// and the closed-set resolution).
 //
 // Search: a node is an exact state (p, v, a) reached by a chain of primitives (jerk levels per
 // axis within the jerk limit, durations τ), propagated in closed form. g = J of the chain, with
-// J = ∫(ρ + ½|j|²)dt; the heuristic h is the limit-aware lower bound of dynamics/cost_lower_bound.h
-// (>= the unconstrained steer cost J*, and admissible), f = g + w·h. A hashed closed set over
-// (position, velocity) cells keeps the cheapest node per cell. Edges are checked lazily, when a
-// node is popped: the exact |v| maximum of the cubic (|a| is linear in t, so its maximum is at an
-// end; |j| is within the limit by construction) and the continuous collision check of
-// world::TrajectoryChecker. A popped node within goal_shot_distance of a goal tries the one-shot
-// optimal steer to the goal (time-enlarged on a limit violation, as KinoRRTstar's edges); the
-// cheapest such connection is the incumbent, and the search stops when the smallest key in the
-// open set cannot beat it (with w = 1: no cheaper solution in the search space; with w > 1 the
-// result costs at most w times that). It also stops when the open set is exhausted or the
-// termination condition fires; then the best incumbent is returned, or, without one, the chain to
-// the node closest to the goal as an approximate solution. The returned trajectory (primitives,
-// consecutive equal jerks merged, plus the goal edge) is reported exact only after the
-// independent check (adapters::TrajectoryValidator).
+// J = ∫(ρ + ½|j|²)dt; h is the limit-aware lower bound of dynamics/cost_lower_bound.h (>= the
+// unconstrained steer cost J*, admissible). The open set is a focal search
+// (planners/focal_open_set.h): among the open nodes with f = g + h <= w f_min it expands the one
+// ranked first by the guidance, an obstacle-aware estimate that replaces the distance in h by a
+// grid geodesic to the goal (planners/geodesic_field.h; a cell the goal cannot reach in that grid
+// cannot reach it at all, so such nodes are dropped). A hashed closed set over (position,
+// velocity) cells, finer near obstacles, keeps the cheapest node per cell; a primitive whose end
+// stays in its start's cell is applied again (up to 4 times), so small jerks still move the
+// search (the closed start cell would swallow them). Edges are checked
+// lazily, when a node is popped: the exact |v| maximum of the cubic (|a| is linear in t, so its
+// maximum is at an end; |j| is within the limit by construction) and the continuous collision
+// check of world::TrajectoryChecker. A popped node within goal_shot_distance of a goal tries the
+// one-shot optimal steer to the goal (time-enlarged on a limit violation, as KinoRRTstar's edges);
+// the cheapest such connection is the incumbent.
 //
-// No randomness: ties are broken by larger g, then by creation order, so the same problem gives
-// the same trajectory.
+// Phases: the first runs with bound initial_weight (greedy, a first solution early), each next
+// one from scratch with a smaller bound, pruned by the incumbent, down to heuristic_weight. A
+// phase ends when f_min >= incumbent / w (then the incumbent costs at most w times the optimum)
+// or its open set is empty. The planner stops after the last phase, when the open set runs empty
+// without a solution, or when the termination condition fires; it returns the incumbent, or,
+// without one, the chain to the node closest to the goal as an approximate solution. The returned
+// trajectory (primitives, consecutive equal jerks merged, plus the goal edge) is reported exact
+// only after the independent check (adapters::TrajectoryValidator).
+//
+// No randomness: ties are broken by larger g, then by creation order, so the same problem and
+// the same stopping point give the same trajectory.
 //
 // @par External documentation
 // H. Ye, T. Liu, C. Xu, F. Gao, "Integrating Fast Regional Optimization into Sampling-based
@@ -58,13 +68,15 @@ struct KinodynamicAstarOptions {
   double rho = 0.0;  ///< ρ of J; 0 = the problem's TimeJerkObjective's (50 for another objective)
   double v_max = 0.0, a_max = 0.0, j_max = 0.0;  ///< limits (m/s, m/s², m/s³); 0 = the problem's
   int jerk_levels = 5;                           ///< jerk values per axis, evenly spaced in [-J, J]
-  double primitive_jerk = 0.0;                   ///< J (m/s³) per axis; 0 = j_max
+  double primitive_jerk = 5.0;                   ///< J (m/s³), the largest level per axis; 0 = j_max
+  double primitive_jerk_min = 0.0;               ///< smallest non-zero level (m/s³); 0 = even spacing
   double primitive_duration = 0.5;               ///< τ (s) of the longest primitive
-  int duration_levels = 1;                       ///< durations τ k / n, k = 1..n
+  int duration_levels = 2;                       ///< durations τ k / n, k = 1..n
   double position_cell = 0.5;                    ///< closed-set cell edge in position (m)
   double velocity_cell = 1.0;                    ///< closed-set cell edge in velocity (m/s)
   int cell_refinement_levels = 3;                ///< halvings of both cell edges near obstacles
-  double heuristic_weight = 1.0;                 ///< w of f = g + w h; 1 = admissible
+  double heuristic_weight = 1.5;                 ///< final suboptimality bound w; 1 = optimal
+  double initial_weight = 1.5;                   ///< bound of the first search phase (<= w: one phase)
   bool limit_aware_heuristic = true;             ///< h = the limit-aware bound; false: h = J*
   bool geodesic_guidance = true;                 ///< order the search by an obstacle-aware estimate
   double geodesic_cell = 0.5;                    ///< grid cell (m) of that estimate's distance field
@@ -77,24 +89,27 @@ class KinodynamicAstar : public ::ompl::base::Planner {
  public:
   /// What the last solve() did (read after it returns).
   struct Statistics {
-    unsigned long expansions = 0;         ///< nodes popped, checked valid and expanded
-    unsigned long generated = 0;          ///< children that entered the open set
-    unsigned long pruned_closed = 0;      ///< children whose cell was already expanded
-    unsigned long pruned_cell = 0;        ///< children no cheaper than their cell's best
-    unsigned long pruned_bound = 0;       ///< children whose key could not beat the incumbent
-    unsigned long rejected_cheap = 0;     ///< children rejected by the end-state tests
+    unsigned long expansions = 0;          ///< nodes popped, checked valid and expanded
+    unsigned long generated = 0;           ///< children that entered the open set
+    unsigned long pruned_closed = 0;       ///< children whose cell was already expanded
+    unsigned long pruned_cell = 0;         ///< children no cheaper than their cell's best
+    unsigned long pruned_bound = 0;        ///< children whose key could not beat the incumbent
+    unsigned long rejected_cheap = 0;      ///< children rejected by the end-state tests
     unsigned long rejected_limits = 0;     ///< popped children whose primitive exceeds |v|
     unsigned long rejected_collision = 0;  ///< popped children whose primitive collides
-    unsigned long goal_shots = 0;         ///< one-shot steers to the goal tried
+    unsigned long goal_shots = 0;          ///< one-shot steers to the goal tried
     unsigned long goal_shot_successes = 0;
     unsigned long improvements = 0;  ///< incumbent improvements
-    std::size_t open_entries = 0;  ///< entries ever queued (live and done)
-    std::size_t nodes = 0;  ///< expanded nodes (and roots)
-    bool exhausted = false;    ///< the open set ran empty
-    bool converged = false;    ///< stopped because no open node could beat the incumbent
-    bool interrupted = false;  ///< the termination condition fired (or max_nodes was reached)
+    std::size_t open_entries = 0;    ///< entries ever queued (live and done)
+    std::size_t nodes = 0;           ///< expanded nodes (and roots)
+    bool exhausted = false;          ///< the open set ran empty
+    bool converged = false;          ///< the final phase proved its bound (nothing open could beat the result)
+    unsigned phases = 0;             ///< search phases started
+    double proven_weight = std::numeric_limits<double>::infinity();  ///< bound of the last completed phase
+    bool interrupted = false;             ///< the termination condition fired (or max_nodes was reached)
     double first_solution_time_s = -1.0;  ///< first incumbent, from the start of solve(); -1 if none
     double first_solution_cost = 0.0;
+    double guidance_time_s = 0.0;  ///< building the geodesic field(s); part of the search time
     double search_time_s = 0.0;
     double validation_time_s = 0.0;
     bool validated = false;  ///< the returned exact solution passed the independent check
@@ -121,14 +136,21 @@ class KinodynamicAstar : public ::ompl::base::Planner {
   double getAMax() const { return options_.a_max; }
   void setJMax(double j);
   double getJMax() const { return options_.j_max; }
-  /// Jerk values per axis, evenly spaced in [-J, J] (J = primitive_jerk); combinations whose norm
-  /// exceeds the jerk limit are left out. The paper: 5. Range 2-9.
+  /// Jerk values per axis in [-J, J] (J = primitive_jerk; spacing: primitive_jerk_min);
+  /// combinations whose norm exceeds the jerk limit are left out. The paper: 5. Range 2-9.
   void setJerkLevels(int n);
   int getJerkLevels() const { return options_.jerk_levels; }
-  /// J (m/s³), the largest jerk per axis of a primitive; 0 (default) = the jerk limit. It caps
-  /// the primitives only (the limit stays the problem's): the authors' kA* used 2.5. Range 0-200.
+  /// J (m/s³), the largest jerk per axis of a primitive; 0 = the jerk limit. It caps the
+  /// primitives only: the limit stays the problem's (15 by default) and the goal edge may use it.
+  /// Default 5: with ρ = 50 a jerk of 15 costs 3.25 times as much per second as none, so the
+  /// limit's levels (0, ±7.5, ±15) gave costs 15-25 % above the 5 m/s³ levels (0, ±2.5, ±5) in
+  /// forest and corridor. The authors' kA* used 2.5 (an option). Range 0-200.
   void setPrimitiveJerk(double j);
   double getPrimitiveJerk() const { return options_.primitive_jerk; }
+  /// The smallest non-zero jerk level (m/s³): the levels are geometric from it to J (5 levels:
+  /// 0, ±5, ±15 by default); 0 = evenly spaced in [-J, J]. Range 0-200.
+  void setPrimitiveJerkMin(double j);
+  double getPrimitiveJerkMin() const { return options_.primitive_jerk_min; }
   /// τ (s), the longest primitive duration (the paper: 0.5 s). Range 0.05-2.
   void setPrimitiveDuration(double s);
   double getPrimitiveDuration() const { return options_.primitive_duration; }
@@ -147,10 +169,17 @@ class KinodynamicAstar : public ::ompl::base::Planner {
   /// which is what lets the search thread narrow gaps. Range 0-6.
   void setCellRefinementLevels(int n);
   int getCellRefinementLevels() const { return options_.cell_refinement_levels; }
-  /// w of f = g + w h. 1 (default): admissible, the result is the cheapest in the search space;
-  /// w > 1 searches faster and costs at most w times that. Range 1-10.
+  /// w, the suboptimality bound of the final search phase: the result costs at most w times the
+  /// cheapest solution in the search space (1: the cheapest; the admissible heuristic bounds it).
+  /// A phase expands, among the open nodes with f = g + h <= w f_min, the one the guidance ranks
+  /// first (focal search). Range 1-10.
   void setHeuristicWeight(double w);
   double getHeuristicWeight() const { return options_.heuristic_weight; }
+  /// The first phase's bound w0 (>= w, else w is used): phases run with w0, then 1 + (w_k - 1)/2,
+  /// ... down to w, each from scratch but pruned by the best solution so far, so a first solution
+  /// comes early (a large bound searches greedily) and improves while the budget lasts. Range 1-10.
+  void setInitialWeight(double w);
+  double getInitialWeight() const { return options_.initial_weight; }
   /// true (default): h = min over T >= T_lb of J(T) (limit-aware); false: h = J* (the
   /// unconstrained steer cost, the authors' choice). Both are admissible.
   void setLimitAwareHeuristic(bool on) { options_.limit_aware_heuristic = on; }
@@ -195,13 +224,15 @@ class KinodynamicAstar : public ::ompl::base::Planner {
   /// The state an open entry stands for (its primitive applied to its parent).
   dynamics::KinoState entryState(const FocalEntry& e) const;
   /// The lazy test of a popped node's primitive: exact |v| maximum, then continuous collision.
-  bool primitiveValid(std::uint32_t parent, std::uint16_t primitive);
+  bool primitiveValid(std::uint32_t parent, std::uint16_t primitive, int repeat);
   /// Children of an expanded node into the open set; false when max_nodes is reached.
   bool expand(std::uint32_t node);
   void tryGoalShots(std::uint32_t node);
   void noteClosest(std::uint32_t node);
   /// The closed-set refinement level of a state at p (from its clearance).
   int cellLevel(const Eigen::Vector3d& p) const;
+  /// Starts a search phase with bound w: empty open set and cells, the roots queued.
+  void startPhase(double w);
   /// The root -> node primitives as cubics, consecutive equal jerks merged.
   core::PiecewiseTrajectory chainTo(std::uint32_t node) const;
   ::ompl::base::PlannerStatus finish();
