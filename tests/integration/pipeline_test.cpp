@@ -196,6 +196,25 @@ TEST(Pipeline, PlanRefineFlyViewOnASmallScene) {
   EXPECT_TRUE(fs::exists(d / "plan" / "view.html"));
 }
 
+// plan --planner kastar: the kinodynamic A*'s trajectory passes the same independent check.
+TEST(Pipeline, PlanWithKinodynamicAstarOnASmallScene) {
+  const fs::path d = tempDir("kastar");
+  const fs::path scenePath = writeSmallScene(d);
+  const json scene = readJson(scenePath);
+  const CliRun r =
+      run("plan --scene " + scenePath.string() + " --planner kastar --time 20 --out " + (d / "plan").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json plan = readJson(d / "plan" / "result.json");
+  EXPECT_EQ(plan["planner"], "kastar");
+  ASSERT_EQ(plan["status"], "exact") << r.output;
+  for (const char* key : {"planning_time_s", "cost_over_rho", "expansions", "validated", "tree_size"})
+    EXPECT_TRUE(plan["metrics"].contains(key)) << key;
+  EXPECT_TRUE(plan["metrics"]["validated"].get<bool>());
+  expectValidTrajectory(plan, scene, plan);
+  EXPECT_EQ(run("plan --scene " + scenePath.string() + " --planner kastar --refine --out " + (d / "x").string()).status,
+            2);
+}
+
 TEST(Pipeline, FlyWithoutTrajectoryPlansFirst) {
   const fs::path d = tempDir("fly_plans");
   const fs::path scenePath = writeSmallScene(d);

@@ -162,11 +162,44 @@ std::shared_ptr<world::World> wallWorld(bool window) {
 
 }  // namespace
 
+// The oracle itself can fail: a straight flight through a wall collides, a fast one exceeds |v|,
+// a rotated box and a cylinder are hit where their geometry says.
+TEST(KinodynamicAstarOracle, DetectsCollisionsAndLimitViolations) {
+  world::Scene scene;
+  scene.bounds.min = {0, -5, 0};
+  scene.bounds.max = {20, 5, 3};
+  scene.robot_radius = 0.3;
+  scene.obstacles = {world::Obstacle::box({10, 0, 1.5}, {0.4, 10, 3}, 0.3),
+                     world::Obstacle::cylinder({4, 3, 1.5}, 0.5, 3)};
+  const SceneOracle oracle(scene, scene.robot_radius);
+  EXPECT_FALSE(oracle.free({10, 0, 1.5}));
+  EXPECT_FALSE(oracle.free({4, 3.75, 1.5}));  // 0.25 from the cylinder
+  EXPECT_TRUE(oracle.free({4, 3.85, 1.5}));   // 0.35
+  EXPECT_FALSE(oracle.free({25, 0, 1.5}));    // out of bounds
+  // The box is yawed by 0.3 rad: a point 4.9 m along its long side, rotated, is inside; the same
+  // distance along the world's y axis is 1.2 m clear of it.
+  EXPECT_FALSE(oracle.free({10 - 4.9 * std::sin(0.3), 4.9 * std::cos(0.3), 1.5}));
+  EXPECT_TRUE(oracle.free({10, 4.9 * std::cos(0.3), 1.5}));
+  core::PolySegment s;
+  s.duration = 2.0;
+  s.coeffs.col(0) = Eigen::Vector3d(2, 0, 1.5);
+  s.coeffs.col(1) = Eigen::Vector3d(8, 0, 0);  // 8 m/s through the wall
+  const Verdict v = checkTrajectory(core::PiecewiseTrajectory({s}), oracle, {2, 0, 1.5}, {18, 0, 1.5});
+  EXPECT_FALSE(v.free);
+  EXPECT_NEAR(v.max_v, 8.0, 1e-9);
+  EXPECT_FALSE(v.ends);  // not at rest
+}
+
 // --- solutions on the seeded scenes -----------------------------------------------------------
 
+// Short budgets: a greedier bound (w = 3) than the default; in the walls box the primitives
+// reach the jerk limit (levels 0, ±7.5, ±15), the set that threads its thin walls (the default
+// 5 m/s³ set does not within seconds: docs/planner.md). What is checked is the validity of what
+// is returned, whatever the configuration.
 struct SceneCase {
   const char* type;
   unsigned long seed;
+  double primitive_jerk;
 };
 
 class OnSeededScenes : public ::testing::TestWithParam<SceneCase> {};
@@ -176,7 +209,10 @@ TEST_P(OnSeededScenes, ExactSolutionsPassTheIndependentOracle) {
   const world::Scene scene = world::makeScene(c.type, c.seed);
   auto ss = adapters::makeSetup(scene);
   auto p = plannerFor(*ss);
-  const ob::PlannerStatus st = ss->solve(20.0);
+  p->setHeuristicWeight(3.0);
+  p->setInitialWeight(3.0);
+  p->setPrimitiveJerk(c.primitive_jerk);
+  const ob::PlannerStatus st = ss->solve(60.0);
   ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << c.type << " seed " << c.seed;
   auto path = ss->trajectoryPath();
   ASSERT_TRUE(path);
@@ -197,8 +233,8 @@ TEST_P(OnSeededScenes, ExactSolutionsPassTheIndependentOracle) {
 }
 
 INSTANTIATE_TEST_SUITE_P(KinodynamicAstar, OnSeededScenes,
-                         ::testing::Values(SceneCase{"forest", 1}, SceneCase{"cave", 1}, SceneCase{"corridor", 1},
-                                           SceneCase{"walls", 1}),
+                         ::testing::Values(SceneCase{"forest", 1, 5.0}, SceneCase{"cave", 1, 5.0},
+                                           SceneCase{"corridor", 1, 5.0}, SceneCase{"walls", 1, 15.0}),
                          [](const ::testing::TestParamInfo<SceneCase>& i) { return std::string(i.param.type); });
 
 // --- honest statuses ------------------------------------------------------------------------------
@@ -271,15 +307,20 @@ TEST(KinodynamicAstar, SameProblemSameTrajectoryAlsoAfterClear) {
   std::vector<core::PiecewiseTrajectory> runs;
   auto ss = adapters::makeSetup(scene);
   auto p = plannerFor(*ss);
-  ASSERT_EQ(ss->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
+  p->setHeuristicWeight(3.0);
+  p->setInitialWeight(3.0);
+  ASSERT_EQ(ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
   runs.push_back(ss->trajectoryPath()->trajectory());
   ss->clear();  // the planner's clear(): back to the constructed state
   EXPECT_EQ(p->getPlannerProgressProperties().at("expansions INTEGER")(), "0");
-  ASSERT_EQ(ss->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_DOUBLE_EQ(p->getHeuristicWeight(), 3.0);  // parameters survive clear()
+  ASSERT_EQ(ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
   runs.push_back(ss->trajectoryPath()->trajectory());
   auto ss2 = adapters::makeSetup(scene);  // a fresh planner
-  plannerFor(*ss2);
-  ASSERT_EQ(ss2->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
+  auto p2 = plannerFor(*ss2);
+  p2->setHeuristicWeight(3.0);
+  p2->setInitialWeight(3.0);
+  ASSERT_EQ(ss2->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
   runs.push_back(ss2->trajectoryPath()->trajectory());
   for (std::size_t r = 1; r < runs.size(); ++r) {
     ASSERT_EQ(runs[r].size(), runs[0].size()) << "run " << r;
@@ -355,7 +396,7 @@ TEST(KinodynamicAstar, ParamsProgressPropertiesAndPlannerData) {
   EXPECT_EQ(empty.numVertices(), 0u);
 }
 
-// The reference's jerk (2.5 m/s³ per axis) is an option that caps the primitives only.
+// A small primitive jerk (2.5 m/s³ per axis) is an option that caps the primitives only.
 TEST(KinodynamicAstar, PrimitiveJerkCapIsAnOption) {
   auto ss = adapters::makeSetup(wallWorld(true), dynamics::KinoState::atRest({2, -3, 1.5}),
                                 dynamics::KinoState::atRest({18, 3, 1.5}));

@@ -143,12 +143,12 @@ class KinodynamicAstar : public ::ompl::base::Planner {
   /// J (m/s³), the largest jerk per axis of a primitive; 0 = the jerk limit. It caps the
   /// primitives only: the limit stays the problem's (15 by default) and the goal edge may use it.
   /// Default 5: with ρ = 50 a jerk of 15 costs 3.25 times as much per second as none, so the
-  /// limit's levels (0, ±7.5, ±15) gave costs 15-25 % above the 5 m/s³ levels (0, ±2.5, ±5) in
-  /// forest and corridor. The authors' kA* used 2.5 (an option). Range 0-200.
+  /// limit's levels (0, ±7.5, ±15) gave costs 12-25 % above the 5 m/s³ levels (0, ±2.5, ±5) in
+  /// forest and corridor (seeds 1-2; they solved the walls box, which these do not). Smaller caps (e.g. 2.5) give gentler, slower primitives. Range 0-200.
   void setPrimitiveJerk(double j);
   double getPrimitiveJerk() const { return options_.primitive_jerk; }
-  /// The smallest non-zero jerk level (m/s³): the levels are geometric from it to J (5 levels:
-  /// 0, ±5, ±15 by default); 0 = evenly spaced in [-J, J]. Range 0-200.
+  /// The smallest non-zero jerk level (m/s³): > 0 makes the levels geometric from it to J (5
+  /// levels, 5 and J = 15: 0, ±5, ±15); 0 (default) = evenly spaced in [-J, J]. Range 0-200.
   void setPrimitiveJerkMin(double j);
   double getPrimitiveJerkMin() const { return options_.primitive_jerk_min; }
   /// τ (s), the longest primitive duration (the paper: 0.5 s). Range 0.05-2.
@@ -181,7 +181,7 @@ class KinodynamicAstar : public ::ompl::base::Planner {
   void setInitialWeight(double w);
   double getInitialWeight() const { return options_.initial_weight; }
   /// true (default): h = min over T >= T_lb of J(T) (limit-aware); false: h = J* (the
-  /// unconstrained steer cost, the authors' choice). Both are admissible.
+  /// unconstrained steer cost). Both are admissible.
   void setLimitAwareHeuristic(bool on) { options_.limit_aware_heuristic = on; }
   bool getLimitAwareHeuristic() const { return options_.limit_aware_heuristic; }
   /// Guidance: an obstacle-aware cost-to-go estimate (the limit-aware bound with the distance
