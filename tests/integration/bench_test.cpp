@@ -52,23 +52,32 @@ std::string readFile(const fs::path& p) {
 
 TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
   const fs::path d = tempDir("bench_frontend");
-  const CliRun r = run("bench --suite frontend --scenes forest --runs 2 --time 0.2 --out " + d.string());
+  const CliRun r =
+      run("bench --suite frontend --scenes forest --runs 2 --time 0.2 --kastar-time 20 --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_EQ(logsIn(d), (std::vector<std::string>{"frontend-forest-seed-1.log", "frontend-forest-seed-2.log"}));
+  // The kinodynamic A* runs in a second Benchmark of the same experiment (its own budget).
+  EXPECT_EQ(logsIn(d), (std::vector<std::string>{"frontend-forest-seed-1-kastar.log", "frontend-forest-seed-1.log",
+                                                 "frontend-forest-seed-2-kastar.log", "frontend-forest-seed-2.log"}));
   const fs::path db = d / "benchmark.db";
   ASSERT_TRUE(fs::exists(db)) << r.output;
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM experiments"), "2");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM experiments"), "4");
+  EXPECT_EQ(query(db, "SELECT COUNT(DISTINCT name) FROM experiments"), "2");
   EXPECT_EQ(query(db, "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT name FROM plannerConfigs ORDER BY name)"),
-            "control_RRT,control_SST,control_kRRTstar_RO,control_kRRTstar_noRO");
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "8");
+            "control_RRT,control_SST,control_kAstar,control_kRRTstar_RO,control_kRRTstar_noRO");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "10");
   EXPECT_EQ(query(db, "SELECT MIN(version) FROM experiments"), "OMPL 1.5.2");
   // Every kRRT* run finds the forest's easy solution within 0.2 s and it is validated.
   EXPECT_EQ(query(db,
                   "SELECT SUM(validated) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id "
                   "WHERE p.name LIKE '%kRRTstar%'"),
             "4");
+  EXPECT_EQ(query(db,
+                  "SELECT SUM(validated) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id "
+                  "WHERE p.name LIKE '%kAstar%'"),
+            "2");
   const std::string report = readFile(d / "report.md");
   EXPECT_NE(report.find("46.5"), std::string::npos) << report;
+  EXPECT_NE(report.find("ours kAstar"), std::string::npos) << report;
   EXPECT_NE(report.find("kFMT"), std::string::npos);
   EXPECT_NE(report.find("not implemented"), std::string::npos);
   EXPECT_NE(report.find("i7-6700"), std::string::npos);
@@ -78,7 +87,8 @@ TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
 
 TEST(Bench, ShardsCoverEverySeedOnceAndMerge) {
   const fs::path d1 = tempDir("bench_shard1"), d2 = tempDir("bench_shard2"), merged = tempDir("bench_merged");
-  const std::string common = "bench --suite frontend --scenes corridor --runs 3 --time 0.1 --no-report ";
+  const std::string common =
+      "bench --suite frontend --scenes corridor --runs 3 --time 0.1 --kastar-time 0 --no-report ";
   const CliRun r1 = run(common + "--shard 1/2 --out " + d1.string());
   const CliRun r2 = run(common + "--shard 2/2 --out " + d2.string());
   ASSERT_EQ(r1.status, 0) << r1.output;
@@ -134,7 +144,7 @@ TEST(Bench, ConvergenceRecordsBestCostProgress) {
 TEST(Bench, MissingPythonKeepsTheLogs) {
   const fs::path d = tempDir("bench_nopython");
   const CliRun r =
-      run("bench --suite frontend --scenes forest --runs 1 --time 0.1 --python /nonexistent/python3 "
+      run("bench --suite frontend --scenes forest --runs 1 --time 0.1 --kastar-time 0 --python /nonexistent/python3 "
           "--out " +
           d.string());
   EXPECT_EQ(r.status, 0) << r.output;
@@ -145,10 +155,10 @@ TEST(Bench, MissingPythonKeepsTheLogs) {
 
 TEST(Bench, BadArgumentsAreUsageErrors) {
   const fs::path d = tempDir("bench_bad");
-  for (const char* bad :
-       {"--suite nope", "--suite frontend --shard 0/2", "--suite frontend --shard 3/2", "--suite frontend --shard x/y",
-        "--suite frontend --shard 1", "--suite frontend --runs 0", "--suite frontend --runs -3",
-        "--suite frontend --scenes moon", "--suite frontend --time 0", "--runs 2", "--suite frontend --bogus 1"}) {
+  for (const char* bad : {"--suite nope", "--suite frontend --shard 0/2", "--suite frontend --shard 3/2",
+                          "--suite frontend --shard x/y", "--suite frontend --shard 1", "--suite frontend --runs 0",
+                          "--suite frontend --runs -3", "--suite frontend --scenes moon", "--suite frontend --time 0",
+                          "--runs 2", "--suite frontend --bogus 1", "--suite frontend --kastar-time -1"}) {
     const CliRun r = run(std::string("bench ") + bad + " --out " + d.string());
     EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
     EXPECT_EQ(r.output.rfind("ompl_kino_ro bench: ", 0), 0u) << bad << ": " << r.output;
