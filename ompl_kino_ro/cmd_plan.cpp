@@ -1,18 +1,18 @@
 // `ompl_kino_ro plan`: plans in a scene with kRRT* (regional optimization on unless --no-ro,
 // optionally refined) or kinodynamic A* (--planner kastar) and writes DIR/result.json
-// (CONTRACT.md; docs/result-format.md).
+// (docs/result-format.md).
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
 #include <cmath>
 #include <cstdio>
 
 #include "command.h"
-#include "ompl_kino_ro/ompl/kino_setup.h"
-#include "ompl_kino_ro/ompl/trajectory_metrics.h"
-#include "ompl_kino_ro/ompl/trajectory_path.h"
+#include "ompl_kino_ro/adapters/kino_setup.h"
+#include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/evaluation/trajectory_metrics.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
-#include "ompl_kino_ro/world/scene_io.h"
+#include "ompl_kino_ro/scenes/scene_io.h"
 #include "result_json.h"
 
 namespace ompl_kino_ro::cli {
@@ -44,7 +44,7 @@ namespace {
 /// The common part of every planner's result.json: status, trajectory and its metrics, the
 /// planner data size; then writes DIR/result.json and prints the summary.
 int writePlanResult(adapters::KinoSetup& ss, const ob::PlannerStatus status,
-                    const std::shared_ptr<const world::World>& world, json& result, json metrics,
+                    const std::shared_ptr<const collision::World>& world, json& result, json metrics,
                     const std::string& out) {
   switch (ob::PlannerStatus::StatusType(status)) {
     case ob::PlannerStatus::EXACT_SOLUTION:
@@ -64,7 +64,7 @@ int writePlanResult(adapters::KinoSetup& ss, const ob::PlannerStatus status,
       break;
   }
   if (auto path = ss.trajectoryPath()) {
-    const adapters::TrajectoryMetrics m = adapters::computeMetrics(path->trajectory(), ss.rho(), world);
+    const evaluation::TrajectoryMetrics m = evaluation::computeMetrics(path->trajectory(), ss.rho(), world);
     metrics.update(metricsToJson(m));
     result["trajectory"] = trajectoryToJson(path->trajectory());
     if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
@@ -95,9 +95,9 @@ int runPlan(const Args& a) {
   if (kastar && refine) throw UsageError("--refine is available with --planner krrtstar only");
   if (!a.has("verbose")) ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
 
-  world::Scene scene;
+  scenes::Scene scene;
   try {
-    scene = world::loadOrGenerateScene(a.require("scene"), static_cast<unsigned long>(seed));
+    scene = scenes::loadOrGenerateScene(a.require("scene"), static_cast<unsigned long>(seed));
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
@@ -107,7 +107,7 @@ int runPlan(const Args& a) {
   adapters::SetupOptions options;
   options.safety_margin_m = margin;
   auto ss = adapters::makeSetup(scene, dynamics::KinoState::atRest(start), dynamics::KinoState::atRest(goal), options);
-  const std::shared_ptr<const world::World> world = margin > 0.0 ? world::buildWorld(scene) : ss->world();
+  const std::shared_ptr<const collision::World> world = margin > 0.0 ? scenes::buildWorld(scene) : ss->world();
 
   json result = {{"planner", planner_name},
                  {"seed", seed},

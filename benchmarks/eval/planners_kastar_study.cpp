@@ -1,7 +1,7 @@
 // The kinodynamic A* study (issue 11): seeded trials per scene (default start and goal), one
 // solve each within a time budget. Prints per trial and per scene: success (exact, which the
 // planner reports only after the independent check; re-checked here with
-// adapters::TrajectoryValidator), planning time, cost/ρ, duration, length, expansions, and the
+// evaluation::TrajectoryValidator), planning time, cost/ρ, duration, length, expansions, and the
 // paper's kA* figures beside ours (cost/100 = our cost/ρ; F./C./W. = forest / cave / corridor).
 // Planner parameters can be overridden with --set (e.g. --set heuristic_weight=1.5). A program,
 // not a unit test.
@@ -26,12 +26,12 @@
 #include <utility>
 #include <vector>
 
-#include "ompl_kino_ro/ompl/kino_setup.h"
-#include "ompl_kino_ro/ompl/time_jerk_objective.h"
-#include "ompl_kino_ro/ompl/trajectory_path.h"
-#include "ompl_kino_ro/ompl/trajectory_validator.h"
+#include "ompl_kino_ro/adapters/kino_setup.h"
+#include "ompl_kino_ro/adapters/time_jerk_objective.h"
+#include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/evaluation/trajectory_validator.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
-#include "ompl_kino_ro/world/scene_generators.h"
+#include "ompl_kino_ro/scenes/scene_generators.h"
 
 #include <ompl/util/Console.h>
 
@@ -89,7 +89,7 @@ Trial runTrial(const std::string& scene_name, unsigned long seed, double time_s,
   Trial t;
   t.scene = scene_name;
   t.seed = seed;
-  const world::Scene scene = world::makeScene(scene_name, seed, scene_overrides);
+  const scenes::Scene scene = scenes::makeScene(scene_name, seed, scene_overrides);
   auto ss = adapters::makeSetup(scene);
   auto p = std::make_shared<planners::KinodynamicAstar>(ss->getSpaceInformation());
   for (const auto& [k, v] : params)
@@ -121,12 +121,12 @@ Trial runTrial(const std::string& scene_name, unsigned long seed, double time_s,
   t.exhausted = s.exhausted;
   if (auto path = ss->trajectoryPath()) {
     const auto& traj = path->trajectory();
-    t.cost = adapters::trajectoryCost(traj, ss->rho()) / ss->rho();
+    t.cost = dynamics::trajectoryCost(traj, ss->rho()) / ss->rho();
     t.duration = traj.duration();
     t.length = traj.length();
     t.end = traj.position(traj.duration());
     if (t.exact) {
-      const adapters::TrajectoryValidator v(ss->world(), ss->limits());
+      const evaluation::TrajectoryValidator v(ss->world(), ss->limits());
       t.rechecked = v.validate(traj, ss->startState(), ss->goalState()).valid;
     }
   }

@@ -1,4 +1,4 @@
-#include "geodesic_field.h"
+#include "planners/geodesic_field.h"
 
 #include <chrono>
 #include <cmath>
@@ -19,7 +19,7 @@ Eigen::Vector3i offsetOf(int code) { return {code % 3 - 1, code / 3 % 3 - 1, cod
 
 }  // namespace
 
-GeodesicField::GeodesicField(const world::World& world, const Eigen::Vector3d& goal, double cell_m,
+GeodesicField::GeodesicField(const collision::World& world, const Eigen::Vector3d& goal, double cell_m,
                              double doubtful_penalty, std::size_t max_cells)
     : origin_(world.bounds().min), h_(cell_m) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "ompl_kino_ro/world/world.h"
+#include "ompl_kino_ro/collision/world.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -23,7 +23,7 @@ class GeodesicField {
  public:
   /// Builds the field over the world's bounds (cell edge `cell_m`). Throws std::invalid_argument
   /// for a cell size <= 0 or a grid above `max_cells`.
-  GeodesicField(const world::World& world, const Eigen::Vector3d& goal, double cell_m, double doubtful_penalty,
+  GeodesicField(const collision::World& world, const Eigen::Vector3d& goal, double cell_m, double doubtful_penalty,
                 std::size_t max_cells);
 
   /// Grid distance (m, doubtful cells weighted) from p's cell to the goal; +inf if the goal is

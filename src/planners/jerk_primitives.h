@@ -13,6 +13,9 @@
 #include <cmath>
 #include <vector>
 
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
+#include "ompl_kino_ro/dynamics/triple_integrator.h"
+
 namespace ompl_kino_ro::planners {
 
 struct JerkPrimitive {
@@ -43,7 +46,8 @@ inline std::vector<JerkPrimitive> makeJerkPrimitives(int levels, double axis_jer
         for (const double jz : values) {
           const Eigen::Vector3d j(jx, jy, jz);
           if (j.norm() > jerk_limit) continue;
-          out.push_back({j, tau, (rho + 0.5 * j.squaredNorm()) * tau});
+          // J does not depend on the start state: the segment from rest gives it.
+          out.push_back({j, tau, dynamics::segmentCost(dynamics::constantJerkSegment({}, j, tau), rho)});
         }
   }
   return out;

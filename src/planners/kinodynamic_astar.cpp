@@ -9,12 +9,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "kinodynamic_astar_search.h"
+#include "ompl_kino_ro/adapters/time_jerk_objective.h"
+#include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
 #include "ompl_kino_ro/dynamics/cost_lower_bound.h"
-#include "ompl_kino_ro/ompl/time_jerk_objective.h"
-#include "ompl_kino_ro/ompl/trajectory_validator.h"
-#include "ompl_kino_ro/ompl/triple_integrator_state_space.h"
-#include "ompl_kino_ro/planners/planner_support.h"
+#include "ompl_kino_ro/evaluation/trajectory_validator.h"
+#include "planners/kinodynamic_astar_search.h"
+#include "planners/planner_support.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -22,37 +22,7 @@ namespace ob = ::ompl::base;
 namespace oc = ::ompl::control;
 
 namespace {
-
 constexpr const char* kWho = "KinodynamicAstar";
-
-/// One parameter's range, written once: checked by the setter, offered to OMPL as the suggestion.
-struct ParamRange {
-  double lo, step, hi;
-  void check(double v, const char* name) const { requireRange(v, lo, hi, kWho, name); }
-  std::string suggestion(bool integer) const {
-    if (integer)
-      return std::to_string(static_cast<long>(lo)) + ":" + std::to_string(static_cast<long>(step)) + ":" +
-             std::to_string(static_cast<long>(hi));
-    return ::ompl::toString(lo) + ":" + ::ompl::toString(step) + ":" + ::ompl::toString(hi);
-  }
-};
-
-constexpr ParamRange kRhoRange{0, 1, 1000};
-constexpr ParamRange kVelocityRange{0, 0.5, 50};
-constexpr ParamRange kAccelerationRange{0, 0.5, 50};
-constexpr ParamRange kJerkRange{0, 1, 200};
-constexpr ParamRange kJerkLevelsRange{2, 1, 9};
-constexpr ParamRange kPrimitiveJerkRange{0, 0.5, 200};
-constexpr ParamRange kPrimitiveDurationRange{0.05, 0.05, 2};
-constexpr ParamRange kDurationLevelsRange{1, 1, 4};
-constexpr ParamRange kPositionCellRange{0.05, 0.05, 5};
-constexpr ParamRange kVelocityCellRange{0.05, 0.05, 5};
-constexpr ParamRange kCellRefinementRange{0, 1, 6};
-constexpr ParamRange kHeuristicWeightRange{1, 0.1, 10};
-constexpr ParamRange kGoalShotDistanceRange{0, 1, 1000};
-constexpr ParamRange kGeodesicCellRange{0.1, 0.05, 2};
-constexpr ParamRange kMaxNodesRange{1000, 1000, 50'000'000};
-
 }  // namespace
 
 KinodynamicAstar::KinodynamicAstar(const oc::SpaceInformationPtr& si) : ob::Planner(si, "kAstar") {
@@ -62,38 +32,7 @@ KinodynamicAstar::KinodynamicAstar(const oc::SpaceInformationPtr& si) : ob::Plan
   specs_.directed = true;
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
 
-  using P = KinodynamicAstar;
-  declareParam<double>("rho", this, &P::setRho, &P::getRho, kRhoRange.suggestion(false));
-  declareParam<double>("v_max", this, &P::setVMax, &P::getVMax, kVelocityRange.suggestion(false));
-  declareParam<double>("a_max", this, &P::setAMax, &P::getAMax, kAccelerationRange.suggestion(false));
-  declareParam<double>("j_max", this, &P::setJMax, &P::getJMax, kJerkRange.suggestion(false));
-  declareParam<int>("jerk_levels", this, &P::setJerkLevels, &P::getJerkLevels, kJerkLevelsRange.suggestion(true));
-  declareParam<double>("primitive_jerk", this, &P::setPrimitiveJerk, &P::getPrimitiveJerk,
-                       kPrimitiveJerkRange.suggestion(false));
-  declareParam<double>("primitive_jerk_min", this, &P::setPrimitiveJerkMin, &P::getPrimitiveJerkMin,
-                       kPrimitiveJerkRange.suggestion(false));
-  declareParam<double>("primitive_duration", this, &P::setPrimitiveDuration, &P::getPrimitiveDuration,
-                       kPrimitiveDurationRange.suggestion(false));
-  declareParam<int>("duration_levels", this, &P::setDurationLevels, &P::getDurationLevels,
-                    kDurationLevelsRange.suggestion(true));
-  declareParam<double>("position_cell", this, &P::setPositionCell, &P::getPositionCell,
-                       kPositionCellRange.suggestion(false));
-  declareParam<double>("velocity_cell", this, &P::setVelocityCell, &P::getVelocityCell,
-                       kVelocityCellRange.suggestion(false));
-  declareParam<int>("cell_refinement_levels", this, &P::setCellRefinementLevels, &P::getCellRefinementLevels,
-                    kCellRefinementRange.suggestion(true));
-  declareParam<double>("heuristic_weight", this, &P::setHeuristicWeight, &P::getHeuristicWeight,
-                       kHeuristicWeightRange.suggestion(false));
-  declareParam<double>("initial_weight", this, &P::setInitialWeight, &P::getInitialWeight,
-                       kHeuristicWeightRange.suggestion(false));
-  declareParam<bool>("limit_aware_heuristic", this, &P::setLimitAwareHeuristic, &P::getLimitAwareHeuristic, "0,1");
-  declareParam<bool>("geodesic_guidance", this, &P::setGeodesicGuidance, &P::getGeodesicGuidance, "0,1");
-  declareParam<double>("geodesic_cell", this, &P::setGeodesicCell, &P::getGeodesicCell,
-                       kGeodesicCellRange.suggestion(false));
-  declareParam<double>("goal_shot_distance", this, &P::setGoalShotDistance, &P::getGoalShotDistance,
-                       kGoalShotDistanceRange.suggestion(false));
-  declareParam<bool>("time_enlargement", this, &P::setTimeEnlargement, &P::getTimeEnlargement, "0,1");
-  declareParam<int>("max_nodes", this, &P::setMaxNodes, &P::getMaxNodes, kMaxNodesRange.suggestion(true));
+  declareParameters();
 
   addPlannerProgressProperty("best cost REAL", [this] { return ::ompl::toString(best_cost_.load()); });
   addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions_.load()); });
@@ -103,95 +42,26 @@ KinodynamicAstar::KinodynamicAstar(const oc::SpaceInformationPtr& si) : ob::Plan
 KinodynamicAstar::~KinodynamicAstar() { freeMemory(); }
 
 // --- parameters -------------------------------------------------------------------------------
-// Every change that alters the search space or the costs invalidates a search in progress.
 
-void KinodynamicAstar::setRho(double rho) {
-  kRhoRange.check(rho, "rho");
-  options_.rho = rho;
+void KinodynamicAstar::declareParameters() {
+  declareTableParameters(params_, kinodynamicAstarParameters(), options_,
+                         [this](const std::string& name, auto v) { set(name, v); });
+}
+
+// A change of the search space or of the costs invalidates a search in progress (setup() drops it).
+void KinodynamicAstar::afterChange(const std::string& name) {
+  if (kinodynamicAstarParameters().at(name).needs_setup) setup_ = false;
+}
+
+void KinodynamicAstar::setOptions(const KinodynamicAstarOptions& options) {
+  options.validate();
+  options_ = options;
   setup_ = false;
 }
-void KinodynamicAstar::setVMax(double v) {
-  kVelocityRange.check(v, "v_max");
-  options_.v_max = v;
-  setup_ = false;
-}
-void KinodynamicAstar::setAMax(double a) {
-  kAccelerationRange.check(a, "a_max");
-  options_.a_max = a;
-  setup_ = false;
-}
-void KinodynamicAstar::setJMax(double j) {
-  kJerkRange.check(j, "j_max");
-  options_.j_max = j;
-  setup_ = false;
-}
-void KinodynamicAstar::setJerkLevels(int n) {
-  kJerkLevelsRange.check(n, "jerk_levels");
-  options_.jerk_levels = n;
-  setup_ = false;
-}
-void KinodynamicAstar::setPrimitiveJerk(double j) {
-  kPrimitiveJerkRange.check(j, "primitive_jerk");
-  options_.primitive_jerk = j;
-  setup_ = false;
-}
-void KinodynamicAstar::setPrimitiveJerkMin(double j) {
-  kPrimitiveJerkRange.check(j, "primitive_jerk_min");
-  options_.primitive_jerk_min = j;
-  setup_ = false;
-}
-void KinodynamicAstar::setPrimitiveDuration(double s) {
-  kPrimitiveDurationRange.check(s, "primitive_duration");
-  options_.primitive_duration = s;
-  setup_ = false;
-}
-void KinodynamicAstar::setDurationLevels(int n) {
-  kDurationLevelsRange.check(n, "duration_levels");
-  options_.duration_levels = n;
-  setup_ = false;
-}
-void KinodynamicAstar::setPositionCell(double m) {
-  kPositionCellRange.check(m, "position_cell");
-  options_.position_cell = m;
-  setup_ = false;
-}
-void KinodynamicAstar::setVelocityCell(double mps) {
-  kVelocityCellRange.check(mps, "velocity_cell");
-  options_.velocity_cell = mps;
-  setup_ = false;
-}
-void KinodynamicAstar::setCellRefinementLevels(int n) {
-  kCellRefinementRange.check(n, "cell_refinement_levels");
-  options_.cell_refinement_levels = n;
-  setup_ = false;
-}
-void KinodynamicAstar::setHeuristicWeight(double w) {
-  kHeuristicWeightRange.check(w, "heuristic_weight");
-  options_.heuristic_weight = w;
-  setup_ = false;
-}
-void KinodynamicAstar::setInitialWeight(double w) {
-  kHeuristicWeightRange.check(w, "initial_weight");
-  options_.initial_weight = w;
-  setup_ = false;
-}
-void KinodynamicAstar::setGeodesicGuidance(bool on) {
-  options_.geodesic_guidance = on;
-  setup_ = false;
-}
-void KinodynamicAstar::setGeodesicCell(double m) {
-  kGeodesicCellRange.check(m, "geodesic_cell");
-  options_.geodesic_cell = m;
-  setup_ = false;
-}
-void KinodynamicAstar::setGoalShotDistance(double m) {
-  kGoalShotDistanceRange.check(m, "goal_shot_distance");
-  options_.goal_shot_distance = m;
-  setup_ = false;
-}
-void KinodynamicAstar::setMaxNodes(int n) {
-  kMaxNodesRange.check(n, "max_nodes");
-  options_.max_nodes = n;
+
+void KinodynamicAstar::setParameter(const std::string& name, const std::string& value) {
+  kinodynamicAstarParameters().setFromString(options_, name, value);
+  afterChange(name);
 }
 
 // --- lifecycle --------------------------------------------------------------------------------
@@ -306,12 +176,12 @@ ob::PlannerStatus KinodynamicAstar::finish() {
   if (std::isfinite(s.incumbent.cost)) {
     const core::PiecewiseTrajectory& t = s.incumbent.trajectory;
     const auto t0 = Clock::now();
-    const adapters::TrajectoryValidator validator(world_, limits_);
-    const adapters::ValidationReport report = validator.validate(t, s.incumbent.start, s.goals[s.incumbent.goal]);
+    const evaluation::TrajectoryValidator validator(world_, limits_);
+    const evaluation::ValidationReport report = validator.validate(t, s.incumbent.start, s.goals[s.incumbent.goal]);
     stats_.validation_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
     stats_.validation_message = report.message;
     if (report.valid) {
-      const double J = adapters::trajectoryCost(t, rho_);
+      const double J = dynamics::trajectoryCost(t, rho_);
       publishTrajectory(pdef_, si_, getName(), {rho_, objective_}, t, J, false, 0.0);
       solution_ = t;
       stats_.validated = true;

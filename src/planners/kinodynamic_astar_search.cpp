@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "kinodynamic_astar_search.h"
+#include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
 #include "ompl_kino_ro/dynamics/cost_lower_bound.h"
 #include "ompl_kino_ro/dynamics/derivative_limits.h"
-#include "ompl_kino_ro/ompl/triple_integrator_state_space.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
-#include "ompl_kino_ro/planners/planner_support.h"
+#include "planners/kinodynamic_astar_search.h"
+#include "planners/planner_support.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -57,19 +57,18 @@ bool KinodynamicAstar::initialize(const ob::PlannerTerminationCondition& ptc, ob
   rho_ = r.rho;
   objective_ = r.objective;
   stats_ = Statistics{};
-  EdgeOptions eo;
-  eo.limits = edge_limits_;
-  eo.rho = rho_;
-  eo.time_enlargement = options_.time_enlargement;
-  auto s =
-      std::make_unique<Search>(world_, eo, options_.position_cell, options_.velocity_cell, options_.heuristic_weight);
-  const double axis_jerk = options_.primitive_jerk > 0 ? options_.primitive_jerk : limits_.j_max;
-  s->primitives = makeJerkPrimitives(options_.jerk_levels, axis_jerk, options_.primitive_jerk_min,
-                                     limits_.j_max * (1 + kJerkRounding), options_.primitive_duration,
-                                     options_.duration_levels, rho_);
+  const EdgeOptions eo{edge_limits_, rho_, options_.goal_shot.time_enlargement, {}};
+  auto s = std::make_unique<Search>(world_, eo, options_.closed_set, options_.bound.heuristic_weight);
+  // J per axis: the option, capped by the jerk limit (an axis jerk above it could only combine to
+  // nothing or to single-axis primitives).
+  const double axis_jerk =
+      options_.primitives.max_jerk > 0 ? std::min(options_.primitives.max_jerk, limits_.j_max) : limits_.j_max;
+  s->primitives = makeJerkPrimitives(options_.primitives.jerk_levels, axis_jerk, options_.primitives.min_jerk,
+                                     limits_.j_max * (1 + kJerkRounding), options_.primitives.duration_s,
+                                     options_.primitives.duration_levels, rho_);
   if (s->primitives.empty() || s->primitives.size() > std::numeric_limits<std::uint16_t>::max()) {
     OMPL_ERROR("%s: no primitive has |j| <= j_max = %g (primitive_jerk %g, jerk_levels %d)", getName().c_str(),
-               limits_.j_max, axis_jerk, options_.jerk_levels);
+               limits_.j_max, axis_jerk, options_.primitives.jerk_levels);
     status = ob::PlannerStatus::ABORT;
     return false;
   }
@@ -98,16 +97,16 @@ bool KinodynamicAstar::initialize(const ob::PlannerTerminationCondition& ptc, ob
     status = ob::PlannerStatus::INVALID_GOAL;
     return false;
   }
-  if (options_.geodesic_guidance)
+  if (options_.bound.geodesic_guidance)
     for (const dynamics::KinoState& g : s->goals)
-      s->fields.push_back(
-          std::make_unique<GeodesicField>(*world_, g.p, options_.geodesic_cell, kDoubtfulPenalty, kMaxFieldCells));
+      s->fields.push_back(std::make_unique<GeodesicField>(*world_, g.p, options_.bound.geodesic_cell_m,
+                                                          kDoubtfulPenalty, kMaxFieldCells));
   for (const auto& f : s->fields) stats_.guidance_time_s += f->buildTimeSeconds();
   s->scratch = si_->allocState();
   s->nodes.reserve(kInitialNodeCapacity);
   s->roots = s->nodes.size();
   search_ = std::move(s);
-  startPhase(std::max(options_.initial_weight, options_.heuristic_weight));
+  startPhase(std::max(options_.bound.initial_weight, options_.bound.heuristic_weight));
   return true;
 }
 
@@ -136,8 +135,8 @@ void KinodynamicAstar::startPhase(double w) {
 
 double KinodynamicAstar::goalBound(const dynamics::KinoState& x, std::size_t goal) const {
   const dynamics::KinoState& g = search_->goals[goal];
-  return options_.limit_aware_heuristic ? dynamics::costLowerBound(x, g, rho_, limits_)
-                                        : search_->connector.steerCost(x, g);
+  return options_.bound.limit_aware_heuristic ? dynamics::costLowerBound(x, g, rho_, limits_)
+                                              : search_->connector.steerCost(x, g);
 }
 
 double KinodynamicAstar::guidanceEstimate(const dynamics::KinoState& x, std::size_t goal) const {
@@ -188,8 +187,8 @@ void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
         break;
       }
       stats_.proven_weight = w;
-      if (w > options_.heuristic_weight) {
-        startPhase(std::max(options_.heuristic_weight, 1.0 + (w - 1.0) * kWeightDecay));
+      if (w > options_.bound.heuristic_weight) {
+        startPhase(std::max(options_.bound.heuristic_weight, 1.0 + (w - 1.0) * kWeightDecay));
         continue;
       }
       stats_.converged = true;
@@ -258,7 +257,7 @@ bool KinodynamicAstar::expand(std::uint32_t id) {
   const dynamics::KinoState x = s.nodes[id].x;
   const double g = s.nodes[id].g;
   const double v2 = edge_limits_.v_max * edge_limits_.v_max, a2 = edge_limits_.a_max * edge_limits_.a_max;
-  const world::Bounds& bounds = world_->bounds();
+  const collision::Bounds& bounds = world_->bounds();
   s.children.clear();
   const StateCell own = s.cells.cellOf(x.p, x.v, cellLevel(x.p));
   for (std::size_t k = 0; k < s.primitives.size(); ++k) {
@@ -307,9 +306,9 @@ bool KinodynamicAstar::expand(std::uint32_t id) {
     double h = std::numeric_limits<double>::infinity(), guide = h;
     for (std::size_t gi = 0; gi < s.goals.size(); ++gi) {
       h = std::min(h, goalBound(y, gi));
-      if (options_.geodesic_guidance) guide = std::min(guide, guidanceEstimate(y, gi));
+      if (options_.bound.geodesic_guidance) guide = std::min(guide, guidanceEstimate(y, gi));
     }
-    if (!options_.geodesic_guidance) guide = h;
+    if (!options_.bound.geodesic_guidance) guide = h;
     // A child with w f >= incumbent cannot change the w-bounded result.
     if (!(s.open.weight() * (c.g + h) < s.incumbent.cost) || !std::isfinite(guide)) {
       ++stats_.pruned_bound;
@@ -332,24 +331,24 @@ bool KinodynamicAstar::expand(std::uint32_t id) {
 }
 
 int KinodynamicAstar::cellLevel(const Eigen::Vector3d& p) const {
-  const int max_level = options_.cell_refinement_levels;
+  const int max_level = options_.closed_set.refinement_levels;
   if (max_level == 0) return 0;
   const double c = world_->clearanceLowerBound(p);
-  if (c >= options_.position_cell) return 0;
+  if (c >= options_.closed_set.position_cell_m) return 0;
   if (!(c > 0.0)) return max_level;
-  return std::min(max_level, static_cast<int>(std::ceil(std::log2(options_.position_cell / c))));
+  return std::min(max_level, static_cast<int>(std::ceil(std::log2(options_.closed_set.position_cell_m / c))));
 }
 
 void KinodynamicAstar::tryGoalShots(std::uint32_t id) {
   Search& s = *search_;
   const dynamics::KinoState x = s.nodes[id].x;
   const double g = s.nodes[id].g;
-  const double reach2 = options_.goal_shot_distance * options_.goal_shot_distance;
+  const double reach2 = options_.goal_shot.distance_m * options_.goal_shot.distance_m;
   for (std::size_t gi = 0; gi < s.goals.size(); ++gi) {
     const dynamics::KinoState& goal = s.goals[gi];
     if ((goal.p - x.p).squaredNorm() > reach2) continue;
-    if (options_.geodesic_guidance &&
-        s.fields[gi]->distance(x.p) > (goal.p - x.p).norm() + kShotDetourCells * options_.geodesic_cell)
+    if (options_.bound.geodesic_guidance &&
+        s.fields[gi]->distance(x.p) > (goal.p - x.p).norm() + kShotDetourCells * options_.bound.geodesic_cell_m)
       continue;
     if (!(g + goalBound(x, gi) < s.incumbent.cost)) continue;
     ++stats_.goal_shots;

@@ -7,15 +7,15 @@
 #include <memory>
 #include <vector>
 
-#include "focal_open_set.h"
-#include "geodesic_field.h"
-#include "jerk_primitives.h"
+#include "ompl_kino_ro/collision/trajectory_checker.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
-#include "ompl_kino_ro/planners/edge_connector.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
-#include "ompl_kino_ro/world/trajectory_checker.h"
-#include "state_cell_table.h"
+#include "planners/edge_connector.h"
+#include "planners/focal_open_set.h"
+#include "planners/geodesic_field.h"
+#include "planners/jerk_primitives.h"
+#include "planners/state_cell_table.h"
 
 namespace ompl {
 namespace base {
@@ -62,19 +62,19 @@ struct KinodynamicAstar::Search {
     core::PiecewiseTrajectory trajectory;  ///< primitives (merged) + goal edge
   };
 
-  Search(std::shared_ptr<const world::World> world, const EdgeOptions& edge_options, double position_cell,
-         double velocity_cell, double weight)
+  Search(std::shared_ptr<const collision::World> world, const EdgeOptions& edge_options,
+         const ClosedSetOptions& closed_set, double weight)
       : open(weight),
         connector(world, edge_options, false),
         checker(std::move(world)),
-        cells(position_cell, velocity_cell) {}
+        cells(closed_set.position_cell_m, closed_set.velocity_cell_mps) {}
 
   std::vector<JerkPrimitive> primitives;
   std::vector<Node> nodes;
   FocalOpenSet open;
   std::vector<Child> children;  ///< scratch of expand()
   EdgeConnector connector;      ///< the one-shot goal edges
-  world::TrajectoryChecker checker;
+  collision::TrajectoryChecker checker;
   StateCellTable cells;
   std::vector<dynamics::KinoState> goals;
   std::vector<std::unique_ptr<GeodesicField>> fields;  ///< per goal, with geodesic guidance

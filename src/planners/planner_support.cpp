@@ -1,22 +1,16 @@
-#include "ompl_kino_ro/planners/planner_support.h"
+#include "planners/planner_support.h"
 
 #include <ompl/util/Exception.h>
-#include <ompl/util/String.h>
 
-#include "ompl_kino_ro/ompl/time_jerk_objective.h"
-#include "ompl_kino_ro/ompl/trajectory_path.h"
-#include "ompl_kino_ro/ompl/world_validity_checker.h"
+#include "ompl_kino_ro/adapters/time_jerk_objective.h"
+#include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/adapters/world_validity_checker.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
 
 namespace ompl_kino_ro::planners {
 
 namespace ob = ::ompl::base;
 namespace oc = ::ompl::control;
-
-void requireRange(double v, double lo, double hi, const std::string& who, const char* what) {
-  if (!(v >= lo && v <= hi))
-    throw ::ompl::Exception(who + ": " + std::string(what) + " must be in [" + ::ompl::toString(lo) + ", " +
-                            ::ompl::toString(hi) + "]");
-}
 
 ProblemWorld problemWorld(const ob::SpaceInformation& si, const dynamics::DynamicLimits& overrides,
                           const std::string& who) {
@@ -42,7 +36,7 @@ ResolvedObjective resolveObjective(const ob::SpaceInformationPtr& si, const ob::
   std::shared_ptr<adapters::TimeJerkObjective> ours;
   if (pdef) ours = std::dynamic_pointer_cast<adapters::TimeJerkObjective>(pdef->getOptimizationObjective());
   ResolvedObjective r;
-  r.rho = rho_param > 0 ? rho_param : (ours ? ours->rho() : 50.0);
+  r.rho = rho_param > 0 ? rho_param : (ours ? ours->rho() : dynamics::kDefaultRho);
   r.objective = ours && ours->rho() == r.rho ? ours : std::make_shared<adapters::TimeJerkObjective>(si, r.rho);
   return r;
 }

@@ -1,4 +1,4 @@
-// The command-line tool as a user runs it: exit statuses, messages, output files (CONTRACT.md).
+// The command-line tool as a user runs it: exit statuses, messages, output files (docs/cli.md).
 #include <gtest/gtest.h>
 
 #include "cli_runner.h"
@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -43,6 +44,18 @@ TEST(Cli, SteerRejectsNonFiniteAndMalformedNumbers) {
     EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
     EXPECT_NE(r.output.find("ompl_kino_ro steer:"), std::string::npos) << r.output;
   }
+}
+
+TEST(Cli, ParamsListsEachPlannersTableAndRejectsUnknownPlanners) {
+  for (const auto& [planner, parameter] :
+       {std::pair{"krrtstar", "near_cost_bound"}, std::pair{"kastar", "jerk_levels"}}) {
+    const CliRun r = run(std::string("params --planner ") + planner);
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find(parameter), std::string::npos) << r.output;
+  }
+  const CliRun r = run("params --planner nope");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("kastar"), std::string::npos) << r.output;
 }
 
 TEST(Cli, ViewWritesSelfContainedPage) {

@@ -13,13 +13,15 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <set>
+#include <stdexcept>
 #include <vector>
 
-#include "ompl_kino_ro/ompl/kino_setup.h"
-#include "ompl_kino_ro/ompl/time_jerk_objective.h"
-#include "ompl_kino_ro/ompl/trajectory_path.h"
+#include "ompl_kino_ro/adapters/kino_setup.h"
+#include "ompl_kino_ro/adapters/time_jerk_objective.h"
+#include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
-#include "ompl_kino_ro/world/scene_generators.h"
+#include "ompl_kino_ro/scenes/scene_generators.h"
 
 namespace ob = ompl::base;
 using namespace ompl_kino_ro;
@@ -44,21 +46,21 @@ Eigen::Vector3d derivativeAt(const core::PolySegment& s, int order, double t) {
 }
 
 // Distance from p to one obstacle's surface (0 inside).
-double obstacleDistance(const world::Obstacle& o, const Eigen::Vector3d& p) {
+double obstacleDistance(const collision::Obstacle& o, const Eigen::Vector3d& p) {
   switch (o.type) {
-    case world::Obstacle::Type::kBox: {
+    case collision::Obstacle::Type::kBox: {
       const Eigen::Vector3d d = p - o.center;
       const double c = std::cos(-o.yaw), s = std::sin(-o.yaw);
       const Eigen::Vector3d local(c * d.x() - s * d.y(), s * d.x() + c * d.y(), d.z());
       const Eigen::Vector3d excess = (local.cwiseAbs() - 0.5 * o.size).cwiseMax(0.0);
       return excess.norm();
     }
-    case world::Obstacle::Type::kCylinder: {
+    case collision::Obstacle::Type::kCylinder: {
       const double radial = std::max(0.0, std::hypot(p.x() - o.center.x(), p.y() - o.center.y()) - o.radius);
       const double axial = std::max(0.0, std::abs(p.z() - o.center.z()) - 0.5 * o.height);
       return std::hypot(radial, axial);
     }
-    case world::Obstacle::Type::kSphere:
+    case collision::Obstacle::Type::kSphere:
       return std::max(0.0, (p - o.center).norm() - o.radius);
   }
   return 0.0;
@@ -68,12 +70,12 @@ double obstacleDistance(const world::Obstacle& o, const Eigen::Vector3d& p) {
 // kBucket, so a point is tested only against the obstacles near it.
 class SceneOracle {
  public:
-  explicit SceneOracle(const world::Scene& scene, double radius) : scene_(scene), r_(radius) {
+  explicit SceneOracle(const scenes::Scene& scene, double radius) : scene_(scene), r_(radius) {
     for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
-      const world::Obstacle& o = scene.obstacles[i];
-      const double extent = o.type == world::Obstacle::Type::kBox        ? 0.5 * o.size.norm()
-                            : o.type == world::Obstacle::Type::kCylinder ? std::hypot(o.radius, 0.5 * o.height)
-                                                                         : o.radius;
+      const collision::Obstacle& o = scene.obstacles[i];
+      const double extent = o.type == collision::Obstacle::Type::kBox        ? 0.5 * o.size.norm()
+                            : o.type == collision::Obstacle::Type::kCylinder ? std::hypot(o.radius, 0.5 * o.height)
+                                                                             : o.radius;
       const Eigen::Vector3i lo = bucketOf(o.center.array() - (extent + r_));
       const Eigen::Vector3i hi = bucketOf(o.center.array() + (extent + r_));
       for (int x = lo.x(); x <= hi.x(); ++x)
@@ -83,7 +85,7 @@ class SceneOracle {
   }
 
   bool free(const Eigen::Vector3d& p) const {
-    const world::Bounds& b = scene_.bounds;
+    const collision::Bounds& b = scene_.bounds;
     if ((p.array() < b.min.array() - 1e-9).any() || (p.array() > b.max.array() + 1e-9).any()) return false;
     const Eigen::Vector3i c = bucketOf(p);
     const auto it = buckets_.find(key(c.x(), c.y(), c.z()));
@@ -99,7 +101,7 @@ class SceneOracle {
   static long long key(int x, int y, int z) {
     return (static_cast<long long>(x + 4096) << 40) | (static_cast<long long>(y + 4096) << 20) | (z + 4096);
   }
-  const world::Scene& scene_;
+  const scenes::Scene& scene_;
   double r_;
   std::map<long long, std::vector<std::size_t>> buckets_;
 };
@@ -147,17 +149,18 @@ std::shared_ptr<planners::KinodynamicAstar> plannerFor(adapters::KinoSetup& ss) 
 // 20 x 10 x 3 m; a wall across x = 10: with a 1.2 m window (0.4 m thick), or sealed (2 m thick,
 // so that the guidance's conservative grid, which keeps any cell that could hold a free point,
 // sees it closed).
-std::shared_ptr<world::World> wallWorld(bool window) {
-  world::Bounds b;
+std::shared_ptr<collision::World> wallWorld(bool window) {
+  collision::Bounds b;
   b.min = {0, -5, 0};
   b.max = {20, 5, 3};
-  std::vector<world::Obstacle> o;
+  std::vector<collision::Obstacle> o;
   if (window) {
-    o = {world::Obstacle::box({10, -2.9, 1.5}, {0.4, 4.2, 3}), world::Obstacle::box({10, 2.9, 1.5}, {0.4, 4.2, 3})};
+    o = {collision::Obstacle::box({10, -2.9, 1.5}, {0.4, 4.2, 3}),
+         collision::Obstacle::box({10, 2.9, 1.5}, {0.4, 4.2, 3})};
   } else {
-    o = {world::Obstacle::box({10, 0, 1.5}, {2.0, 10.2, 3.2})};
+    o = {collision::Obstacle::box({10, 0, 1.5}, {2.0, 10.2, 3.2})};
   }
-  return std::make_shared<world::World>(b, o);
+  return std::make_shared<collision::World>(b, o);
 }
 
 }  // namespace
@@ -165,12 +168,12 @@ std::shared_ptr<world::World> wallWorld(bool window) {
 // The oracle itself can fail: a straight flight through a wall collides, a fast one exceeds |v|,
 // a rotated box and a cylinder are hit where their geometry says.
 TEST(KinodynamicAstarOracle, DetectsCollisionsAndLimitViolations) {
-  world::Scene scene;
+  scenes::Scene scene;
   scene.bounds.min = {0, -5, 0};
   scene.bounds.max = {20, 5, 3};
   scene.robot_radius = 0.3;
-  scene.obstacles = {world::Obstacle::box({10, 0, 1.5}, {0.4, 10, 3}, 0.3),
-                     world::Obstacle::cylinder({4, 3, 1.5}, 0.5, 3)};
+  scene.obstacles = {collision::Obstacle::box({10, 0, 1.5}, {0.4, 10, 3}, 0.3),
+                     collision::Obstacle::cylinder({4, 3, 1.5}, 0.5, 3)};
   const SceneOracle oracle(scene, scene.robot_radius);
   EXPECT_FALSE(oracle.free({10, 0, 1.5}));
   EXPECT_FALSE(oracle.free({4, 3.75, 1.5}));  // 0.25 from the cylinder
@@ -206,7 +209,7 @@ class OnSeededScenes : public ::testing::TestWithParam<SceneCase> {};
 
 TEST_P(OnSeededScenes, ExactSolutionsPassTheIndependentOracle) {
   const SceneCase c = GetParam();
-  const world::Scene scene = world::makeScene(c.type, c.seed);
+  const scenes::Scene scene = scenes::makeScene(c.type, c.seed);
   auto ss = adapters::makeSetup(scene);
   auto p = plannerFor(*ss);
   p->setHeuristicWeight(3.0);
@@ -227,7 +230,7 @@ TEST_P(OnSeededScenes, ExactSolutionsPassTheIndependentOracle) {
   EXPECT_LE(v.max_a, l.a_max * (1 + 1e-6));
   EXPECT_LE(v.max_j, l.j_max * (1 + 1e-6));
   // The statistics and the published cost agree with the trajectory.
-  EXPECT_NEAR(path->cost(ss->timeJerkObjective()).value(), adapters::trajectoryCost(path->trajectory(), ss->rho()),
+  EXPECT_NEAR(path->cost(ss->timeJerkObjective()).value(), dynamics::trajectoryCost(path->trajectory(), ss->rho()),
               1e-9 * path->cost(ss->timeJerkObjective()).value());
   EXPECT_GT(p->statistics().expansions, 0u);
 }
@@ -303,7 +306,7 @@ TEST(KinodynamicAstar, HeuristicNeverExceedsTheCostToGoAlongTheSolution) {
 // --- determinism and OMPL conventions ----------------------------------------------------------------
 
 TEST(KinodynamicAstar, SameProblemSameTrajectoryAlsoAfterClear) {
-  const world::Scene scene = world::makeScene("forest", 2);
+  const scenes::Scene scene = scenes::makeScene("forest", 2);
   std::vector<core::PiecewiseTrajectory> runs;
   auto ss = adapters::makeSetup(scene);
   auto p = plannerFor(*ss);
@@ -335,14 +338,20 @@ TEST(KinodynamicAstar, BadParametersAreRejected) {
   auto ss = adapters::makeSetup(wallWorld(true), dynamics::KinoState::atRest({2, -3, 1.5}),
                                 dynamics::KinoState::atRest({18, 3, 1.5}));
   auto p = plannerFor(*ss);
-  EXPECT_THROW(p->setJerkLevels(1), ompl::Exception);
-  EXPECT_THROW(p->setPrimitiveDuration(0.0), ompl::Exception);
-  EXPECT_THROW(p->setPositionCell(-1.0), ompl::Exception);
-  EXPECT_THROW(p->setHeuristicWeight(0.5), ompl::Exception);
-  EXPECT_THROW(p->setHeuristicWeight(std::nan("")), ompl::Exception);
-  EXPECT_THROW(p->params().setParam("heuristic_weight", "0.9"), ompl::Exception);
+  EXPECT_THROW(p->setJerkLevels(1), std::invalid_argument);
+  EXPECT_THROW(p->setPrimitiveDuration(0.0), std::invalid_argument);
+  EXPECT_THROW(p->setPositionCell(-1.0), std::invalid_argument);
+  EXPECT_THROW(p->setHeuristicWeight(0.5), std::invalid_argument);
+  EXPECT_THROW(p->setHeuristicWeight(std::nan("")), std::invalid_argument);
+  EXPECT_THROW(p->setParameter("heuristic_weight", "1.5x"), std::invalid_argument);
+  EXPECT_THROW(p->setParameter("no_such_parameter", "1"), std::invalid_argument);
+  // OMPL's ParamSet turns the exception into `false`.
+  EXPECT_FALSE(p->params().setParam("heuristic_weight", "0.9"));
   EXPECT_FALSE(p->params().setParam("no_such_parameter", "1"));
-  EXPECT_DOUBLE_EQ(p->getHeuristicWeight(), p->options().heuristic_weight);  // unchanged
+  EXPECT_DOUBLE_EQ(p->getHeuristicWeight(), planners::KinodynamicAstarOptions{}.bound.heuristic_weight);  // unchanged
+  planners::KinodynamicAstarOptions o;
+  o.primitives.duration_levels = 5;
+  EXPECT_THROW(p->setOptions(o), std::invalid_argument);
   // A primitive set with nothing inside the jerk limit (2 levels of ±15 per axis: |j| = 26) is
   // refused by solve(), not run.
   p->setJerkLevels(2);
@@ -394,6 +403,30 @@ TEST(KinodynamicAstar, ParamsProgressPropertiesAndPlannerData) {
   ob::PlannerData empty(ss->getSpaceInformation());
   p->getPlannerData(empty);
   EXPECT_EQ(empty.numVertices(), 0u);
+}
+
+// The parameter table drives the declared OMPL parameters (names and range suggestions) and
+// every default lies inside its range.
+TEST(KinodynamicAstar, DeclaredParametersAreTheTableRows) {
+  auto ss = adapters::makeSetup(wallWorld(true), dynamics::KinoState::atRest({2, -3, 1.5}),
+                                dynamics::KinoState::atRest({18, 3, 1.5}));
+  auto p = plannerFor(*ss);
+  const auto& table = planners::kinodynamicAstarParameters();
+  std::vector<std::string> declared;
+  p->params().getParamNames(declared);
+  std::set<std::string> rows;
+  for (const auto& row : table.parameters()) {
+    rows.insert(row.name);
+    ASSERT_TRUE(p->params().hasParam(row.name)) << row.name;
+    EXPECT_EQ(p->params()[row.name].getRangeSuggestion(), row.range) << row.name;
+    EXPECT_EQ(p->params()[row.name].getValue(), table.value(p->options(), row.name)) << row.name;
+  }
+  EXPECT_EQ(std::set<std::string>(declared.begin(), declared.end()), rows);
+  EXPECT_EQ(rows.size(), table.parameters().size()) << "duplicate parameter names";
+  EXPECT_NO_THROW(planners::KinodynamicAstarOptions{}.validate());
+  // A setter reaches the nested member.
+  p->setParameter("velocity_cell", "0.75");
+  EXPECT_DOUBLE_EQ(p->options().closed_set.velocity_cell_mps, 0.75);
 }
 
 // A small primitive jerk (2.5 m/s³ per axis) is an option that caps the primitives only.

@@ -18,7 +18,7 @@
 // search (the closed start cell would swallow them). Edges are checked
 // lazily, when a node is popped: the exact |v| maximum of the cubic (|a| is linear in t, so its
 // maximum is at an end; |j| is within the limit by construction) and the continuous collision
-// check of world::TrajectoryChecker. A popped node within goal_shot_distance of a goal tries the
+// check of collision::TrajectoryChecker. A popped node within goal_shot_distance of a goal tries the
 // one-shot optimal steer to the goal (time-enlarged on a limit violation, as KinoRRTstar's edges);
 // the cheapest such connection is the incumbent.
 //
@@ -29,7 +29,7 @@
 // without a solution, or when the termination condition fires; it returns the incumbent, or,
 // without one, the chain to the node closest to the goal as an approximate solution. The returned
 // trajectory (primitives, consecutive equal jerks merged, plus the goal edge) is reported exact
-// only after the independent check (adapters::TrajectoryValidator).
+// only after the independent check (evaluation::TrajectoryValidator).
 //
 // No randomness: ties are broken by larger g, then by creation order, so the same problem and
 // the same stopping point give the same trajectory.
@@ -50,9 +50,11 @@
 #include <string>
 #include <vector>
 
+#include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
-#include "ompl_kino_ro/world/world.h"
+#include "ompl_kino_ro/planners/kinodynamic_astar_options.h"
 
 namespace ompl_kino_ro::adapters {
 class TimeJerkObjective;
@@ -61,29 +63,6 @@ class TimeJerkObjective;
 namespace ompl_kino_ro::planners {
 
 struct FocalEntry;
-
-/// Every tunable of KinodynamicAstar with its default (one place); the planner's setters check
-/// the ranges listed in kinodynamic_astar.cpp's parameter table.
-struct KinodynamicAstarOptions {
-  double rho = 0.0;  ///< ρ of J; 0 = the problem's TimeJerkObjective's (50 for another objective)
-  double v_max = 0.0, a_max = 0.0, j_max = 0.0;  ///< limits (m/s, m/s², m/s³); 0 = the problem's
-  int jerk_levels = 5;                           ///< jerk values per axis, evenly spaced in [-J, J]
-  double primitive_jerk = 5.0;                   ///< J (m/s³), the largest level per axis; 0 = j_max
-  double primitive_jerk_min = 0.0;               ///< smallest non-zero level (m/s³); 0 = even spacing
-  double primitive_duration = 0.5;               ///< τ (s) of the longest primitive
-  int duration_levels = 2;                       ///< durations τ k / n, k = 1..n
-  double position_cell = 0.5;                    ///< closed-set cell edge in position (m)
-  double velocity_cell = 1.0;                    ///< closed-set cell edge in velocity (m/s)
-  int cell_refinement_levels = 3;                ///< halvings of both cell edges near obstacles
-  double heuristic_weight = 1.5;                 ///< final suboptimality bound w; 1 = optimal
-  double initial_weight = 1.5;                   ///< bound of the first search phase (<= w: one phase)
-  bool limit_aware_heuristic = true;             ///< h = the limit-aware bound; false: h = J*
-  bool geodesic_guidance = true;                 ///< order the search by an obstacle-aware estimate
-  double geodesic_cell = 0.5;                    ///< grid cell (m) of that estimate's distance field
-  double goal_shot_distance = 15.0;              ///< one-shot steer to the goal within this (m)
-  bool time_enlargement = true;                  ///< re-solve a limit-violating goal edge at longer T
-  int max_nodes = 5'000'000;                     ///< memory bound: open entries + expanded nodes
-};
 
 class KinodynamicAstar : public ::ompl::base::Planner {
  public:
@@ -125,84 +104,57 @@ class KinodynamicAstar : public ::ompl::base::Planner {
   void setup() override;
   void getPlannerData(::ompl::base::PlannerData& data) const override;
 
-  /// ρ of J = ∫(ρ + ½|j|²)dt; 0 (default) = the problem's. Range 0-1000.
-  void setRho(double rho);
+  /// All options at once (validated: std::invalid_argument names the first one out of range).
+  void setOptions(const KinodynamicAstarOptions& options);
+  const KinodynamicAstarOptions& options() const { return options_; }
+  /// One parameter by its OMPL name, from text (for the CLI). Throws std::invalid_argument for an
+  /// unknown name (listing the valid names and ranges), a malformed value or a value outside the
+  /// parameter's range. OMPL's params().setParam() runs the same check and returns false instead.
+  void setParameter(const std::string& name, const std::string& value);
+
+  // OMPL-style accessors; meaning, units and ranges: kinodynamicAstarParameters() (docs/planner.md).
+  // Each setter throws std::invalid_argument for a value outside the parameter's range.
+  void setRho(double rho) { set("rho", rho); }
   double getRho() const { return options_.rho; }
-  /// Dynamic limits on the Euclidean norms (m/s, m/s², m/s³); 0 (default) = the problem's (the
-  /// WorldValidityChecker's; the paper's 7 / 5 / 15).
-  void setVMax(double v);
+  void setVMax(double v) { set("v_max", v); }
   double getVMax() const { return options_.v_max; }
-  void setAMax(double a);
+  void setAMax(double a) { set("a_max", a); }
   double getAMax() const { return options_.a_max; }
-  void setJMax(double j);
+  void setJMax(double j) { set("j_max", j); }
   double getJMax() const { return options_.j_max; }
-  /// Jerk values per axis in [-J, J] (J = primitive_jerk; spacing: primitive_jerk_min);
-  /// combinations whose norm exceeds the jerk limit are left out. The paper: 5. Range 2-9.
-  void setJerkLevels(int n);
-  int getJerkLevels() const { return options_.jerk_levels; }
-  /// J (m/s³), the largest jerk per axis of a primitive; 0 = the jerk limit. It caps the
-  /// primitives only: the limit stays the problem's (15 by default) and the goal edge may use it.
-  /// Default 5: with ρ = 50 a jerk of 15 costs 3.25 times as much per second as none, so the
-  /// limit's levels (0, ±7.5, ±15) gave costs 12-25 % above the 5 m/s³ levels (0, ±2.5, ±5) in
-  /// forest and corridor (seeds 1-2; they solved the walls box, which these do not). Smaller caps (e.g. 2.5) give gentler, slower primitives. Range 0-200.
-  void setPrimitiveJerk(double j);
-  double getPrimitiveJerk() const { return options_.primitive_jerk; }
-  /// The smallest non-zero jerk level (m/s³): > 0 makes the levels geometric from it to J (5
-  /// levels, 5 and J = 15: 0, ±5, ±15); 0 (default) = evenly spaced in [-J, J]. Range 0-200.
-  void setPrimitiveJerkMin(double j);
-  double getPrimitiveJerkMin() const { return options_.primitive_jerk_min; }
-  /// τ (s), the longest primitive duration (the paper: 0.5 s). Range 0.05-2.
-  void setPrimitiveDuration(double s);
-  double getPrimitiveDuration() const { return options_.primitive_duration; }
-  /// n: the primitives last τ k / n, k = 1..n (1: only τ). Range 1-4.
-  void setDurationLevels(int n);
-  int getDurationLevels() const { return options_.duration_levels; }
-  /// Closed-set cell edges: position (m, range 0.05-5) and velocity (m/s, range 0.05-5). Smaller
-  /// cells keep more distinct nodes (closer to optimal, slower).
-  void setPositionCell(double m);
-  double getPositionCell() const { return options_.position_cell; }
-  void setVelocityCell(double mps);
-  double getVelocityCell() const { return options_.velocity_cell; }
-  /// Near obstacles the cells shrink: a state whose clearance c is below position_cell uses cells
-  /// halved l times, the smallest l with position_cell / 2^l <= c, at most this many (0: uniform
-  /// cells). Two states merged in one cell then differ by less than the free space around them,
-  /// which is what lets the search thread narrow gaps. Range 0-6.
-  void setCellRefinementLevels(int n);
-  int getCellRefinementLevels() const { return options_.cell_refinement_levels; }
-  /// w, the suboptimality bound of the final search phase: the result costs at most w times the
-  /// cheapest solution in the search space (1: the cheapest; the admissible heuristic bounds it).
-  /// A phase expands, among the open nodes with f = g + h <= w f_min, the one the guidance ranks
-  /// first (focal search). Range 1-10.
-  void setHeuristicWeight(double w);
-  double getHeuristicWeight() const { return options_.heuristic_weight; }
-  /// The first phase's bound w0 (>= w, else w is used): phases run with w0, then 1 + (w_k - 1)/2,
-  /// ... down to w, each from scratch but pruned by the best solution so far, so a first solution
-  /// comes early (a large bound searches greedily) and improves while the budget lasts. Range 1-10.
-  void setInitialWeight(double w);
-  double getInitialWeight() const { return options_.initial_weight; }
-  /// true (default): h = min over T >= T_lb of J(T) (limit-aware); false: h = J* (the
-  /// unconstrained steer cost). Both are admissible.
-  void setLimitAwareHeuristic(bool on) { options_.limit_aware_heuristic = on; }
-  bool getLimitAwareHeuristic() const { return options_.limit_aware_heuristic; }
-  /// Guidance: an obstacle-aware cost-to-go estimate (the limit-aware bound with the distance
-  /// replaced by a grid geodesic to the goal, planners/geodesic_field.h) orders the search.
-  void setGeodesicGuidance(bool on);
-  bool getGeodesicGuidance() const { return options_.geodesic_guidance; }
-  /// Cell (m) of the geodesic distance field. Range 0.1-2.
-  void setGeodesicCell(double m);
-  double getGeodesicCell() const { return options_.geodesic_cell; }
-  /// A popped node within this distance (m) of a goal tries the optimal steer to it. Range 0-1000.
-  void setGoalShotDistance(double m);
-  double getGoalShotDistance() const { return options_.goal_shot_distance; }
-  /// Re-solve a goal edge that violates a limit at longer durations (paper §III-A).
-  void setTimeEnlargement(bool on) { options_.time_enlargement = on; }
-  bool getTimeEnlargement() const { return options_.time_enlargement; }
-  /// Stop the search when the open entries (32 bytes each) plus the expanded nodes (~80 bytes
-  /// each, plus ~80 bytes of closed cells) reach this many. Range 1e3-5e7.
-  void setMaxNodes(int n);
+  void setJerkLevels(int n) { set("jerk_levels", n); }
+  int getJerkLevels() const { return options_.primitives.jerk_levels; }
+  void setPrimitiveJerk(double j) { set("primitive_jerk", j); }
+  double getPrimitiveJerk() const { return options_.primitives.max_jerk; }
+  void setPrimitiveJerkMin(double j) { set("primitive_jerk_min", j); }
+  double getPrimitiveJerkMin() const { return options_.primitives.min_jerk; }
+  void setPrimitiveDuration(double s) { set("primitive_duration", s); }
+  double getPrimitiveDuration() const { return options_.primitives.duration_s; }
+  void setDurationLevels(int n) { set("duration_levels", n); }
+  int getDurationLevels() const { return options_.primitives.duration_levels; }
+  void setPositionCell(double m) { set("position_cell", m); }
+  double getPositionCell() const { return options_.closed_set.position_cell_m; }
+  void setVelocityCell(double mps) { set("velocity_cell", mps); }
+  double getVelocityCell() const { return options_.closed_set.velocity_cell_mps; }
+  void setCellRefinementLevels(int n) { set("cell_refinement_levels", n); }
+  int getCellRefinementLevels() const { return options_.closed_set.refinement_levels; }
+  void setHeuristicWeight(double w) { set("heuristic_weight", w); }
+  double getHeuristicWeight() const { return options_.bound.heuristic_weight; }
+  void setInitialWeight(double w) { set("initial_weight", w); }
+  double getInitialWeight() const { return options_.bound.initial_weight; }
+  void setLimitAwareHeuristic(bool on) { set("limit_aware_heuristic", on); }
+  bool getLimitAwareHeuristic() const { return options_.bound.limit_aware_heuristic; }
+  void setGeodesicGuidance(bool on) { set("geodesic_guidance", on); }
+  bool getGeodesicGuidance() const { return options_.bound.geodesic_guidance; }
+  void setGeodesicCell(double m) { set("geodesic_cell", m); }
+  double getGeodesicCell() const { return options_.bound.geodesic_cell_m; }
+  void setGoalShotDistance(double m) { set("goal_shot_distance", m); }
+  double getGoalShotDistance() const { return options_.goal_shot.distance_m; }
+  void setTimeEnlargement(bool on) { set("time_enlargement", on); }
+  bool getTimeEnlargement() const { return options_.goal_shot.time_enlargement; }
+  void setMaxNodes(int n) { set("max_nodes", n); }
   int getMaxNodes() const { return options_.max_nodes; }
 
-  const KinodynamicAstarOptions& options() const { return options_; }
   const Statistics& statistics() const { return stats_; }
   /// The returned trajectory of the last solve (exact or approximate); empty if none.
   const core::PiecewiseTrajectory& solutionTrajectory() const { return solution_; }
@@ -238,13 +190,22 @@ class KinodynamicAstar : public ::ompl::base::Planner {
   ::ompl::base::PlannerStatus finish();
   double elapsed() const;
 
+  /// Sets one option through the parameter table (range check), then marks what it invalidates.
+  template <class T>
+  void set(const std::string& name, T value) {
+    kinodynamicAstarParameters().set(options_, name, value);
+    afterChange(name);
+  }
+  void afterChange(const std::string& name);
+  void declareParameters();
+
   KinodynamicAstarOptions options_;
 
   // Resolved at setup() / solve().
-  std::shared_ptr<const world::World> world_;
+  std::shared_ptr<const collision::World> world_;
   dynamics::DynamicLimits limits_;       // as configured
   dynamics::DynamicLimits edge_limits_;  // with the safety margin
-  double rho_ = 50.0;
+  double rho_ = dynamics::kDefaultRho;
   std::shared_ptr<adapters::TimeJerkObjective> objective_;
 
   std::unique_ptr<Search> search_;

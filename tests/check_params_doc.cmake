@@ -1,0 +1,28 @@
+# Fails if a parameter table in docs/planner.md differs from its planner's parameter table
+# (`ompl_kino_ro params --planner NAME --markdown`, for every planner with a table).
+file(READ ${SOURCE_DIR}/docs/planner.md doc)
+foreach(planner krrtstar kastar)
+  execute_process(COMMAND ${CLI} params --planner ${planner} --markdown OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "ompl_kino_ro params --planner ${planner} failed: ${rc}")
+  endif()
+  set(begin_marker "<!-- generated: ompl_kino_ro params --planner ${planner} --markdown -->\n")
+  string(FIND "${doc}" "${begin_marker}" begin)
+  if(begin EQUAL -1)
+    message(FATAL_ERROR "docs/planner.md: the marker of ${planner}'s generated parameter table is missing")
+  endif()
+  string(LENGTH "${begin_marker}" marker_length)
+  math(EXPR begin "${begin} + ${marker_length}")
+  string(SUBSTRING "${doc}" ${begin} -1 rest)
+  string(FIND "${rest}" "<!-- end generated -->" length)
+  if(length EQUAL -1)
+    message(FATAL_ERROR "docs/planner.md: the end marker of ${planner}'s generated parameter table is missing")
+  endif()
+  string(SUBSTRING "${rest}" 0 ${length} documented)
+  if(NOT documented STREQUAL generated)
+    message(FATAL_ERROR "docs/planner.md's ${planner} parameter table differs from the planner's; regenerate it with\n"
+                        "  ompl_kino_ro params --planner ${planner} --markdown\n--- documented:\n${documented}\n"
+                        "--- generated:\n${generated}")
+  endif()
+endforeach()
+message(STATUS "docs/planner.md's parameter tables match the planners'")
