@@ -3,12 +3,13 @@
 //   ompl_kino_ro bench --suite frontend|backend|convergence [--runs N] [--shard i/n] --out DIR
 //                      [--time S] [--scenes a,b] [--first-seed K] [--progress-period S]
 //                      [--no-report] [--python PATH] [--report-script FILE] [--statistics FILE]
-//                      [--kastar-time S]
+//                      [--kastar-time S] [--kastar-set name=value[,name=value...]]
 //
 // Every trial seed k in [K, K + N) whose (k - K) % n == i - 1 is one experiment ("<suite>-<scene>-seed-<k>",
 // one run per planner) on the scene generated with seed k, written to DIR/<experiment>.log (the
 // frontend suite's kinodynamic A* runs in a second Benchmark of the same name with its own budget,
-// --kastar-time, default 30 s, 0 = skip it: DIR/<experiment>-kastar.log). Then the
+// --kastar-time, default 30 s, 0 = skip it, and its parameters from --kastar-set:
+// DIR/<experiment>-kastar.log). Then the
 // report step (scripts/bench_report.py) builds DIR/benchmark.db with ompl_benchmark_statistics from
 // every DIR/*.log and writes DIR/report.md and its figures.
 #include <ompl/control/planners/rrt/RRT.h>
@@ -51,6 +52,7 @@ struct BenchOptions {
   double time_s = 1.0;
   double progress_period_s = 0.05;
   double kastar_time_s = 30.0;  ///< frontend: kinodynamic A*'s budget (it runs until it finishes); 0 = not run
+  std::vector<std::pair<std::string, std::string>> kastar_parameters;  ///< frontend: --kastar-set
   std::vector<std::string> scenes;
   fs::path out;
 };
@@ -164,6 +166,7 @@ bool runPlannerExperiment(const BenchOptions& o, const std::string& scene_name, 
     // Same experiment name, own budget: the logs merge in the database.
     adapters::KinoBenchmark ka(*ss, name);
     auto astar = std::make_shared<planners::KinodynamicAstar>(si);
+    for (const auto& [name, value] : o.kastar_parameters) astar->setParameter(name, value);  // checked in runBench
     ka.addPlanner(astar);
     addCommonParameters(ka, o, scene_name, seed, *ss);
     installScoring(ka, *ss);
@@ -304,7 +307,7 @@ int runReport(const Args& a, const BenchOptions& o) {
 
 int runBench(const Args& a) {
   a.rejectUnknown({"suite", "runs", "shard", "out", "time", "scenes", "first-seed", "progress-period", "no-report",
-                   "python", "report-script", "statistics", "kastar-time"});
+                   "python", "report-script", "statistics", "kastar-time", "kastar-set"});
   BenchOptions o;
   o.suite = a.require("suite");
   if (o.suite != "frontend" && o.suite != "backend" && o.suite != "convergence")
@@ -323,6 +326,11 @@ int runBench(const Args& a) {
   o.kastar_time_s = a.getDouble("kastar-time", o.kastar_time_s);
   if (!(o.kastar_time_s >= 0.0) || o.kastar_time_s > 3600.0)
     throw UsageError("--kastar-time must be in [0, 3600] seconds");
+  o.kastar_parameters = assignmentsArg(a, "kastar-set");
+  planners::KinodynamicAstarOptions checked;  // reject a bad --kastar-set before any experiment runs
+  applyAssignments(o.kastar_parameters, "kastar-set", [&](const std::string& n, const std::string& v) {
+    planners::kinodynamicAstarParameters().setFromString(checked, n, v);
+  });
   o.scenes = splitList(a.get("scenes", o.suite == "convergence" ? "walls" : "forest,cave,corridor"));
   if (o.scenes.empty()) throw UsageError("--scenes is empty");
   for (const auto& s : o.scenes)

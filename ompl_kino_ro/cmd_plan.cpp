@@ -79,8 +79,17 @@ int writePlanResult(adapters::KinoSetup& ss, const ob::PlannerStatus status,
   return 0;
 }
 
+/// Every parameter of a planner's table with its value, as text ("parameters" of result.json).
+template <class Options>
+json parametersToJson(const planners::ParameterTable<Options>& table, const Options& options) {
+  json out = json::object();
+  for (const auto& p : table.parameters()) out[p.name] = table.value(options, p.name);
+  return out;
+}
+
 int runPlan(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "planner", "no-ro", "refine", "start", "goal", "time", "margin", "out", "verbose"});
+  a.rejectUnknown(
+      {"scene", "seed", "planner", "no-ro", "refine", "start", "goal", "time", "margin", "set", "out", "verbose"});
   const std::string out = a.require("out");
   const long seed = a.getInt("seed", 1);
   if (seed < 0) throw UsageError("--seed must be >= 0");
@@ -93,6 +102,7 @@ int runPlan(const Args& a) {
   const double margin = marginArg(a);
   const bool ro = !kastar && !a.has("no-ro"), refine = a.has("refine");
   if (kastar && refine) throw UsageError("--refine is available with --planner krrtstar only");
+  const auto assignments = assignmentsArg(a, "set");
   if (!a.has("verbose")) ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
 
   scenes::Scene scene;
@@ -131,10 +141,14 @@ int runPlan(const Args& a) {
 
   if (kastar) {
     auto astar = std::make_shared<planners::KinodynamicAstar>(ss->getSpaceInformation());
+    applyAssignments(assignments, "set",
+                     [&](const std::string& n, const std::string& v) { astar->setParameter(n, v); });
+    result["parameters"] = parametersToJson(planners::kinodynamicAstarParameters(), astar->options());
     ss->setPlanner(astar);
     const ob::PlannerStatus status = ss->solve(time_s);
     const auto& st = astar->statistics();
     json metrics = {{"planning_time_s", st.solve_time_s},
+                    {"planning_cpu_time_s", st.solve_cpu_time_s},
                     {"first_solution_time_s", st.first_solution_time_s >= 0 ? json(st.first_solution_time_s) : json()},
                     {"search_time_s", st.search_time_s},
                     {"validation_time_s", st.validation_time_s},
@@ -152,6 +166,9 @@ int runPlan(const Args& a) {
   planner->setRegionalOptimization(ro);
   planner->setRefine(refine);
   planner->setSeed(static_cast<unsigned long>(seed) + 1);  // 0 would mean "from OMPL's RNG"
+  applyAssignments(assignments, "set",
+                   [&](const std::string& n, const std::string& v) { planner->setParameter(n, v); });
+  result["parameters"] = parametersToJson(planners::kinoRRTstarParameters(), planner->options());
   ss->setPlanner(planner);
   const ob::PlannerStatus status = ss->solve(time_s);
   const auto& st = planner->statistics();

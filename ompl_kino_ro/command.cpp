@@ -98,4 +98,18 @@ void Args::rejectUnknown(const std::vector<std::string>& known) const {
   }
 }
 
+std::vector<std::pair<std::string, std::string>> assignmentsArg(const Args& a, const std::string& key) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (!a.has(key)) return out;
+  std::stringstream ss(a.get(key, ""));
+  for (std::string item; std::getline(ss, item, ',');) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw UsageError("--" + key + " expects name=value[,name=value...], got '" + item + "'");
+    out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+  }
+  if (out.empty()) throw UsageError("--" + key + " is empty");
+  return out;
+}
+
 }  // namespace ompl_kino_ro::cli

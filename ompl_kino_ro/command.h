@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ompl_kino_ro::cli {
@@ -48,6 +49,24 @@ std::map<std::string, Command>& registry();
 /// `--margin M` (plan, fly): the planning safety margin in metres, default 0; a UsageError unless
 /// M is a finite number in [0, adapters::SetupOptions::kMaxSafetyMarginM]. Defined in cmd_plan.cpp.
 double marginArg(const Args& a);
+
+/// `--KEY name=value[,name=value...]` (plan --set, bench --kastar-set): planner parameters in the
+/// given order; a UsageError for an item without '=' or a name. Empty if the option is absent.
+std::vector<std::pair<std::string, std::string>> assignmentsArg(const Args& a, const std::string& key);
+
+/// Sets each assignment through `set(name, value)` (a planner's setParameter); its
+/// std::invalid_argument (unknown name, bad value, out of range) becomes a UsageError naming `--KEY`.
+template <class Setter>
+void applyAssignments(const std::vector<std::pair<std::string, std::string>>& assignments, const std::string& key,
+                      Setter set) {
+  for (const auto& [name, value] : assignments) {
+    try {
+      set(name, value);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("--" + key + ": " + e.what());
+    }
+  }
+}
 
 /// Registers a subcommand at static-initialisation time: `static Registrar r{{...}};`.
 struct Registrar {

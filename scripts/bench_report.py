@@ -13,6 +13,7 @@ Exit status: 0 done; 1 an error (no logs, the statistics script failed, an unrea
 """
 import argparse
 import glob
+import json
 import math
 import os
 import platform
@@ -236,6 +237,71 @@ def frontend_section(runs, figs, plt, out_dir):
     return lines
 
 
+def best_known_costs(runs, out_dir):
+    """DIR/best_known_costs.json and a report table: per frontend scene and trial seed, the kinodynamic
+    A*'s validated cost/ρ (the reference cost) and the cheapest validated cost/ρ of any planner."""
+    entries = []
+    for scene in scenes_of(runs):
+        for seed in sorted({r["seed"] for r in runs if r["scene"] == scene}):
+            rs = [r for r in runs if r["scene"] == scene and r["seed"] == seed]
+            ka = [r for r in rs if r["planner"] == "kAstar"]
+            ok = [r for r in rs if r.get("validated") and r.get("cost_over_rho") is not None]
+            best = min(ok, key=lambda r: r["cost_over_rho"]) if ok else None
+            e = {"scene": scene, "seed": seed, "kastar_cost_over_rho": None, "kastar_status": "not run",
+                 "kastar_time_s": None, "kastar_cpu_time_s": None, "best_cost_over_rho": best["cost_over_rho"] if best else None,
+                 "best_planner": best["planner"] if best else None}
+            if ka:
+                k = ka[0]
+                e["kastar_time_s"] = k.get("time")
+                e["kastar_cpu_time_s"] = k.get("solve_cpu_time")
+                if k.get("validated"):
+                    e["kastar_status"] = "validated"
+                    e["kastar_cost_over_rho"] = k.get("cost_over_rho")
+                elif k.get("solved"):
+                    e["kastar_status"] = "exact, not validated"
+                else:
+                    e["kastar_status"] = "no solution in the budget"
+            entries.append(e)
+    if not entries:
+        return []
+    with open(os.path.join(out_dir, "best_known_costs.json"), "w") as f:
+        json.dump({"cost": "J/rho (= the paper's Cost/100)", "reference_planner": "kAstar",
+                   "note": "kastar_cost_over_rho: the kinodynamic A*'s validated cost, the best-known cost "
+                           "reference; best_cost_over_rho: the cheapest validated cost of any frontend planner "
+                           "in the same experiment", "trials": entries}, f, indent=1)
+    lines = ["### Kinodynamic A* against the paper's kA* (issue 11 targets)", "",
+             "Medians over the trials (a trial without a validated solution counts as failed for the success "
+             "rate; cost/ρ and times over validated trials; kA* runs until its search finishes, so its time is its "
+             "run time; CPU = the solving thread's CPU time, which on a loaded machine is much less than the wall "
+             "time). Target: median cost/ρ <= 1.1 x the paper's and median time <= 1/10 of the paper's.", "",
+             "| scene | trials | validated % | median cost/ρ | paper cost/100 | ratio | median time ms | median CPU ms "
+             "| paper ms | time ratio (CPU) |", "|---|---|---|---|---|---|---|---|---|---|"]
+    paper_ka = next(vals for label, ours, vals in PAPER_FRONTEND if ours == "kAstar")
+    for scene in scenes_of(runs):
+        es = [e for e in entries if e["scene"] == scene and e["kastar_status"] != "not run"]
+        col = SCENE_COLUMN.get(scene)
+        if not es:
+            continue
+        costs = [e["kastar_cost_over_rho"] for e in es if e["kastar_status"] == "validated"]
+        times = [1e3 * e["kastar_time_s"] for e in es if e["kastar_status"] == "validated"]
+        cpus = [1e3 * e["kastar_cpu_time_s"] for e in es
+                if e["kastar_status"] == "validated" and e["kastar_cpu_time_s"] is not None]
+        pc = paper_ka[3][col] if col is not None else None
+        pt = paper_ka[0][col] if col is not None else None
+        mc, mt, mcpu = median(costs), median(times), median(cpus)
+        lines.append(f"| {scene} | {len(es)} | {fmt(100.0 * len(costs) / len(es))} | {fmt(mc, 2)} | {fmt(pc, 2)} "
+                     f"| {fmt(mc / pc if mc is not None and pc else None, 3)} | {fmt(mt)} | {fmt(mcpu)} | {fmt(pt)} "
+                     f"| {fmt(mt / pt if mt is not None and pt else None, 3)} "
+                     f"({fmt(mcpu / pt if mcpu is not None and pt else None, 3)}) |")
+    lines += ["", "### Best-known cost per trial (`best_known_costs.json`)", "",
+             "| scene | seed | kA* cost/ρ | kA* status | kA* time s | kA* CPU s | best cost/ρ | by |",
+             "|---|---|---|---|---|---|---|---|"]
+    for e in entries:
+        lines.append(f"| {e['scene']} | {e['seed']} | {fmt(e['kastar_cost_over_rho'], 3)} | {e['kastar_status']} "
+                     f"| {fmt(e['kastar_time_s'], 2)} | {fmt(e['kastar_cpu_time_s'], 2)} | {fmt(e['best_cost_over_rho'], 3)} | {e['best_planner'] or '—'} |")
+    return lines + [""]
+
+
 def backend_section(runs, skipped, figs, plt, out_dir):
     lines = ["## Back-end (`--suite backend`)", "",
              "Per scene and trial seed the front-end (kRRT\\* with RO, `--time`) plans once; the refiners then "
@@ -426,6 +492,7 @@ def main():
         runs = load_runs(conn, suite)
         if suite == "frontend":
             lines += frontend_section(runs, figs, plt, out_dir)
+            lines += best_known_costs(runs, out_dir)
         elif suite == "backend":
             lines += backend_section(runs, [s for s in skipped if s.startswith("backend")], figs, plt, out_dir)
         else:

@@ -17,7 +17,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -26,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/thread_cpu_time.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
@@ -60,14 +60,6 @@ struct Trial {
   Eigen::Vector3d end = Eigen::Vector3d::Constant(NAN);  ///< where the returned trajectory ends
 };
 
-// CPU time of the calling thread (solve() runs in it; OMPL's timer thread only sleeps): on a
-// loaded machine the wall time is inflated by waiting for a core, the CPU time much less.
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
@@ -98,13 +90,13 @@ Trial runTrial(const std::string& scene_name, unsigned long seed, double time_s,
       std::exit(2);
     }
   ss->setPlanner(p);
-  const double cpu0 = threadCpuSeconds();
+  const double cpu0 = core::threadCpuSeconds();
   // --cpu: the budget is CPU time of this thread (the planner polls the condition from it), so a
   // loaded machine does not shorten the search.
   const ob::PlannerStatus st =
-      cpu_budget ? ss->solve(ob::PlannerTerminationCondition([&] { return threadCpuSeconds() - cpu0 > time_s; }))
+      cpu_budget ? ss->solve(ob::PlannerTerminationCondition([&] { return core::threadCpuSeconds() - cpu0 > time_s; }))
                  : ss->solve(time_s);
-  t.cpu_s = threadCpuSeconds() - cpu0;
+  t.cpu_s = core::threadCpuSeconds() - cpu0;
   const auto& s = p->statistics();
   t.status = st.asString();
   t.exact = st == ob::PlannerStatus::EXACT_SOLUTION;

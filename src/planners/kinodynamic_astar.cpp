@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/thread_cpu_time.h"
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
 #include "ompl_kino_ro/dynamics/cost_lower_bound.h"
@@ -110,6 +111,7 @@ void KinodynamicAstar::getPlannerData(ob::PlannerData& data) const {
   data.properties["generated INTEGER"] = std::to_string(stats_.generated);
   data.properties["goal shots INTEGER"] = std::to_string(stats_.goal_shots);
   data.properties["first solution time REAL"] = ::ompl::toString(stats_.first_solution_time_s);
+  data.properties["solve cpu time REAL"] = ::ompl::toString(stats_.solve_cpu_time_s);
   data.properties["search time REAL"] = ::ompl::toString(stats_.search_time_s);
   data.properties["guidance time REAL"] = ::ompl::toString(stats_.guidance_time_s);
   data.properties["validation time REAL"] = ::ompl::toString(stats_.validation_time_s);
@@ -187,12 +189,14 @@ ob::PlannerStatus KinodynamicAstar::finish() {
       stats_.validated = true;
       best_cost_ = J;
       stats_.solve_time_s = elapsed();
+      stats_.solve_cpu_time_s = core::threadCpuSeconds() - solve_start_cpu_s_;
       return ob::PlannerStatus::EXACT_SOLUTION;
     }
     OMPL_ERROR("%s: the solution failed the independent check (%s); not reported as exact", getName().c_str(),
                report.message.c_str());
   }
   stats_.solve_time_s = elapsed();
+  stats_.solve_cpu_time_s = core::threadCpuSeconds() - solve_start_cpu_s_;
   if (s.closest != Search::kNone && s.nodes[s.closest].parent != Search::kNone) {
     const core::PiecewiseTrajectory t = chainTo(s.closest);
     publishTrajectory(pdef_, si_, getName(), {rho_, objective_}, t, s.nodes[s.closest].g, true, s.closest_distance);

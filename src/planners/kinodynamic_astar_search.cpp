@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/thread_cpu_time.h"
 #include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
 #include "ompl_kino_ro/dynamics/cost_lower_bound.h"
 #include "ompl_kino_ro/dynamics/derivative_limits.h"
@@ -45,6 +46,7 @@ constexpr double kShotDetourCells = 3.0;
 ob::PlannerStatus KinodynamicAstar::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
   solve_start_ = Clock::now();
+  solve_start_cpu_s_ = core::threadCpuSeconds();
   ob::PlannerStatus status;
   if (!initialize(ptc, status)) return status;
   if (!search_->done) runSearch(ptc);

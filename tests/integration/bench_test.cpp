@@ -12,6 +12,8 @@
 
 #include "cli_runner.h"
 
+#include <nlohmann/json.hpp>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -83,6 +85,24 @@ TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
   EXPECT_NE(report.find("i7-6700"), std::string::npos);
   EXPECT_TRUE(fs::exists(d / "frontend_success.png"));
   EXPECT_TRUE(fs::exists(d / "frontend_time.png"));
+  // The best-known costs: per trial, kA*'s validated cost/ρ, the database's figure.
+  EXPECT_NE(report.find("Best-known cost per trial"), std::string::npos) << report;
+  const nlohmann::json best = nlohmann::json::parse(readFile(d / "best_known_costs.json"));
+  ASSERT_EQ(best["trials"].size(), 2u);
+  for (const auto& t : best["trials"]) {
+    EXPECT_EQ(t["scene"], "forest");
+    ASSERT_EQ(t["kastar_status"], "validated") << t.dump();
+    const std::string seed = std::to_string(t["seed"].get<int>());
+    EXPECT_NEAR(t["kastar_cost_over_rho"].get<double>(),
+                std::stod(query(db,
+                                "SELECT cost_over_rho FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id JOIN "
+                                "experiments e ON r.experimentid = e.id WHERE p.name LIKE '%kAstar%' AND "
+                                "e.scene_seed = " +
+                                    seed)),
+                1e-9);
+    EXPECT_LE(t["best_cost_over_rho"].get<double>(), t["kastar_cost_over_rho"].get<double>());
+    EXPECT_GT(t["kastar_cpu_time_s"].get<double>(), 0.0);
+  }
 }
 
 TEST(Bench, ShardsCoverEverySeedOnceAndMerge) {
@@ -158,7 +178,8 @@ TEST(Bench, BadArgumentsAreUsageErrors) {
   for (const char* bad : {"--suite nope", "--suite frontend --shard 0/2", "--suite frontend --shard 3/2",
                           "--suite frontend --shard x/y", "--suite frontend --shard 1", "--suite frontend --runs 0",
                           "--suite frontend --runs -3", "--suite frontend --scenes moon", "--suite frontend --time 0",
-                          "--runs 2", "--suite frontend --bogus 1", "--suite frontend --kastar-time -1"}) {
+                          "--runs 2", "--suite frontend --bogus 1", "--suite frontend --kastar-time -1",
+                          "--suite frontend --kastar-set heuristic_weight=0", "--suite frontend --kastar-set nope=1"}) {
     const CliRun r = run(std::string("bench ") + bad + " --out " + d.string());
     EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
     EXPECT_EQ(r.output.rfind("ompl_kino_ro bench: ", 0), 0u) << bad << ": " << r.output;

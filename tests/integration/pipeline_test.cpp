@@ -201,11 +201,14 @@ TEST(Pipeline, PlanWithKinodynamicAstarOnASmallScene) {
   const fs::path d = tempDir("kastar");
   const fs::path scenePath = writeSmallScene(d);
   const json scene = readJson(scenePath);
-  const CliRun r =
-      run("plan --scene " + scenePath.string() + " --planner kastar --time 20 --out " + (d / "plan").string());
+  const CliRun r = run("plan --scene " + scenePath.string() +
+                       " --planner kastar --time 20 --set heuristic_weight=2,j_max=10 --out " + (d / "plan").string());
   ASSERT_EQ(r.status, 0) << r.output;
   const json plan = readJson(d / "plan" / "result.json");
   EXPECT_EQ(plan["planner"], "kastar");
+  EXPECT_EQ(plan["parameters"]["heuristic_weight"], "2");
+  EXPECT_EQ(plan["parameters"]["j_max"], "10");
+  EXPECT_LE(plan["metrics"]["max_jerk"].get<double>(), 10.0 * (1 + 1e-6));  // the set limit holds
   ASSERT_EQ(plan["status"], "exact") << r.output;
   for (const char* key : {"planning_time_s", "cost_over_rho", "expansions", "validated", "tree_size"})
     EXPECT_TRUE(plan["metrics"].contains(key)) << key;
@@ -213,6 +216,13 @@ TEST(Pipeline, PlanWithKinodynamicAstarOnASmallScene) {
   expectValidTrajectory(plan, scene, plan);
   EXPECT_EQ(run("plan --scene " + scenePath.string() + " --planner kastar --refine --out " + (d / "x").string()).status,
             2);
+  // Bad --set items are usage errors: unknown name, out of range, malformed.
+  for (const char* bad : {"no_such=1", "heuristic_weight=0.5", "jerk_levels=x", "heuristic_weight"})
+    EXPECT_EQ(
+        run("plan --scene " + scenePath.string() + " --planner kastar --set " + bad + " --out " + (d / "x").string())
+            .status,
+        2)
+        << bad;
 }
 
 TEST(Pipeline, FlyWithoutTrajectoryPlansFirst) {

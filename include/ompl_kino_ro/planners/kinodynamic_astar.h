@@ -94,6 +94,7 @@ class KinodynamicAstar : public ::ompl::base::Planner {
     bool validated = false;  ///< the returned exact solution passed the independent check
     std::string validation_message;
     double solve_time_s = 0.0;
+    double solve_cpu_time_s = 0.0;  ///< CPU time of the solving thread (the wall time minus waiting for a core)
   };
 
   explicit KinodynamicAstar(const ::ompl::control::SpaceInformationPtr& si);
@@ -212,6 +213,7 @@ class KinodynamicAstar : public ::ompl::base::Planner {
   core::PiecewiseTrajectory solution_;
   Statistics stats_;
   Clock::time_point solve_start_;
+  double solve_start_cpu_s_ = 0.0;
   mutable std::vector<::ompl::base::State*> data_states_;  // getPlannerData()'s states
 
   // Progress properties (read by Benchmark from another thread).
