@@ -157,6 +157,7 @@ int runPlan(const Args& a) {
                     {"goal_shots", st.goal_shots},
                     {"converged", st.converged},
                     {"open_set_exhausted", st.exhausted},
+                    {"interrupted", st.interrupted},
                     {"validated", st.validated}};
     if (!st.validation_message.empty()) result["validation_message"] = st.validation_message;
     return writePlanResult(*ss, status, world, result, metrics, out);

@@ -259,6 +259,8 @@ def best_known_costs(runs, out_dir):
                     e["kastar_cost_over_rho"] = k.get("cost_over_rho")
                 elif k.get("solved"):
                     e["kastar_status"] = "exact, not validated"
+                elif k.get("exhausted"):
+                    e["kastar_status"] = "no solution (search space exhausted)"
                 else:
                     e["kastar_status"] = "no solution in the budget"
             entries.append(e)

@@ -118,6 +118,7 @@ void KinodynamicAstar::getPlannerData(ob::PlannerData& data) const {
   data.properties["validated BOOLEAN"] = stats_.validated ? "1" : "0";
   data.properties["converged BOOLEAN"] = stats_.converged ? "1" : "0";
   data.properties["exhausted BOOLEAN"] = stats_.exhausted ? "1" : "0";
+  data.properties["interrupted BOOLEAN"] = stats_.interrupted ? "1" : "0";
   if (!search_) return;
   // The expanded nodes and their (checked) primitives. The OMPL states are made here, owned by
   // the planner until clear().

@@ -101,6 +101,11 @@ Table makeTable() {
               "max_nodes", [](Options& o) -> int& { return o.max_nodes; }, "1000:1000:50000000",
               "stop the search when the open entries (32 bytes each) plus the expanded nodes (~160 bytes each "
               "with their closed cells) reach this many"),
+          Table::row<double>(
+              "max_cpu_time", [](Options& o) -> double& { return o.max_cpu_time_s; }, "0.:1.:3600.",
+              "stop the search when the solving thread has used this much CPU time in one solve() (s), as when "
+              "the termination condition fires; 0 = no CPU bound. On a shared, loaded machine a wall-time "
+              "budget mostly measures waiting for a core"),
       });
 }
 

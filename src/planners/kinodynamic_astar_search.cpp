@@ -173,7 +173,7 @@ void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
     return !cell || cell->closed || e.g > cell->best_g;
   };
   for (;;) {
-    if (s.iterations++ % kPollPeriod == 0 && ptc) {
+    if (s.iterations++ % kPollPeriod == 0 && (ptc || cpuBudgetSpent())) {
       stats_.interrupted = true;
       break;
     }
@@ -233,6 +233,10 @@ void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
     }
   }
   open_size_ = s.open.size();
+}
+
+bool KinodynamicAstar::cpuBudgetSpent() const {
+  return options_.max_cpu_time_s > 0 && core::threadCpuSeconds() - solve_start_cpu_s_ > options_.max_cpu_time_s;
 }
 
 bool KinodynamicAstar::primitiveValid(std::uint32_t parent, std::uint16_t primitive, int repeat) {

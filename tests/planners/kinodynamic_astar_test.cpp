@@ -273,6 +273,23 @@ TEST(KinodynamicAstar, UnreachableGoalGivesNoExactSolution) {
   }
 }
 
+// max_cpu_time ends the search like the termination condition (here long before the 60 s wall
+// budget: without guidance the sealed goal keeps the search busy).
+TEST(KinodynamicAstar, CpuTimeBoundEndsTheSearch) {
+  auto ss = adapters::makeSetup(wallWorld(false), dynamics::KinoState::atRest({3, 0, 1.5}),
+                                dynamics::KinoState::atRest({17, 0, 1.5}));
+  auto p = plannerFor(*ss);
+  p->setGeodesicGuidance(false);
+  p->setMaxCpuTime(0.3);
+  const ob::PlannerStatus st = ss->solve(60.0);
+  EXPECT_NE(st, ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(p->statistics().interrupted);
+  EXPECT_FALSE(p->statistics().exhausted);
+  EXPECT_GE(p->statistics().solve_cpu_time_s, 0.3);
+  EXPECT_LT(p->statistics().solve_cpu_time_s, 10.0);
+  EXPECT_LE(p->statistics().solve_cpu_time_s, p->statistics().solve_time_s + 1e-3);
+}
+
 // --- the heuristic ---------------------------------------------------------------------------------
 
 // Admissibility along the found path: at every joint of the solution (the primitive boundaries
@@ -382,7 +399,8 @@ TEST(KinodynamicAstar, ParamsProgressPropertiesAndPlannerData) {
                            "geodesic_cell",
                            "goal_shot_distance",
                            "time_enlargement",
-                           "max_nodes"})
+                           "max_nodes",
+                           "max_cpu_time"})
     EXPECT_TRUE(p->params().hasParam(name)) << name;
   EXPECT_TRUE(p->params().setParam("heuristic_weight", "1.25"));
   EXPECT_DOUBLE_EQ(p->getHeuristicWeight(), 1.25);

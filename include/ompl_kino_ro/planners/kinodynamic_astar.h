@@ -85,7 +85,7 @@ class KinodynamicAstar : public ::ompl::base::Planner {
     bool converged = false;          ///< the final phase proved its bound (nothing open could beat the result)
     unsigned phases = 0;             ///< search phases started
     double proven_weight = std::numeric_limits<double>::infinity();  ///< bound of the last completed phase
-    bool interrupted = false;             ///< the termination condition fired (or max_nodes was reached)
+    bool interrupted = false;  ///< the termination condition fired (or max_nodes or max_cpu_time was reached)
     double first_solution_time_s = -1.0;  ///< first incumbent, from the start of solve(); -1 if none
     double first_solution_cost = 0.0;
     double guidance_time_s = 0.0;  ///< building the geodesic field(s); part of the search time
@@ -155,6 +155,8 @@ class KinodynamicAstar : public ::ompl::base::Planner {
   bool getTimeEnlargement() const { return options_.goal_shot.time_enlargement; }
   void setMaxNodes(int n) { set("max_nodes", n); }
   int getMaxNodes() const { return options_.max_nodes; }
+  void setMaxCpuTime(double s) { set("max_cpu_time", s); }
+  double getMaxCpuTime() const { return options_.max_cpu_time_s; }
 
   const Statistics& statistics() const { return stats_; }
   /// The returned trajectory of the last solve (exact or approximate); empty if none.
@@ -170,6 +172,8 @@ class KinodynamicAstar : public ::ompl::base::Planner {
   void freeMemory();
   bool initialize(const ::ompl::base::PlannerTerminationCondition& ptc, ::ompl::base::PlannerStatus& status);
   void runSearch(const ::ompl::base::PlannerTerminationCondition& ptc);
+  /// max_cpu_time is set and this solve() has used more CPU time than that.
+  bool cpuBudgetSpent() const;
   /// h to goal state `goal` (unweighted).
   double goalBound(const dynamics::KinoState& x, std::size_t goal) const;
   /// The obstacle-aware estimate to goal state `goal` (+inf where the goal cannot be reached).

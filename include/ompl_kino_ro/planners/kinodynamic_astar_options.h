@@ -47,7 +47,8 @@ struct KinodynamicAstarOptions {
   ClosedSetOptions closed_set;
   SearchBoundOptions bound;
   GoalShotOptions goal_shot;
-  int max_nodes = 5'000'000;  ///< memory bound: open entries + expanded nodes
+  int max_nodes = 5'000'000;    ///< memory bound: open entries + expanded nodes
+  double max_cpu_time_s = 0.0;  ///< stop after this CPU time of the solving thread (s); 0 = no CPU bound
 
   /// Throws std::invalid_argument naming the first option outside its range (the parameter table).
   void validate() const;
