@@ -119,6 +119,7 @@ void KinodynamicAstar::getPlannerData(ob::PlannerData& data) const {
   data.properties["converged BOOLEAN"] = stats_.converged ? "1" : "0";
   data.properties["exhausted BOOLEAN"] = stats_.exhausted ? "1" : "0";
   data.properties["interrupted BOOLEAN"] = stats_.interrupted ? "1" : "0";
+  data.properties["fell back BOOLEAN"] = stats_.fell_back ? "1" : "0";
   if (!search_) return;
   // The expanded nodes and their (checked) primitives. The OMPL states are made here, owned by
   // the planner until clear().

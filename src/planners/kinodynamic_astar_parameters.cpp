@@ -78,6 +78,16 @@ Table makeTable() {
               "the first phase's bound w0 (<= w: one phase): phases run with w0, then 1 + (w_k - 1)/2, ... "
               "down to w, each from scratch but pruned by the best solution so far",
               kNewSearch),
+          Table::row<double>(
+              "fallback_weight", [](Options& o) -> double& { return o.bound.fallback_weight; }, "1.:0.1:10.",
+              "when a phase has expanded fallback_expansions nodes without any solution, the search restarts "
+              "once with this (greedier) bound, then continues down to w as after a first phase; <= the "
+              "current bound: no fallback. It trades cost for success where the guidance leads into a pocket",
+              kNewSearch),
+          Table::row<int>(
+              "fallback_expansions", [](Options& o) -> int& { return o.bound.fallback_expansions; },
+              "1000:1000:50000000",
+              "expansions without a solution after which a phase falls back (see fallback_weight)", kNewSearch),
           Table::row<bool>(
               "limit_aware_heuristic", [](Options& o) -> bool& { return o.bound.limit_aware_heuristic; }, "0,1",
               "1: h = min over T >= T_lb of J(T) (the limit-aware bound); 0: h = J* (the unconstrained steer "

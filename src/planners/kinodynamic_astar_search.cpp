@@ -115,6 +115,7 @@ bool KinodynamicAstar::initialize(const ob::PlannerTerminationCondition& ptc, ob
 void KinodynamicAstar::startPhase(double w) {
   Search& s = *search_;
   ++stats_.phases;
+  s.phase_expansions = 0;
   s.nodes.resize(s.roots);
   s.cells.clear();
   s.open.reset(w);
@@ -197,6 +198,16 @@ void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
       s.done = true;
       break;
     }
+    // Fallback: a phase that has expanded fallback_expansions nodes without any solution is stuck
+    // (typically flooding a pocket the guidance leads into); the search restarts once with the
+    // greedier fallback bound. Counted in expansions, so the same problem falls back the same way.
+    if (!std::isfinite(s.incumbent.cost) && !s.fell_back && options_.bound.fallback_weight > w &&
+        s.phase_expansions >= static_cast<unsigned long>(options_.bound.fallback_expansions)) {
+      s.fell_back = true;
+      stats_.fell_back = true;
+      startPhase(options_.bound.fallback_weight);
+      continue;
+    }
     const bool root = top.primitive == Search::kRootPrimitive;
     const dynamics::KinoState x = entryState(top);
     CellEntry* cell = s.cells.find(s.cells.cellOf(x.p, x.v, top.level));
@@ -219,6 +230,7 @@ void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
       s.nodes.push_back(node);
     }
     ++stats_.expansions;
+    ++s.phase_expansions;
     expansions_ = stats_.expansions;
     noteClosest(id);
     tryGoalShots(id);

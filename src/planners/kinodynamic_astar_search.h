@@ -85,6 +85,8 @@ struct KinodynamicAstar::Search {
   std::size_t roots = 0;                   ///< nodes[0, roots) are the start states
   bool done = false;                       ///< converged or exhausted: solve() only re-reports
   unsigned long iterations = 0;            ///< pops, for the termination-condition polling
+  unsigned long phase_expansions = 0;      ///< expansions of the current phase
+  bool fell_back = false;                  ///< the fallback phase has started
 };
 
 }  // namespace ompl_kino_ro::planners

@@ -400,7 +400,9 @@ TEST(KinodynamicAstar, ParamsProgressPropertiesAndPlannerData) {
                            "goal_shot_distance",
                            "time_enlargement",
                            "max_nodes",
-                           "max_cpu_time"})
+                           "max_cpu_time",
+                           "fallback_weight",
+                           "fallback_expansions"})
     EXPECT_TRUE(p->params().hasParam(name)) << name;
   EXPECT_TRUE(p->params().setParam("heuristic_weight", "1.25"));
   EXPECT_DOUBLE_EQ(p->getHeuristicWeight(), 1.25);

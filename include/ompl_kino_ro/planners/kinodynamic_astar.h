@@ -84,6 +84,7 @@ class KinodynamicAstar : public ::ompl::base::Planner {
     bool exhausted = false;          ///< the open set ran empty
     bool converged = false;          ///< the final phase proved its bound (nothing open could beat the result)
     unsigned phases = 0;             ///< search phases started
+    bool fell_back = false;          ///< the first phase found nothing in fallback_expansions: restarted greedier
     double proven_weight = std::numeric_limits<double>::infinity();  ///< bound of the last completed phase
     bool interrupted = false;  ///< the termination condition fired (or max_nodes or max_cpu_time was reached)
     double first_solution_time_s = -1.0;  ///< first incumbent, from the start of solve(); -1 if none
@@ -155,6 +156,10 @@ class KinodynamicAstar : public ::ompl::base::Planner {
   bool getTimeEnlargement() const { return options_.goal_shot.time_enlargement; }
   void setMaxNodes(int n) { set("max_nodes", n); }
   int getMaxNodes() const { return options_.max_nodes; }
+  void setFallbackWeight(double w) { set("fallback_weight", w); }
+  double getFallbackWeight() const { return options_.bound.fallback_weight; }
+  void setFallbackExpansions(int n) { set("fallback_expansions", n); }
+  int getFallbackExpansions() const { return options_.bound.fallback_expansions; }
   void setMaxCpuTime(double s) { set("max_cpu_time", s); }
   double getMaxCpuTime() const { return options_.max_cpu_time_s; }
 

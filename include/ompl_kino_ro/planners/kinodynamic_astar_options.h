@@ -31,6 +31,8 @@ struct SearchBoundOptions {
   bool limit_aware_heuristic = true;  ///< h = the limit-aware bound; false: h = J*
   bool geodesic_guidance = true;      ///< order the focal set by an obstacle-aware estimate
   double geodesic_cell_m = 0.5;       ///< grid cell (m) of that estimate's distance field
+  double fallback_weight = 3.0;       ///< bound of the restart after a fruitless first phase (<= w: none)
+  int fallback_expansions = 60'000;   ///< expansions without a solution that make the first phase fruitless
 };
 
 /// The one-shot optimal steer to the goal.
