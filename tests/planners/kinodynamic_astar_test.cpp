@@ -290,6 +290,27 @@ TEST(KinodynamicAstar, CpuTimeBoundEndsTheSearch) {
   EXPECT_LE(p->statistics().solve_cpu_time_s, p->statistics().solve_time_s + 1e-3);
 }
 
+// A first phase that expands fallback_expansions nodes without a solution restarts once with the
+// greedier fallback bound; one that solves in time does not.
+TEST(KinodynamicAstar, FruitlessFirstPhaseFallsBackOnce) {
+  auto sealed = adapters::makeSetup(wallWorld(false), dynamics::KinoState::atRest({3, 0, 1.5}),
+                                    dynamics::KinoState::atRest({17, 0, 1.5}));
+  auto p = plannerFor(*sealed);
+  p->setGeodesicGuidance(false);  // else the sealed goal is proven unreachable at once
+  p->setFallbackExpansions(1000);
+  p->setMaxCpuTime(0.5);
+  EXPECT_NE(sealed->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(p->statistics().fell_back);
+  EXPECT_EQ(p->statistics().phases, 2u);
+  EXPECT_GE(p->statistics().expansions, 1000u);
+  auto open = adapters::makeSetup(wallWorld(true), dynamics::KinoState::atRest({2, -3, 1.5}),
+                                  dynamics::KinoState::atRest({18, 3, 1.5}));
+  auto q = plannerFor(*open);
+  ASSERT_EQ(open->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_FALSE(q->statistics().fell_back);
+  EXPECT_EQ(q->statistics().phases, 1u);
+}
+
 // --- the heuristic ---------------------------------------------------------------------------------
 
 // Admissibility along the found path: at every joint of the solution (the primitive boundaries
