@@ -3,9 +3,13 @@
 //   ompl_kino_ro bench --suite frontend|backend|convergence [--runs N] [--shard i/n] --out DIR
 //                      [--time S] [--scenes a,b] [--first-seed K] [--progress-period S]
 //                      [--no-report] [--python PATH] [--report-script FILE] [--statistics FILE]
+//                      [--kastar-time S] [--kastar-set name=value[,name=value...]]
 //
 // Every trial seed k in [K, K + N) whose (k - K) % n == i - 1 is one experiment ("<suite>-<scene>-seed-<k>",
-// one run per planner) on the scene generated with seed k, written to DIR/<experiment>.log. Then the
+// one run per planner) on the scene generated with seed k, written to DIR/<experiment>.log (the
+// frontend suite's kinodynamic A* runs in a second Benchmark of the same name with its own budget,
+// --kastar-time, default 30 s, 0 = skip it, and its parameters from --kastar-set:
+// DIR/<experiment>-kastar.log). Then the
 // report step (scripts/bench_report.py) builds DIR/benchmark.db with ompl_benchmark_statistics from
 // every DIR/*.log and writes DIR/report.md and its figures.
 #include <ompl/control/planners/est/EST.h>
@@ -35,6 +39,7 @@
 #include "ompl_kino_ro/optimization/trajectory_refiner.h"
 #include "ompl_kino_ro/planners/geometric_pipeline.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/scenes/scene_generators.h"
 
 namespace ompl_kino_ro::cli {
@@ -50,6 +55,8 @@ struct BenchOptions {
   long first_seed = 1;
   double time_s = 1.0;
   double progress_period_s = 0.05;
+  double kastar_time_s = 30.0;  ///< frontend: kinodynamic A*'s budget (it runs until it finishes); 0 = not run
+  std::vector<std::pair<std::string, std::string>> kastar_parameters;  ///< frontend: --kastar-set
   std::vector<std::string> scenes;
   fs::path out;
 };
@@ -170,6 +177,19 @@ bool runPlannerExperiment(const BenchOptions& o, const std::string& scene_name, 
   const double period = o.suite == "convergence" ? o.progress_period_s : 0.05;
   b.benchmark(ot::Benchmark::Request(o.time_s, 4096.0, 1, period, false, false, false));
   if (!save(b, log)) throw std::runtime_error("cannot write " + log.string());
+  if (o.suite == "frontend" && o.kastar_time_s > 0.0) {
+    // Same experiment name, own budget: the logs merge in the database.
+    adapters::KinoBenchmark ka(*ss, name);
+    auto astar = std::make_shared<planners::KinodynamicAstar>(si);
+    for (const auto& [name, value] : o.kastar_parameters) astar->setParameter(name, value);  // checked in runBench
+    ka.addPlanner(astar);
+    addCommonParameters(ka, o, scene_name, seed, *ss);
+    installScoring(ka, *ss);
+    ss->setPlanner(astar);
+    ka.benchmark(ot::Benchmark::Request(o.kastar_time_s, 4096.0, 1, 0.05, false, false, false));
+    const fs::path ka_log = fs::path(log).replace_extension("").string() + "-kastar.log";
+    if (!save(ka, ka_log)) throw std::runtime_error("cannot write " + ka_log.string());
+  }
   return true;
 }
 
@@ -316,6 +336,14 @@ int runBench(const Args& a) {
   o.progress_period_s = a.getDouble("progress-period", 0.05);
   if (!(o.progress_period_s >= 0.001) || o.progress_period_s > o.time_s)
     throw UsageError("--progress-period must be in [0.001, --time] seconds");
+  o.kastar_time_s = a.getDouble("kastar-time", o.kastar_time_s);
+  if (!(o.kastar_time_s >= 0.0) || o.kastar_time_s > 3600.0)
+    throw UsageError("--kastar-time must be in [0, 3600] seconds");
+  o.kastar_parameters = assignmentsArg(a, "kastar-set");
+  planners::KinodynamicAstarOptions checked;  // reject a bad --kastar-set before any experiment runs
+  applyAssignments(o.kastar_parameters, "kastar-set", [&](const std::string& n, const std::string& v) {
+    planners::kinodynamicAstarParameters().setFromString(checked, n, v);
+  });
   o.scenes = splitList(a.get("scenes", o.suite == "convergence" ? "walls" : "forest,cave,corridor"));
   if (o.scenes.empty()) throw UsageError("--scenes is empty");
   for (const auto& s : o.scenes)
@@ -370,6 +398,10 @@ const Registrar kRegistrar{
       {"time", "S", "time budget per run, in (0, 3600] s (default 1; 10 for convergence)"},
       {"scenes", "a,b,...", "scenes (default forest,cave,corridor; walls for convergence)"},
       {"progress-period", "S", "best-cost sampling period of the convergence suite, s (default 0.05)"},
+      {"kastar-time", "S",
+       "frontend: kinodynamic A*'s budget per trial, in [0, 3600] s; it runs until it finishes (default 30; 0 = "
+       "not run)"},
+      {"kastar-set", "name=value,...", "frontend: kinodynamic A* parameters (ompl_kino_ro params --planner kastar)"},
       {"out", "DIR", "output folder for the logs, benchmark.db and report.md (required)"},
       {"no-report", "", "write only the OMPL logs (no database, no report)"},
       {"python", "PATH", "python for the report step (default /usr/bin/python3)"},

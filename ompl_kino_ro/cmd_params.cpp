@@ -1,21 +1,21 @@
-// `ompl_kino_ro params --planner krrtstar [--markdown]`: a planner's parameters from its parameter
+// `ompl_kino_ro params --planner krrtstar|kastar|geometric [--markdown]`: a planner's parameters from its parameter
 // table (name, default, range, meaning). --markdown prints the table of docs/planner.md, which a
 // test compares with the file.
 #include <cstdio>
 #include <iostream>
 
 #include "command.h"
+#include "ompl_kino_ro/planners/geometric_pipeline.h"
 #include "ompl_kino_ro/planners/kino_rrt_star_options.h"
+#include "ompl_kino_ro/planners/kinodynamic_astar_options.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
 
-int runParams(const Args& a) {
-  const std::string planner = a.get("planner", "krrtstar");
-  if (planner != "krrtstar") throw UsageError("unknown planner \"" + planner + "\" (valid: krrtstar)");
-  const auto& table = planners::kinoRRTstarParameters();
-  const planners::KinoRRTstarOptions defaults;
-  if (a.has("markdown")) {
+template <class Options>
+int printTable(const planners::ParameterTable<Options>& table, bool markdown) {
+  const Options defaults;
+  if (markdown) {
     std::cout << table.markdown(defaults);
     return 0;
   }
@@ -25,11 +25,21 @@ int runParams(const Args& a) {
   return 0;
 }
 
+int runParams(const Args& a) {
+  const std::string planner = a.get("planner", "krrtstar");
+  if (planner == "krrtstar") return printTable(planners::kinoRRTstarParameters(), a.has("markdown"));
+  if (planner == "kastar") return printTable(planners::kinodynamicAstarParameters(), a.has("markdown"));
+  if (planner == "geometric") return printTable(planners::geometricPipelineParameters(), a.has("markdown"));
+  throw UsageError("unknown planner \"" + planner + "\" (valid: krrtstar, kastar, geometric)");
+}
+
 const Registrar kRegistrar{
     {"params",
      "a planner's parameters: name, default, range, meaning (--markdown: docs/planner.md's table)",
-     "[--planner krrtstar] [--markdown]",
-     {{"planner", "NAME", "the planner whose parameters to list: krrtstar (default krrtstar)"},
+     "[--planner krrtstar|kastar|geometric] [--markdown]",
+     {{"planner", "NAME",
+       "the planner whose parameters to list: krrtstar, kastar or geometric (the geometric pipeline; default "
+       "krrtstar)"},
       {"markdown", "", "print the Markdown table of docs/planner.md instead of one line per parameter"}},
      runParams,
      "The parameters are the planner's OMPL parameters (setParam / declareParam names); the table is "

@@ -1,5 +1,6 @@
 // `ompl_kino_ro plan`: plans in a scene with kRRT* (regional optimization on unless --no-ro,
-// optionally refined) and writes DIR/result.json (docs/result-format.md).
+// optionally refined) or kinodynamic A* (--planner kastar) and writes DIR/result.json
+// (docs/result-format.md).
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/evaluation/trajectory_metrics.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/scenes/scene_io.h"
 #include "result_json.h"
 
@@ -25,17 +27,66 @@ Eigen::Vector3d positionArg(const Args& a, const std::string& key, const Eigen::
   return {t[0], t[1], t[2]};
 }
 
+/// The common part of every planner's result.json: status, trajectory and its metrics, the
+/// planner data size; then writes DIR/result.json and prints the summary.
+int writePlanResult(adapters::KinoSetup& ss, const ob::PlannerStatus status,
+                    const std::shared_ptr<const collision::World>& world, json& result, json metrics,
+                    const std::string& out) {
+  switch (ob::PlannerStatus::StatusType(status)) {
+    case ob::PlannerStatus::EXACT_SOLUTION:
+      result["status"] = "exact";
+      break;
+    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
+      result["status"] = "approximate";
+      break;
+    case ob::PlannerStatus::INVALID_START:
+      result["status"] = "invalid_start";
+      break;
+    case ob::PlannerStatus::INVALID_GOAL:
+      result["status"] = "invalid_goal";
+      break;
+    default:
+      result["status"] = "failed";
+      break;
+  }
+  if (auto path = ss.trajectoryPath()) {
+    const evaluation::TrajectoryMetrics m = evaluation::computeMetrics(path->trajectory(), ss.rho(), world);
+    metrics.update(metricsToJson(m));
+    result["trajectory"] = trajectoryToJson(path->trajectory());
+    if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+      result["goal_distance"] = ss.getProblemDefinition()->getSolutionDifference();
+  }
+  ob::PlannerData data(ss.getSpaceInformation());
+  ss.getPlanner()->getPlannerData(data);
+  metrics["tree_size"] = data.numVertices();
+  result["metrics"] = metrics;
+  writeResult(out, result);
+  printMetrics(result);
+  return 0;
+}
+
+/// Every parameter of a planner's table with its value, as text ("parameters" of result.json).
+template <class Options>
+json parametersToJson(const planners::ParameterTable<Options>& table, const Options& options) {
+  json out = json::object();
+  for (const auto& p : table.parameters()) out[p.name] = table.value(options, p.name);
+  return out;
+}
+
 int runPlan(const Args& a) {
   const std::string out = a.require("out");
   const long seed = a.getInt("seed", 1);
   if (seed < 0) throw UsageError("--seed must be >= 0");
   const std::string planner_name = a.get("planner", "krrtstar");
-  if (planner_name != "krrtstar")
-    throw UsageError("--planner: only krrtstar is available (got '" + planner_name + "')");
+  if (planner_name != "krrtstar" && planner_name != "kastar")
+    throw UsageError("--planner: krrtstar or kastar (got '" + planner_name + "')");
+  const bool kastar = planner_name == "kastar";
   const double time_s = a.getDouble("time", 1.0);
   if (!(time_s > 0 && time_s <= 3600)) throw UsageError("--time must be in (0, 3600] seconds");
   const double margin = marginArg(a);
-  const bool ro = !a.has("no-ro"), refine = a.has("refine");
+  const bool ro = !kastar && !a.has("no-ro"), refine = a.has("refine");
+  if (kastar && refine) throw UsageError("--refine is available with --planner krrtstar only");
+  const auto assignments = assignmentsArg(a, "set");
   if (!a.has("verbose")) ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
 
   scenes::Scene scene;
@@ -72,31 +123,41 @@ int runPlan(const Args& a) {
     throw UsageError("invalid problem: " + problem);
   }
 
+  if (kastar) {
+    auto astar = std::make_shared<planners::KinodynamicAstar>(ss->getSpaceInformation());
+    applyAssignments(assignments, "set",
+                     [&](const std::string& n, const std::string& v) { astar->setParameter(n, v); });
+    result["parameters"] = parametersToJson(planners::kinodynamicAstarParameters(), astar->options());
+    ss->setPlanner(astar);
+    const ob::PlannerStatus status = ss->solve(time_s);
+    const auto& st = astar->statistics();
+    json metrics = {{"planning_time_s", st.solve_time_s},
+                    {"planning_cpu_time_s", st.solve_cpu_time_s},
+                    {"first_solution_time_s", st.first_solution_time_s >= 0 ? json(st.first_solution_time_s) : json()},
+                    {"search_time_s", st.search_time_s},
+                    {"validation_time_s", st.validation_time_s},
+                    {"expansions", st.expansions},
+                    {"generated", st.generated},
+                    {"goal_shots", st.goal_shots},
+                    {"converged", st.converged},
+                    {"open_set_exhausted", st.exhausted},
+                    {"interrupted", st.interrupted},
+                    {"validated", st.validated}};
+    if (!st.validation_message.empty()) result["validation_message"] = st.validation_message;
+    return writePlanResult(*ss, status, world, result, metrics, out);
+  }
+
   auto planner = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
   planner->setRegionalOptimization(ro);
   planner->setRefine(refine);
   planner->setSeed(static_cast<unsigned long>(seed) + 1);  // 0 would mean "from OMPL's RNG"
+  applyAssignments(assignments, "set",
+                   [&](const std::string& n, const std::string& v) { planner->setParameter(n, v); });
+  result["parameters"] = parametersToJson(planners::kinoRRTstarParameters(), planner->options());
   ss->setPlanner(planner);
   const ob::PlannerStatus status = ss->solve(time_s);
   const auto& st = planner->statistics();
 
-  switch (ob::PlannerStatus::StatusType(status)) {
-    case ob::PlannerStatus::EXACT_SOLUTION:
-      result["status"] = "exact";
-      break;
-    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
-      result["status"] = "approximate";
-      break;
-    case ob::PlannerStatus::INVALID_START:
-      result["status"] = "invalid_start";
-      break;
-    case ob::PlannerStatus::INVALID_GOAL:
-      result["status"] = "invalid_goal";
-      break;
-    default:
-      result["status"] = "failed";
-      break;
-  }
   json metrics = {{"planning_time_s", st.solve_time_s},
                   {"first_solution_time_s", st.first_solution_time_s >= 0 ? json(st.first_solution_time_s) : json()},
                   {"ro_calls", st.ro_calls},
@@ -109,37 +170,27 @@ int runPlan(const Args& a) {
     metrics["refine_time_s"] = st.refine_time_s;
     metrics["refined"] = st.refined;
   }
-  if (auto path = ss->trajectoryPath()) {
-    const evaluation::TrajectoryMetrics m = evaluation::computeMetrics(path->trajectory(), ss->rho(), world);
-    metrics.update(metricsToJson(m));
-    result["trajectory"] = trajectoryToJson(path->trajectory());
-    if (st.refined) result["front_end_trajectory"] = trajectoryToJson(planner->frontEndTrajectory());
-    if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
-      result["goal_distance"] = ss->getProblemDefinition()->getSolutionDifference();
-  }
+  if (st.refined && ss->trajectoryPath())
+    result["front_end_trajectory"] = trajectoryToJson(planner->frontEndTrajectory());
   if (!st.validation_message.empty()) result["validation_message"] = st.validation_message;
-  ob::PlannerData data(ss->getSpaceInformation());
-  planner->getPlannerData(data);
-  metrics["tree_size"] = data.numVertices();
-  result["metrics"] = metrics;
-  writeResult(out, result);
-  printMetrics(result);
-  return 0;
+  return writePlanResult(*ss, status, world, result, metrics, out);
 }
 
 const Registrar kRegistrar{
     {"plan",
-     "plan with kRRT* (+ regional optimization, --refine) in a scene; writes DIR/result.json",
+     "plan with kRRT* (+ regional optimization, --refine) or kinodynamic A* (--planner kastar) in a scene; "
+     "writes DIR/result.json",
      "--scene NAME|FILE [options] --out DIR",
      {sceneOption(),
       {"seed", "N", "seed of the scene generator and of the planner (default 1)"},
-      {"planner", "NAME", "the planner: krrtstar (default)"},
+      {"planner", "NAME", "the planner: krrtstar (default) or kastar"},
       {"no-ro", "", "turn regional optimization off"},
       {"refine", "", "post-process the solution with the back-end refiner"},
       {"start", "x,y,z", "start position at rest, m (default: the scene's start)"},
       {"goal", "x,y,z", "goal position at rest, m (default: the scene's goal)"},
       {"time", "SECONDS", "planning time budget, in (0, 3600] s (default 1)"},
       marginOption("safety margin: plan with the robot radius inflated by M"),
+      {"set", "name=value,...", "planner parameters by their OMPL names (ompl_kino_ro params --planner NAME)"},
       {"out", "DIR", "output folder; writes DIR/result.json (required)"},
       {"verbose", "", "print OMPL's informational messages"}},
      runPlan,

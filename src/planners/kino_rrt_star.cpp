@@ -10,8 +10,6 @@
 #include <ompl/util/String.h>
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
-#include <variant>
 
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
@@ -22,6 +20,7 @@
 #include "planners/guide_path.h"
 #include "planners/guide_sampler.h"
 #include "planners/kino_tree.h"
+#include "planners/planner_support.h"
 #include "planners/position_index.h"
 
 #include "ompl_kino_ro/optimization/proposed_refiner.h"
@@ -30,14 +29,6 @@ namespace ompl_kino_ro::planners {
 
 namespace ob = ::ompl::base;
 namespace oc = ::ompl::control;
-
-namespace {
-
-// Planned edges keep this relative distance from the limits, so that the PathControl states
-// (re-propagated, a few 1e-5 off the exact trajectory) still pass the validity checker.
-constexpr double kLimitMargin = 1e-3;
-
-}  // namespace
 
 KinoRRTstar::KinoRRTstar(const oc::SpaceInformationPtr& si)
     : ob::Planner(si, "kRRTstar"), siC_(si.get()), tree_(std::make_unique<KinoTree>()) {
@@ -63,18 +54,8 @@ KinoRRTstar::~KinoRRTstar() { freeMemory(); }
 // --- parameters -------------------------------------------------------------------------------
 
 void KinoRRTstar::declareParameters() {
-  // One OMPL parameter per row of the table, with the row's type, range suggestion and setter.
-  for (const auto& row : kinoRRTstarParameters().parameters()) {
-    std::visit(
-        [&](const auto& field) {
-          using T = std::remove_reference_t<decltype(field(options_))>;
-          const std::string name = row.name;
-          params_.declareParam<T>(
-              name, [this, name](T v) { set(name, v); }, [this, field] { return field(options_); });
-          if (!row.range.empty()) params_[name].setRangeSuggestion(row.range);
-        },
-        row.field);
-  }
+  declareTableParameters(params_, kinoRRTstarParameters(), options_,
+                         [this](const std::string& name, auto v) { set(name, v); });
 }
 
 void KinoRRTstar::afterChange(const std::string& name) {
@@ -98,19 +79,10 @@ void KinoRRTstar::setParameter(const std::string& name, const std::string& value
 
 void KinoRRTstar::setup() {
   ob::Planner::setup();
-  const auto* checker = dynamic_cast<const adapters::WorldValidityChecker*>(si_->getStateValidityChecker().get());
-  if (!checker)
-    throw ::ompl::Exception(
-        "KinoRRTstar: the state validity checker must be an adapters::WorldValidityChecker "
-        "(build the problem with adapters::KinoSetup)");
-  if (si_->getStateDimension() != 9) throw ::ompl::Exception("KinoRRTstar: needs the 9-D triple-integrator space");
-  world_ = checker->world();
-  limits_ = checker->limits();
-  if (options_.v_max > 0) limits_.v_max = options_.v_max;
-  if (options_.a_max > 0) limits_.a_max = options_.a_max;
-  if (options_.j_max > 0) limits_.j_max = options_.j_max;
-  edge_limits_ = {limits_.v_max * (1 - kLimitMargin), limits_.a_max * (1 - kLimitMargin),
-                  limits_.j_max * (1 - kLimitMargin)};
+  const ProblemWorld pw = problemWorld(*si_, {options_.v_max, options_.a_max, options_.j_max}, "KinoRRTstar");
+  world_ = pw.world;
+  limits_ = pw.limits;
+  edge_limits_ = edgeLimits(limits_);
   resolveProblemSettings();
   const EdgeOptions eo{edge_limits_, rho_, options_.time_enlargement, options_.regional.optimizer};
   connector_ = std::make_unique<EdgeConnector>(world_, eo, options_.regional.enabled);
@@ -120,11 +92,9 @@ void KinoRRTstar::setup() {
 }
 
 void KinoRRTstar::resolveProblemSettings() {
-  std::shared_ptr<adapters::TimeJerkObjective> ours;
-  if (pdef_) ours = std::dynamic_pointer_cast<adapters::TimeJerkObjective>(pdef_->getOptimizationObjective());
-  // control::SST's setup() may have installed PathLength into a shared pdef: fall back to ours.
-  rho_ = options_.rho > 0 ? options_.rho : (ours ? ours->rho() : dynamics::kDefaultRho);
-  objective_ = ours && ours->rho() == rho_ ? ours : std::make_shared<adapters::TimeJerkObjective>(si_, rho_);
+  const ResolvedObjective r = resolveObjective(si_, pdef_, options_.rho);
+  rho_ = r.rho;
+  objective_ = r.objective;
 }
 
 void KinoRRTstar::freeMemory() {
@@ -227,13 +197,7 @@ TreeNode* KinoRRTstar::bestGoal() const {
 }
 
 void KinoRRTstar::publish(const core::PiecewiseTrajectory& t, double cost, bool approximate, double difference) {
-  auto path = std::make_shared<adapters::TrajectoryPath>(std::static_pointer_cast<oc::SpaceInformation>(si_), t, rho_);
-  ob::PlannerSolution sol(path);
-  sol.setPlannerName(getName());
-  if (approximate) sol.setApproximate(difference);
-  // Always: without it, OMPL ranks exact solutions by PathControl::length().
-  sol.setOptimized(objective_, ob::Cost(cost), objective_->isSatisfied(ob::Cost(cost)));
-  pdef_->addSolutionPath(sol);
+  publishTrajectory(pdef_, si_, getName(), {rho_, objective_}, t, cost, approximate, difference);
 }
 
 void KinoRRTstar::publishIfImproved() {

@@ -8,10 +8,9 @@ namespace {
 using Options = KinoRRTstarOptions;
 using Table = ParameterTable<Options>;
 
-template <class T>
-Table::Parameter row(std::string name, std::function<T&(Options&)> field, std::string range, std::string doc,
-                     bool needs_setup = false) {
-  return {std::move(name), Table::Field(std::move(field)), std::move(range), std::move(doc), needs_setup};
+template <class T, class... Args>
+Table::Parameter row(Args&&... args) {
+  return Table::row<T>(std::forward<Args>(args)...);
 }
 
 Table makeTable() {

@@ -50,6 +50,13 @@ class ParameterTable {
     bool needs_setup = false;  ///< a change invalidates the planner's setup()
   };
 
+  /// A row for a member of type T (the accessor's type picks the Field alternative).
+  template <class T>
+  static Parameter row(std::string name, std::function<T&(Options&)> field, std::string range, std::string doc,
+                       bool needs_setup = false) {
+    return {std::move(name), Field(std::move(field)), std::move(range), std::move(doc), needs_setup};
+  }
+
   ParameterTable(std::string owner, std::vector<Parameter> parameters)
       : owner_(std::move(owner)), parameters_(std::move(parameters)) {}
 
