@@ -1,6 +1,7 @@
 #include "optimization/attracting_points.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace ompl_kino_ro::optimization {
 
@@ -15,6 +16,34 @@ std::optional<Eigen::Vector3d> regionalAttractingPosition(const Eigen::Vector3d&
 Eigen::Vector3d mirroredAttractingPosition(const Eigen::Vector3d& reference_point,
                                            const Eigen::Vector3d& colliding_point) {
   return 2.0 * reference_point - colliding_point;
+}
+
+int addMirroredPoints(const core::PiecewiseTrajectory& trajectory,
+                      const std::vector<collision::CollisionInterval>& intervals,
+                      const std::vector<core::PolySegment>& reference, double window_s, double sample_dt_s,
+                      SplineQP& qp) {
+  // Last attracting time per piece in this call (a new point when the piece has none yet or more
+  // than window_s of collision has passed).
+  std::vector<double> last_point(reference.size(), -std::numeric_limits<double>::infinity());
+  int added = 0;
+  for (const collision::CollisionInterval& c : intervals) {
+    for (double t = c.t_entry; t <= c.t_exit; t += sample_dt_s) {
+      const auto [k, local] = trajectory.locate(t);
+      if (t - last_point[k] <= window_s) continue;
+      last_point[k] = t;
+      const double Tk = qp.durations()[k];
+      const Eigen::Vector3d p_r = reference[k].position(local / Tk * reference[k].duration);
+      AttractingPoint ap;
+      ap.piece = static_cast<int>(k);
+      ap.position = mirroredAttractingPosition(p_r, trajectory.position(t));
+      ap.t_begin = std::max(0.0, local - window_s);
+      ap.t_end = std::min(Tk, local + window_s);
+      if (!(ap.t_end > ap.t_begin)) continue;
+      qp.addAttractingPoint(ap);
+      ++added;
+    }
+  }
+  return added;
 }
 
 void appendWindowOverPieces(const Eigen::Vector3d& position, double t_begin, double t_end,

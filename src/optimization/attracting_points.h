@@ -11,6 +11,8 @@
 #include <optional>
 #include <vector>
 
+#include "ompl_kino_ro/collision/trajectory_checker.h"
+#include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/optimization/spline_qp.h"
 
 namespace ompl_kino_ro::optimization {
@@ -26,6 +28,17 @@ std::optional<Eigen::Vector3d> regionalAttractingPosition(const Eigen::Vector3d&
 /// mirrored through its reference point, P_a = P_r + (P_r - P_c).
 Eigen::Vector3d mirroredAttractingPosition(const Eigen::Vector3d& reference_point,
                                            const Eigen::Vector3d& colliding_point);
+
+/// The back-end rule along the collision intervals of `trajectory` (the current iterate of `qp`, global
+/// times): per interval a point at the entry and then one whenever more than `window_s` of colliding
+/// time has passed on the same piece (candidate times every `sample_dt_s`). For a colliding point P_c
+/// at local time t of piece k, P_r is `reference[k]` at the same normalized time (durations may have
+/// been enlarged since), P_a = mirroredAttractingPosition(P_r, P_c), window [t - window_s, t + window_s]
+/// on piece k. Returns the number of points added to `qp`.
+int addMirroredPoints(const core::PiecewiseTrajectory& trajectory,
+                      const std::vector<collision::CollisionInterval>& intervals,
+                      const std::vector<core::PolySegment>& reference, double window_s, double sample_dt_s,
+                      SplineQP& qp);
 
 /// Splits the global window [t_begin, t_end] (clipped to [0, Σ durations]) over consecutive pieces
 /// of the given durations and appends one tuple per piece it touches (unlike the

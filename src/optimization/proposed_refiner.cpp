@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "optimization/attracting_points.h"
+#include "optimization/clearance_step.h"
 #include "optimization/refine_support.h"
 
 namespace ompl_kino_ro::optimization {
@@ -21,6 +22,7 @@ ProposedRefiner::ProposedRefiner(std::shared_ptr<const collision::World> world, 
 
 void ProposedRefinerOptions::validate() const {
   loop.validate();
+  clearance.validate();
   if (!(window_s > 0.0) || !(sample_dt_s > 0.0))
     throw std::invalid_argument("ProposedRefiner: window_s and sample_dt_s must be > 0");
   if (!(weights.resemblance > 0.0) || !(weights_after_collision.resemblance > 0.0))
@@ -44,9 +46,6 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end)
   qp.reset(front);  // §8.1: one piece per segment, front-end durations, target = front-end
   qp.setWeights(o.weights);
   bool switched = false;
-  // Last attracting time per piece in the current pass (a new point when the piece has
-  // none yet or more than window_s of collision has passed).
-  std::vector<double> last_point(front.size());
 
   core::PiecewiseTrajectory candidate;
   const SolveLoopResult r =
@@ -57,37 +56,29 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end)
                              q.setWeights(o.weights_after_collision);
                              switched = true;
                            }
-                           std::fill(last_point.begin(), last_point.end(), -1e300);
-                           int added = 0;
-                           for (const collision::CollisionInterval& c : intervals) {
-                             for (double t = c.t_entry; t <= c.t_exit; t += o.sample_dt_s) {
-                               const auto [k, local] = traj.locate(t);
-                               if (t - last_point[k] <= o.window_s) continue;
-                               last_point[k] = t;
-                               const double Tk = q.durations()[k];
-                               // Same time instance on the front-end (normalized: durations may have been enlarged).
-                               const Eigen::Vector3d p_r = front[k].position(local / Tk * front[k].duration);
-                               const Eigen::Vector3d p_c = traj.position(t);
-                               AttractingPoint ap;
-                               ap.piece = static_cast<int>(k);
-                               ap.position = mirroredAttractingPosition(p_r, p_c);
-                               ap.t_begin = std::max(0.0, local - o.window_s);
-                               ap.t_end = std::min(Tk, local + o.window_s);
-                               if (!(ap.t_end > ap.t_begin)) continue;
-                               q.addAttractingPoint(ap);
-                               ++added;
-                             }
-                           }
-                           return added > 0;
+                           // docs/reference.md §8.2: P_r = the front-end at the same normalized time of the same piece.
+                           return addMirroredPoints(traj, intervals, front, o.window_s, o.sample_dt_s, q) > 0;
                          });
   result.iterations = r.iterations;
   result.enlargements = r.enlargements;
-  result.attracting_points = static_cast<int>(qp.attractingPoints().size());
   result.status = toRefineStatus(r.status);
   if (r.status == SolveLoopStatus::kFeasible) {
     result.success = true;
+    if (o.clearance.enabled()) {
+      ClearanceStepInput in;
+      in.checker = &checker_;
+      in.limits = limits_;
+      in.rho = rho_;
+      in.loop = o.loop;
+      in.weights = o.weights;
+      in.window_s = o.window_s;
+      in.sample_dt_s = o.sample_dt_s;
+      result.clearance = improveClearance(qp, candidate, in, o.clearance);
+      result.iterations += result.clearance.solves;
+    }
     result.trajectory = std::move(candidate);
   }
+  result.attracting_points = static_cast<int>(qp.attractingPoints().size());
   return finish();
 }
 

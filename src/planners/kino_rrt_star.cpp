@@ -281,9 +281,12 @@ ob::PlannerStatus KinoRRTstar::finish() {
     stats_.front_end_cost = g->cost;
     if (options_.refine) {
       const auto t0 = Clock::now();
-      const optimization::ProposedRefiner refiner(world_, limits_, rho_);
+      optimization::ProposedRefinerOptions refiner_options;
+      refiner_options.clearance = options_.refine_clearance;
+      const optimization::ProposedRefiner refiner(world_, limits_, rho_, refiner_options);
       const optimization::RefineResult rr = refiner.refine(front_end_);
       stats_.refine_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      stats_.clearance = rr.clearance;
       if (rr.success && validateAndPublish(rr.trajectory, g)) {
         stats_.refined = true;
         stats_.solve_time_s = elapsed();

@@ -71,6 +71,12 @@ Table makeTable() {
               "refine", [](Options& o) -> bool& { return o.refine; }, "0,1",
               "post-process the best trajectory with the back-end refiner (paper §III-E); the refined one is "
               "returned when it passes the independent check"),
+          row<double>(
+              "refine_clearance", [](Options& o) -> double& { return o.refine_clearance.target_margin_m; },
+              "0.:0.01:1.",
+              "the refiner's clearance step: desired clearance (m) from every obstacle, pursued as far as the "
+              "local free space allows (half the slack of a narrower gap); 0 = off. Soft: the result is "
+              "checked like the refiner's, and the plain refined trajectory is kept if no iterate is better"),
           row<unsigned long>(
               "seed", [](Options& o) -> unsigned long& { return o.seed; }, "",
               "seed of the planner's random numbers; 0 = drawn from OMPL's RNG (reproducible with "
@@ -125,6 +131,9 @@ const ParameterTable<KinoRRTstarOptions>& kinoRRTstarParameters() {
   return table;
 }
 
-void KinoRRTstarOptions::validate() const { kinoRRTstarParameters().validate(*this); }
+void KinoRRTstarOptions::validate() const {
+  kinoRRTstarParameters().validate(*this);
+  refine_clearance.validate();
+}
 
 }  // namespace ompl_kino_ro::planners

@@ -14,6 +14,11 @@
 // `max_iterations` solves. Never returns a worse trajectory than its input: on failure the result
 // holds the input unchanged and success = false.
 //
+// Optionally (options.clearance.target_margin_m > 0) a clearance step follows a success: attracting
+// points push the parts closer than the target margin to an obstacle away from it, as far as the
+// local free space allows; its iterates are checked like the refiner's, and the plain refined
+// trajectory is kept when none of them is better (docs/optimizer.md, "Clearance step").
+//
 // @par External documentation
 // H. Ye, X. Liu, C. Xu, F. Gao, "Integrating Fast Regional Optimization into Sampling-based
 // Kinodynamic Planning for Multirotor Flight", §III-E, Fig. 2b, Table II.
@@ -23,6 +28,7 @@
 #include "ompl_kino_ro/collision/trajectory_checker.h"
 #include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
+#include "ompl_kino_ro/optimization/clearance_options.h"
 #include "ompl_kino_ro/optimization/refine_result.h"
 #include "ompl_kino_ro/optimization/solve_loop_options.h"
 #include "ompl_kino_ro/optimization/spline_qp.h"
@@ -40,9 +46,11 @@ struct ProposedRefinerOptions {
   double window_s = 0.2;
   /// Spacing (s) of the candidate colliding times inside a collision interval.
   double sample_dt_s = 0.02;
+  /// The clearance step after a successful refinement (off by default: target_margin_m = 0).
+  ClearanceOptions clearance;
 
-  /// Throws std::invalid_argument unless the loop is valid, window_s and sample_dt_s are > 0 and
-  /// both resemblance weights are > 0 (the QP needs them).
+  /// Throws std::invalid_argument unless the loop and the clearance options are valid, window_s and
+  /// sample_dt_s are > 0 and both resemblance weights are > 0 (the QP needs them).
   void validate() const;
 };
 

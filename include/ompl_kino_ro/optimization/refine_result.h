@@ -7,6 +7,7 @@
 #include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
+#include "ompl_kino_ro/optimization/clearance_options.h"
 
 namespace ompl_kino_ro::optimization {
 
@@ -31,6 +32,7 @@ struct RefineResult {
   RefineStatus status = RefineStatus::kInvalidInput;
   int enlargements = 0;       ///< time enlargements in the returned iterate
   int attracting_points = 0;  ///< attracting-point tuples at the end (Proposed)
+  ClearanceReport clearance;  ///< the clearance step (Proposed, when enabled)
 };
 
 }  // namespace ompl_kino_ro::optimization

@@ -70,6 +70,7 @@ class KinoRRTstar : public ::ompl::base::Planner {
     double front_end_cost = 0.0;  ///< best tree solution at the end of the loop
     double refine_time_s = 0.0;   ///< included in the planning time
     bool refined = false;         ///< the returned trajectory is the refiner's
+    optimization::ClearanceReport clearance;  ///< the refiner's clearance step (refine_clearance > 0)
     double validation_time_s = 0.0;
     bool validated = false;  ///< the returned exact solution passed the independent check
     std::string validation_message;
@@ -126,6 +127,8 @@ class KinoRRTstar : public ::ompl::base::Planner {
   bool getTimeEnlargement() const { return options_.time_enlargement; }
   void setRefine(bool on) { set("refine", on); }
   bool getRefine() const { return options_.refine; }
+  void setRefineClearance(double m) { set("refine_clearance", m); }
+  double getRefineClearance() const { return options_.refine_clearance.target_margin_m; }
   void setSeed(unsigned long seed) { set("seed", seed); }
   unsigned long getSeed() const { return options_.seed; }
   void setGuide(bool on) { set("guide", on); }

@@ -3,6 +3,7 @@
 // The ranges and the documentation of the user-settable ones are in the planner's parameter table
 // (kinoRRTstarParameters(), printed in docs/planner.md).
 
+#include "ompl_kino_ro/optimization/clearance_options.h"
 #include "ompl_kino_ro/optimization/regional_optimizer.h"
 #include "ompl_kino_ro/planners/parameter_table.h"
 
@@ -50,6 +51,7 @@ struct KinoRRTstarOptions {
   bool rewire = true;
   bool time_enlargement = true;
   bool refine = false;     ///< back-end refiner (ProposedRefiner) after the search
+  optimization::ClearanceOptions refine_clearance;  ///< the refiner's clearance step (off by default)
   unsigned long seed = 0;  ///< 0 = drawn from OMPL's RNG
   bool guide = true;       ///< compute a guide path to bias the sampler
   GuideOptions guide_path;

@@ -1,0 +1,55 @@
+#pragma once
+// The options and the report of the refiner's clearance step (docs/optimizer.md, "Clearance step"):
+// after the refiner has a collision-free trajectory within the limits, attracting points shift the
+// parts closer than `target_margin_m` to an obstacle sideways, away from it, as far as the local free
+// space allows (towards the middle of a gap narrower than twice the margin). The margin is soft: every
+// returned trajectory is collision-free by the continuous checker and within the limits, and if no
+// iterate improves the clearance the plain refined trajectory is kept.
+// Units: m, s. Clearances are for the refiner's world (its robot radius).
+
+namespace ompl_kino_ro::optimization {
+
+struct ClearanceOptions {
+  /// Desired clearance (m) between the robot sphere and every obstacle; 0 turns the step off.
+  double target_margin_m = 0.0;
+  /// Rounds of "sample the clearance, add attracting points, re-solve until feasible" at most.
+  int max_rounds = 8;
+  /// QP solves in all (collision repairs and time enlargements included) at most.
+  int max_solves = 40;
+  /// Spacing (s) of the clearance samples along the trajectory.
+  double sample_dt_s = 0.02;
+  /// A sample is short when its clearance is more than this (m) below what its place allows.
+  double tolerance_m = 0.005;
+  /// Half-width (s) of the smooth (raised-cosine) shift around a short sample. A sideways shift d
+  /// over a bump of half-width W needs a jerk of about (d / 2)(π / W)³ and adds about
+  /// (d / 2)² (π / W)⁶ W / 2 to J: wide bumps are cheap (d = 0.075 m, W = 0.8 s: 2.3 m/s³, J/ρ + 0.04 at ρ = 50).
+  double taper_s = 0.8;
+  /// An iterate whose cost J exceeds the plain refined one's by more than this fraction is not taken.
+  double max_cost_increase = 0.25;
+
+  bool enabled() const { return target_margin_m > 0.0; }
+  /// Throws std::invalid_argument unless target_margin_m is finite and in [0, 10], max_rounds and
+  /// max_solves are >= 1, sample_dt_s, tolerance_m, taper_s are finite and > 0 and
+  /// max_cost_increase is finite and >= 0.
+  void validate() const;
+};
+
+/// What the clearance step did (RefineResult::clearance).
+struct ClearanceReport {
+  bool attempted = false;  ///< the step ran (enabled, and the plain refinement succeeded)
+  bool improved = false;   ///< the returned trajectory is a clearance iterate, not the plain one
+  int rounds = 0;          ///< rounds that added attracting points
+  int solves = 0;          ///< QP solves of the step
+  int points = 0;          ///< attracting points the step added
+  /// Minimum clearance (m, the checker's minClearance) of the plain refined and of the returned trajectory.
+  double min_clearance_before_m = 0.0;
+  double min_clearance_after_m = 0.0;
+  /// Smallest target the trajectory's places allow (m): min over its samples of
+  /// min(target_margin_m, the clearance the local free space gives); what "auto" can achieve there.
+  double min_local_target_m = 0.0;
+  /// Cost J = ∫(ρ + ½|j|²)dt of the plain refined and of the returned trajectory.
+  double cost_before = 0.0;
+  double cost_after = 0.0;
+};
+
+}  // namespace ompl_kino_ro::optimization

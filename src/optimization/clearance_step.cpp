@@ -1,0 +1,192 @@
+#include "optimization/clearance_step.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
+#include "optimization/attracting_points.h"
+#include "optimization/solve_loop.h"
+
+namespace ompl_kino_ro::optimization {
+
+namespace {
+
+// The ascent's step lengths (m): the first step is at most kMaxStepM, a step is halved when it does
+// not raise the clearance, and the ascent ends below kMinStepM (its resolution).
+constexpr double kMaxStepM = 0.05;
+constexpr double kMinStepM = 1e-3;
+constexpr int kMaxAscentSteps = 60;
+// A gradient whose part normal to the tangent is shorter than this has no sideways direction.
+constexpr double kMinNormalGradient = 1e-3;
+// Speeds (m/s) below this give no tangent (the trajectory is at rest there).
+constexpr double kMinTangentSpeedMps = 1e-6;
+constexpr double kPi = 3.14159265358979323846;
+
+struct ShortSample {
+  int index = 0;  ///< sample index (time = index · sample_dt_s, clipped to the duration)
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();  ///< target position - trajectory position (m)
+  double shortfall_m = 0.0;                         ///< target clearance - clearance there
+};
+
+struct ClearanceProfile {
+  int samples = 0;  ///< sample indices 0..samples-1
+  std::vector<ShortSample> short_samples;
+  double worst_shortfall_m = 0.0;
+  double min_local_target_m = 0.0;
+};
+
+double sampleTime(int index, double dt_s, double duration_s) { return std::min(duration_s, index * dt_s); }
+
+ClearanceProfile profileOf(const core::PiecewiseTrajectory& traj, const collision::World& world,
+                           const ClearanceOptions& o) {
+  ClearanceProfile prof;
+  prof.min_local_target_m = o.target_margin_m;
+  const double T = traj.duration();
+  prof.samples = std::max(1, static_cast<int>(std::ceil(T / o.sample_dt_s))) + 1;
+  for (int i = 0; i < prof.samples; ++i) {
+    const double t = sampleTime(i, o.sample_dt_s, T);
+    const Eigen::Vector3d p = traj.position(t);
+    if (world.clearanceLowerBound(p) >= o.target_margin_m) continue;  // one grid lookup in open space
+    const double c = world.clearance(p);
+    if (c >= o.target_margin_m - o.tolerance_m) continue;
+    const Eigen::Vector3d v = traj.velocity(t);
+    const double speed = v.norm();
+    const Eigen::Vector3d tangent = speed > kMinTangentSpeedMps ? Eigen::Vector3d(v / speed) : Eigen::Vector3d::Zero();
+    const ClearanceTarget target = localClearanceTarget(world, p, tangent, o.target_margin_m);
+    prof.min_local_target_m = std::min(prof.min_local_target_m, target.clearance_m);
+    const double shortfall = target.clearance_m - c;
+    if (shortfall <= o.tolerance_m) continue;
+    prof.worst_shortfall_m = std::max(prof.worst_shortfall_m, shortfall);
+    prof.short_samples.push_back({i, target.position - p, shortfall});
+  }
+  return prof;
+}
+
+/// One round's points on a QP whose reference is `traj`: the shift field δ(t), at every sample the
+/// largest of the short samples' shifts tapered by a raised cosine of half-width taper_s, and one
+/// point per sample at traj(t) + gain δ(t) over that sample's time step. With resemblance weight λr
+/// (to traj) and collision weight λc, gain = (λr + λc) / λc puts the QP's pointwise equilibrium at
+/// traj + δ; the smoothness term keeps it a little short, which the next round corrects.
+int addShiftPoints(const core::PiecewiseTrajectory& traj, const ClearanceProfile& prof, const ClearanceOptions& o,
+                   SplineQP& qp) {
+  const double dt = o.sample_dt_s, T = traj.duration();
+  const int reach = static_cast<int>(std::ceil(o.taper_s / dt));
+  std::vector<double> magnitude(static_cast<std::size_t>(prof.samples), 0.0);
+  std::vector<Eigen::Vector3d> shift(static_cast<std::size_t>(prof.samples), Eigen::Vector3d::Zero());
+  for (const ShortSample& s : prof.short_samples) {
+    const double d = s.shift.norm();
+    for (int j = std::max(0, s.index - reach); j <= std::min(prof.samples - 1, s.index + reach); ++j) {
+      const double u = (j - s.index) * dt / o.taper_s;
+      if (std::abs(u) >= 1.0) continue;
+      const double taper = 0.5 * (1.0 + std::cos(kPi * u));
+      if (taper * d > magnitude[static_cast<std::size_t>(j)]) {
+        magnitude[static_cast<std::size_t>(j)] = taper * d;
+        shift[static_cast<std::size_t>(j)] = taper * s.shift;
+      }
+    }
+  }
+  const QPWeights& w = qp.weights();
+  const double gain = (w.resemblance + w.collision) / w.collision;
+  std::vector<AttractingPoint> tuples;
+  int points = 0;
+  for (int j = 0; j < prof.samples; ++j) {
+    if (!(magnitude[static_cast<std::size_t>(j)] > 0.0)) continue;
+    const double t = sampleTime(j, dt, T);
+    appendWindowOverPieces(traj.position(t) + gain * shift[static_cast<std::size_t>(j)], t - 0.5 * dt, t + 0.5 * dt,
+                           qp.durations(), tuples);
+    ++points;
+  }
+  for (const AttractingPoint& ap : tuples) qp.addAttractingPoint(ap);
+  return points;
+}
+
+}  // namespace
+
+void ClearanceOptions::validate() const {
+  if (!(target_margin_m >= 0.0 && target_margin_m <= 10.0))
+    throw std::invalid_argument("ClearanceOptions: target_margin_m must be in [0, 10] m");
+  if (max_rounds < 1 || max_solves < 1)
+    throw std::invalid_argument("ClearanceOptions: max_rounds and max_solves must be >= 1");
+  for (const double v : {sample_dt_s, tolerance_m, taper_s})
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw std::invalid_argument("ClearanceOptions: sample_dt_s, tolerance_m and taper_s must be finite and > 0");
+  if (!(max_cost_increase >= 0.0) || !std::isfinite(max_cost_increase))
+    throw std::invalid_argument("ClearanceOptions: max_cost_increase must be finite and >= 0");
+}
+
+ClearanceTarget localClearanceTarget(const collision::World& world, const Eigen::Vector3d& p,
+                                     const Eigen::Vector3d& tangent, double target_m) {
+  ClearanceTarget best;
+  best.position = p;
+  Eigen::Vector3d gradient;
+  best.clearance_m = world.clearance(p, &gradient);
+  double step = std::min(kMaxStepM, std::max(kMinStepM, target_m - best.clearance_m));
+  for (int i = 0; i < kMaxAscentSteps && best.clearance_m < target_m && step >= kMinStepM; ++i) {
+    Eigen::Vector3d d = gradient - gradient.dot(tangent) * tangent;
+    const double len = d.norm();
+    if (!(len > kMinNormalGradient)) break;
+    d /= len;
+    const Eigen::Vector3d q = best.position + step * d;
+    Eigen::Vector3d g;
+    const double c = world.clearance(q, &g);
+    if (c > best.clearance_m && (q - p).norm() <= 2.0 * target_m) {
+      best.position = q;
+      best.clearance_m = c;
+      gradient = g;
+      step = std::min(kMaxStepM, std::max(kMinStepM, target_m - c));
+    } else {
+      step *= 0.5;  // past the ridge (the middle of a gap), or too far
+    }
+  }
+  return best;
+}
+
+ClearanceReport improveClearance(SplineQP& qp, core::PiecewiseTrajectory& trajectory,
+                                 const ClearanceStepInput& in, const ClearanceOptions& o) {
+  const collision::TrajectoryChecker& checker = *in.checker;
+  const collision::World& world = checker.world();
+  ClearanceReport report;
+  report.attempted = true;
+  report.cost_before = dynamics::trajectoryCost(trajectory, in.rho);
+  report.min_clearance_before_m = checker.minClearance(trajectory);
+  const double max_cost = (1.0 + o.max_cost_increase) * report.cost_before;
+
+  ClearanceProfile best_profile = profileOf(trajectory, world, o);
+  ClearanceProfile profile = best_profile;
+  core::PiecewiseTrajectory current = trajectory, candidate;
+  int solves_left = o.max_solves;
+  while (report.rounds < o.max_rounds && solves_left > 0 && !profile.short_samples.empty()) {
+    // Each round stays like the last accepted iterate, shifted where it is short.
+    qp.reset(current);
+    qp.setWeights(in.weights);
+    report.points += addShiftPoints(current, profile, o, qp);
+    ++report.rounds;
+    SolveLoopOptions loop = in.loop;
+    loop.max_iterations = solves_left;
+    const SolveLoopResult r = solveUntilFeasible(
+        qp, checker, in.limits, loop, candidate,
+        [&](const core::PiecewiseTrajectory& traj, const std::vector<collision::CollisionInterval>& intervals,
+            SplineQP& q) {
+          // Shifted into another obstacle: mirror back about the last accepted (free) iterate.
+          return addMirroredPoints(traj, intervals, current.segments(), in.window_s, in.sample_dt_s, q) > 0;
+        });
+    solves_left -= r.iterations;
+    report.solves += r.iterations;
+    if (r.status != SolveLoopStatus::kFeasible || dynamics::trajectoryCost(candidate, in.rho) > max_cost) break;
+    current = candidate;
+    profile = profileOf(current, world, o);
+    if (profile.worst_shortfall_m < best_profile.worst_shortfall_m) {
+      best_profile = profile;
+      trajectory = current;
+      report.improved = true;
+    }
+  }
+  report.min_local_target_m = best_profile.min_local_target_m;
+  report.cost_after = report.improved ? dynamics::trajectoryCost(trajectory, in.rho) : report.cost_before;
+  report.min_clearance_after_m = report.improved ? checker.minClearance(trajectory) : report.min_clearance_before_m;
+  return report;
+}
+
+}  // namespace ompl_kino_ro::optimization

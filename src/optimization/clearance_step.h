@@ -1,0 +1,58 @@
+#pragma once
+// Internal: the refiner's clearance step (docs/optimizer.md, "Clearance step").
+//
+// Starting from a feasible trajectory, each round samples the clearance along it, finds for every
+// sample the free place it can reach sideways (the local target, localClearanceTarget), and where a
+// sample is short of its target sets up a QP whose reference is the trajectory and whose attracting
+// points shift it smoothly (a raised-cosine bump in time) towards the targets; then solves until
+// feasible again (collisions repaired with the back-end's mirrored rule about the last accepted
+// iterate, limits by time enlargement). An accepted iterate is collision-free by the
+// continuous checker, within the limits and within the cost budget; the best accepted one (least
+// worst shortfall) is returned, and the input when no iterate beats it.
+// Units: m, s. Clearances are for the checker's world.
+
+#include <Eigen/Core>
+
+#include "ompl_kino_ro/collision/trajectory_checker.h"
+#include "ompl_kino_ro/collision/world.h"
+#include "ompl_kino_ro/core/piecewise_trajectory.h"
+#include "ompl_kino_ro/dynamics/triple_integrator.h"
+#include "ompl_kino_ro/optimization/clearance_options.h"
+#include "ompl_kino_ro/optimization/solve_loop_options.h"
+#include "ompl_kino_ro/optimization/spline_qp.h"
+
+namespace ompl_kino_ro::optimization {
+
+/// The free place a trajectory point p can reach sideways, and the clearance there.
+struct ClearanceTarget {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double clearance_m = 0.0;  ///< world.clearance(position), <= target_m unless p already had more
+};
+
+/// Projected gradient ascent of world.clearance from p in the plane normal to `tangent` (a unit
+/// vector, or zero for "any direction"), until the clearance reaches target_m or no step of at
+/// least 1 mm raises it (the middle of a gap narrower than 2 target_m). The result's clearance is
+/// min(target_m, what the local free space gives) to the ascent's resolution, and >= the
+/// clearance at p. The ascent moves at most 2 target_m from p.
+ClearanceTarget localClearanceTarget(const collision::World& world, const Eigen::Vector3d& p,
+                                     const Eigen::Vector3d& tangent, double target_m);
+
+struct ClearanceStepInput {
+  const collision::TrajectoryChecker* checker = nullptr;
+  dynamics::DynamicLimits limits;
+  double rho = 0.0;  ///< for the cost J = ∫(ρ + ½|j|²)dt
+  /// Time enlargement as in the refiner; max_iterations is replaced by the step's solve budget.
+  SolveLoopOptions loop;
+  /// The QP weights of every round (the refiner's first weights).
+  QPWeights weights;
+  /// Collision repair: the back-end rule's window and candidate spacing (ProposedRefinerOptions).
+  double window_s = 0.2;
+  double sample_dt_s = 0.02;
+};
+
+/// Runs the step from `trajectory` (feasible), using `qp` as scratch (it is reset every round). On
+/// return `trajectory` holds the best accepted iterate (unchanged if none was better).
+ClearanceReport improveClearance(SplineQP& qp, core::PiecewiseTrajectory& trajectory,
+                                 const ClearanceStepInput& input, const ClearanceOptions& options);
+
+}  // namespace ompl_kino_ro::optimization
