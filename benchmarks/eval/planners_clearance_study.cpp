@@ -1,11 +1,12 @@
 // The refiner's clearance step on planned front-ends (issue 13): seeded kRRT* plans per scene (as
 // `ompl_kino_ro plan --scene S --seed N --time T` plans them, no safety margin), then the same
-// front-end refined plainly and with the clearance step at each target margin. Prints per scene and
+// front-end refined plainly and with the clearance step at each target margin. Each row is about
+// the trajectory the planner would return (the refined one, else the front-end). Prints per scene and
 // target: refinements that succeeded, clearance iterates taken, the minimum and median of the
 // trajectories' minimum clearance (exact: FCL-only continuous checker, true robot radius), the median
-// smallest local target, median J/ρ and the paired median and worst added J/ρ against the plain
-// refinement, median refine time, and independent-check failures (FCL at every millisecond plus the
-// exact limits). A program, not a unit test.
+// smallest local target, median J/ρ and the paired median and worst cost ratio J / J without the
+// step (same seed, same front-end), median refine time, and independent-check failures (FCL at every
+// millisecond plus the exact limits). A program, not a unit test.
 //
 //   eval_planners_clearance_study [--trials 20] [--first-seed 1] [--time 1.0]
 //                                 [--scenes forest,cave,corridor,walls] [--targets 0.05,0.1,0.15] [--json FILE]
@@ -34,7 +35,7 @@ namespace {
 
 struct Row {
   int trials = 0, refined = 0, improved = 0, check_failures = 0;
-  std::vector<double> min_clearance, local_target, cost_over_rho, added_over_rho, time_ms;
+  std::vector<double> min_clearance, local_target, cost_over_rho, cost_ratio, time_ms;
 };
 
 }  // namespace
@@ -52,8 +53,9 @@ int main(int argc, char** argv) try {
   for (const std::string& t : args.list("targets")) targets.push_back(std::stod(t));
   nlohmann::json all = nlohmann::json::array();
 
-  std::printf("| scene | target m | refined | clearance taken | min / median min clearance m | median local target m "
-              "| median J/ρ | added J/ρ median / max | time ms median | check failures |\n");
+  std::printf(
+      "| scene | target m | refined | clearance taken | min / median min clearance m | median local target m "
+      "| median J/ρ | J / J without: median / max | time ms median | check failures |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& scene_name : args.list("scenes")) {
     std::map<double, Row> rows;
@@ -72,6 +74,8 @@ int main(int argc, char** argv) try {
       collision::TrajectoryCheckOptions exact;
       exact.exact_only = true;
       const collision::TrajectoryChecker oracle(world, exact);
+      // "Without": what the planner returns without the step (the refined trajectory, or the front-end
+      // one when the plain refinement fails).
       double plain_cost = NAN;
       for (const double target : targets) {
         optimization::ProposedRefinerOptions o;
@@ -80,17 +84,16 @@ int main(int argc, char** argv) try {
         const optimization::RefineResult r = refiner.refine(front);
         Row& row = rows[target];
         ++row.trials;
-        if (!r.success) continue;
-        ++row.refined;
+        if (target == 0.0) plain_cost = dynamics::trajectoryCost(r.trajectory, ss->rho()) / ss->rho();
+        if (r.success) ++row.refined;  // else r.trajectory is the front-end (what the planner returns then)
         if (r.clearance.improved) ++row.improved;
         if (!okr_test::independentCheck(*world, r.trajectory, ss->limits()).ok()) ++row.check_failures;
         const double c = oracle.minClearance(r.trajectory);
         const double j = dynamics::trajectoryCost(r.trajectory, ss->rho()) / ss->rho();
-        if (target == 0.0) plain_cost = j;
         row.min_clearance.push_back(c);
         if (target > 0.0) row.local_target.push_back(r.clearance.min_local_target_m);
         row.cost_over_rho.push_back(j);
-        if (target > 0.0 && std::isfinite(plain_cost)) row.added_over_rho.push_back(j - plain_cost);
+        if (target > 0.0) row.cost_ratio.push_back(j / plain_cost);
         row.time_ms.push_back(1e3 * r.time_s);
         all.push_back({{"scene", scene_name},
                        {"seed", seed},
@@ -106,11 +109,11 @@ int main(int argc, char** argv) try {
     }
     for (const auto& [target, row] : rows) {
       const auto c = okr_test::summarize(row.min_clearance), lt = okr_test::summarize(row.local_target),
-                 j = okr_test::summarize(row.cost_over_rho), dj = okr_test::summarize(row.added_over_rho),
+                 j = okr_test::summarize(row.cost_over_rho), ratio = okr_test::summarize(row.cost_ratio),
                  tm = okr_test::summarize(row.time_ms);
-      std::printf("| %s | %.2f | %d/%d | %d | %.4f / %.4f | %.4f | %.3f | %.3f / %.3f | %.2f | %d |\n",
+      std::printf("| %s | %.2f | %d/%d | %d | %.4f / %.4f | %.4f | %.3f | %.4f / %.4f | %.2f | %d |\n",
                   scene_name.c_str(), target, row.refined, row.trials, row.improved, c.min, c.median, lt.median,
-                  j.median, dj.median, dj.max, tm.median, row.check_failures);
+                  j.median, ratio.median, ratio.max, tm.median, row.check_failures);
     }
     std::fflush(stdout);
   }

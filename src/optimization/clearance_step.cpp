@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "ompl_kino_ro/dynamics/derivative_limits.h"
 #include "ompl_kino_ro/dynamics/trajectory_cost.h"
 #include "optimization/attracting_points.h"
 #include "optimization/solve_loop.h"
@@ -23,6 +24,8 @@ constexpr double kMinNormalGradient = 1e-3;
 // Speeds (m/s) below this give no tangent (the trajectory is at rest there).
 constexpr double kMinTangentSpeedMps = 1e-6;
 constexpr double kPi = 3.14159265358979323846;
+// An iterate is taken only when it shortens the worst shortfall by more than this (m).
+constexpr double kMinGainM = 1e-4;
 
 struct ShortSample {
   int index = 0;  ///< sample index (time = index · sample_dt_s, clipped to the duration)
@@ -64,35 +67,36 @@ ClearanceProfile profileOf(const core::PiecewiseTrajectory& traj, const collisio
   return prof;
 }
 
-/// One round's points on a QP whose reference is `traj`: the shift field δ(t), at every sample the
-/// largest of the short samples' shifts tapered by a raised cosine of half-width taper_s, and one
-/// point per sample at traj(t) + gain δ(t) over that sample's time step. With resemblance weight λr
-/// (to traj) and collision weight λc, gain = (λr + λc) / λc puts the QP's pointwise equilibrium at
-/// traj + δ; the smoothness term keeps it a little short, which the next round corrects.
+/// One round's points on a QP whose reference is `traj`: the shift field δ(t) blends the short
+/// samples' shifts δ_i with raised-cosine weights τ_i(t) of half-width taper_s,
+/// δ(t) = Σ τ_i δ_i / max(1, Σ τ_i) (the shift itself inside a run of short samples, tapering to 0
+/// beyond it), and one point per sample at traj(t) + gain δ(t) over that sample's time step. With
+/// resemblance weight λr (to traj) and collision weight λc, gain = (λr + λc) / λc puts the QP's
+/// pointwise equilibrium at traj + δ; the smoothness term keeps it a little short, which the next
+/// round corrects.
 int addShiftPoints(const core::PiecewiseTrajectory& traj, const ClearanceProfile& prof, const ClearanceOptions& o,
                    SplineQP& qp) {
   const double dt = o.sample_dt_s, T = traj.duration();
   const int reach = static_cast<int>(std::ceil(o.taper_s / dt));
-  std::vector<double> magnitude(static_cast<std::size_t>(prof.samples), 0.0);
+  std::vector<double> weight(static_cast<std::size_t>(prof.samples), 0.0);
   std::vector<Eigen::Vector3d> shift(static_cast<std::size_t>(prof.samples), Eigen::Vector3d::Zero());
   for (const ShortSample& s : prof.short_samples) {
-    const double d = s.shift.norm();
     for (int j = std::max(0, s.index - reach); j <= std::min(prof.samples - 1, s.index + reach); ++j) {
       const double u = (j - s.index) * dt / o.taper_s;
       if (std::abs(u) >= 1.0) continue;
       const double taper = 0.5 * (1.0 + std::cos(kPi * u));
-      if (taper * d > magnitude[static_cast<std::size_t>(j)]) {
-        magnitude[static_cast<std::size_t>(j)] = taper * d;
-        shift[static_cast<std::size_t>(j)] = taper * s.shift;
-      }
+      weight[static_cast<std::size_t>(j)] += taper;
+      shift[static_cast<std::size_t>(j)] += taper * s.shift;
     }
   }
+  for (int j = 0; j < prof.samples; ++j)
+    shift[static_cast<std::size_t>(j)] /= std::max(1.0, weight[static_cast<std::size_t>(j)]);
   const QPWeights& w = qp.weights();
   const double gain = (w.resemblance + w.collision) / w.collision;
   std::vector<AttractingPoint> tuples;
   int points = 0;
   for (int j = 0; j < prof.samples; ++j) {
-    if (!(magnitude[static_cast<std::size_t>(j)] > 0.0)) continue;
+    if (!(weight[static_cast<std::size_t>(j)] > 0.0)) continue;
     const double t = sampleTime(j, dt, T);
     appendWindowOverPieces(traj.position(t) + gain * shift[static_cast<std::size_t>(j)], t - 0.5 * dt, t + 0.5 * dt,
                            qp.durations(), tuples);
@@ -109,11 +113,15 @@ void ClearanceOptions::validate() const {
     throw std::invalid_argument("ClearanceOptions: target_margin_m must be in [0, 10] m");
   if (max_rounds < 1 || max_solves < 1)
     throw std::invalid_argument("ClearanceOptions: max_rounds and max_solves must be >= 1");
-  for (const double v : {sample_dt_s, tolerance_m, taper_s})
+  for (const double v : {sample_dt_s, tolerance_m, taper_s, max_piece_s})
     if (!(v > 0.0) || !std::isfinite(v))
-      throw std::invalid_argument("ClearanceOptions: sample_dt_s, tolerance_m and taper_s must be finite and > 0");
+      throw std::invalid_argument(
+          "ClearanceOptions: sample_dt_s, tolerance_m, taper_s and max_piece_s must be finite and > 0");
   if (!(max_cost_increase >= 0.0) || !std::isfinite(max_cost_increase))
     throw std::invalid_argument("ClearanceOptions: max_cost_increase must be finite and >= 0");
+  weights.validate();
+  if (!(weights.resemblance > 0.0) || !(weights.collision > 0.0))
+    throw std::invalid_argument("ClearanceOptions: the resemblance and collision weights must be > 0");
 }
 
 ClearanceTarget localClearanceTarget(const collision::World& world, const Eigen::Vector3d& p,
@@ -143,8 +151,17 @@ ClearanceTarget localClearanceTarget(const collision::World& world, const Eigen:
   return best;
 }
 
-ClearanceReport improveClearance(SplineQP& qp, core::PiecewiseTrajectory& trajectory,
-                                 const ClearanceStepInput& in, const ClearanceOptions& o) {
+core::PiecewiseTrajectory subdivided(const core::PiecewiseTrajectory& t, double max_piece_s) {
+  core::PiecewiseTrajectory out;
+  for (const core::PolySegment& s : t.segments()) {
+    const int parts = std::max(1, static_cast<int>(std::ceil(s.duration / max_piece_s)));
+    for (int i = 0; i < parts; ++i) out.append(s.subSegment(s.duration * i / parts, s.duration * (i + 1) / parts));
+  }
+  return out;
+}
+
+ClearanceReport improveClearance(core::PiecewiseTrajectory& trajectory, const ClearanceStepInput& in,
+                                 const ClearanceOptions& o) {
   const collision::TrajectoryChecker& checker = *in.checker;
   const collision::World& world = checker.world();
   ClearanceReport report;
@@ -155,12 +172,14 @@ ClearanceReport improveClearance(SplineQP& qp, core::PiecewiseTrajectory& trajec
 
   ClearanceProfile best_profile = profileOf(trajectory, world, o);
   ClearanceProfile profile = best_profile;
-  core::PiecewiseTrajectory current = trajectory, candidate;
+  // Short pieces give the QP the freedom to move one part sideways without the rest.
+  core::PiecewiseTrajectory current = subdivided(trajectory, o.max_piece_s), candidate;
+  SplineQP qp;
   int solves_left = o.max_solves;
   while (report.rounds < o.max_rounds && solves_left > 0 && !profile.short_samples.empty()) {
     // Each round stays like the last accepted iterate, shifted where it is short.
     qp.reset(current);
-    qp.setWeights(in.weights);
+    qp.setWeights(o.weights);
     report.points += addShiftPoints(current, profile, o, qp);
     ++report.rounds;
     SolveLoopOptions loop = in.loop;
@@ -177,7 +196,7 @@ ClearanceReport improveClearance(SplineQP& qp, core::PiecewiseTrajectory& trajec
     if (r.status != SolveLoopStatus::kFeasible || dynamics::trajectoryCost(candidate, in.rho) > max_cost) break;
     current = candidate;
     profile = profileOf(current, world, o);
-    if (profile.worst_shortfall_m < best_profile.worst_shortfall_m) {
+    if (profile.worst_shortfall_m < best_profile.worst_shortfall_m - kMinGainM) {
       best_profile = profile;
       trajectory = current;
       report.improved = true;
@@ -187,6 +206,21 @@ ClearanceReport improveClearance(SplineQP& qp, core::PiecewiseTrajectory& trajec
   report.cost_after = report.improved ? dynamics::trajectoryCost(trajectory, in.rho) : report.cost_before;
   report.min_clearance_after_m = report.improved ? checker.minClearance(trajectory) : report.min_clearance_before_m;
   return report;
+}
+
+void applyClearanceStep(RefineResult& result, const ClearanceStepInput& in, const ClearanceOptions& o) {
+  if (!o.enabled() || result.status == RefineStatus::kInvalidInput) return;
+  // A failed refinement leaves its input in result.trajectory: the step may start from it when it
+  // is feasible itself (a front-end trajectory is).
+  if (!result.success && !(in.checker->collisionIntervals(result.trajectory).empty() &&
+                           dynamics::withinLimits(result.trajectory, in.limits)))
+    return;
+  result.clearance = improveClearance(result.trajectory, in, o);
+  result.iterations += result.clearance.solves;
+  if (!result.success && result.clearance.improved) {
+    result.success = true;
+    result.status = RefineStatus::kSuccess;
+  }
 }
 
 }  // namespace ompl_kino_ro::optimization

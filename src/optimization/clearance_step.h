@@ -18,6 +18,7 @@
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 #include "ompl_kino_ro/optimization/clearance_options.h"
+#include "ompl_kino_ro/optimization/refine_result.h"
 #include "ompl_kino_ro/optimization/solve_loop_options.h"
 #include "ompl_kino_ro/optimization/spline_qp.h"
 
@@ -43,16 +44,22 @@ struct ClearanceStepInput {
   double rho = 0.0;  ///< for the cost J = ∫(ρ + ½|j|²)dt
   /// Time enlargement as in the refiner; max_iterations is replaced by the step's solve budget.
   SolveLoopOptions loop;
-  /// The QP weights of every round (the refiner's first weights).
-  QPWeights weights;
   /// Collision repair: the back-end rule's window and candidate spacing (ProposedRefinerOptions).
   double window_s = 0.2;
   double sample_dt_s = 0.02;
 };
 
-/// Runs the step from `trajectory` (feasible), using `qp` as scratch (it is reset every round). On
-/// return `trajectory` holds the best accepted iterate (unchanged if none was better).
-ClearanceReport improveClearance(SplineQP& qp, core::PiecewiseTrajectory& trajectory,
-                                 const ClearanceStepInput& input, const ClearanceOptions& options);
+/// The same curve with every segment split into equal parts of at most max_piece_s (s).
+core::PiecewiseTrajectory subdivided(const core::PiecewiseTrajectory& t, double max_piece_s);
+
+/// Runs the step from `trajectory` (feasible). On return `trajectory` holds the best accepted
+/// iterate (split into pieces of at most options.max_piece_s), unchanged if none was better.
+ClearanceReport improveClearance(core::PiecewiseTrajectory& trajectory, const ClearanceStepInput& input,
+                                 const ClearanceOptions& options);
+
+/// The refiners' use of the step (after their own loop, `result` as they would return it): from the
+/// refined trajectory on success, else from the input when it is feasible (then an improved iterate
+/// makes the result a success). Sets result.clearance; no-op when the step is off.
+void applyClearanceStep(RefineResult& result, const ClearanceStepInput& input, const ClearanceOptions& options);
 
 }  // namespace ompl_kino_ro::optimization

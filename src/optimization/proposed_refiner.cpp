@@ -61,24 +61,14 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end)
                          });
   result.iterations = r.iterations;
   result.enlargements = r.enlargements;
+  result.attracting_points = static_cast<int>(qp.attractingPoints().size());
   result.status = toRefineStatus(r.status);
   if (r.status == SolveLoopStatus::kFeasible) {
     result.success = true;
-    if (o.clearance.enabled()) {
-      ClearanceStepInput in;
-      in.checker = &checker_;
-      in.limits = limits_;
-      in.rho = rho_;
-      in.loop = o.loop;
-      in.weights = o.weights;
-      in.window_s = o.window_s;
-      in.sample_dt_s = o.sample_dt_s;
-      result.clearance = improveClearance(qp, candidate, in, o.clearance);
-      result.iterations += result.clearance.solves;
-    }
     result.trajectory = std::move(candidate);
   }
-  result.attracting_points = static_cast<int>(qp.attractingPoints().size());
+  ClearanceStepInput clearance_input{&checker_, limits_, rho_, o.loop, o.window_s, o.sample_dt_s};
+  applyClearanceStep(result, clearance_input, o.clearance);
   return finish();
 }
 

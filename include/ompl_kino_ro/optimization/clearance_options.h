@@ -1,11 +1,14 @@
 #pragma once
 // The options and the report of the refiner's clearance step (docs/optimizer.md, "Clearance step"):
-// after the refiner has a collision-free trajectory within the limits, attracting points shift the
-// parts closer than `target_margin_m` to an obstacle sideways, away from it, as far as the local free
-// space allows (towards the middle of a gap narrower than twice the margin). The margin is soft: every
-// returned trajectory is collision-free by the continuous checker and within the limits, and if no
-// iterate improves the clearance the plain refined trajectory is kept.
+// from a collision-free trajectory within the limits (the refined one, or the refiner's input when
+// the refinement fails but the input is feasible), attracting points shift the parts closer than
+// `target_margin_m` to an obstacle sideways, away from it, as far as the local free space allows
+// (towards the middle of a gap narrower than twice the margin). The margin is soft: every returned
+// trajectory is collision-free by the continuous checker and within the limits, and if no iterate
+// improves the clearance the starting trajectory is kept.
 // Units: m, s. Clearances are for the refiner's world (its robot radius).
+
+#include "ompl_kino_ro/optimization/spline_qp.h"
 
 namespace ompl_kino_ro::optimization {
 
@@ -24,30 +27,42 @@ struct ClearanceOptions {
   /// over a bump of half-width W needs a jerk of about (d / 2)(π / W)³ and adds about
   /// (d / 2)² (π / W)⁶ W / 2 to J: wide bumps are cheap (d = 0.075 m, W = 0.8 s: 2.3 m/s³, J/ρ + 0.04 at ρ = 50).
   double taper_s = 0.8;
-  /// An iterate whose cost J exceeds the plain refined one's by more than this fraction is not taken.
+  /// An iterate whose cost J exceeds the starting trajectory's by more than this fraction is not taken.
   double max_cost_increase = 0.25;
+  /// The step re-solves on the trajectory split into pieces of at most this duration (s): one piece
+  /// per front-end segment could only move a whole segment, not the part of it that is short.
+  double max_piece_s = 0.25;
+
+  /// QP weights of every round, the reference being the last iterate. Resemblance and collision
+  /// (the shifted points) 100 x the refiner's, so that a round moves nearly the full shift; the
+  /// smoothness term still spreads it (where two shifts in opposite directions follow closely,
+  /// what the jerk allows).
+  QPWeights weights{0.5, 5000.0, 30000.0};
+
+  /// The cap of `--margin auto` (m): the largest clearance the step pursues there.
+  static constexpr double kAutoMarginCapM = 0.15;
 
   bool enabled() const { return target_margin_m > 0.0; }
   /// Throws std::invalid_argument unless target_margin_m is finite and in [0, 10], max_rounds and
-  /// max_solves are >= 1, sample_dt_s, tolerance_m, taper_s are finite and > 0 and
-  /// max_cost_increase is finite and >= 0.
+  /// max_solves are >= 1, sample_dt_s, tolerance_m, taper_s, max_piece_s are finite and > 0 and
+  /// max_cost_increase is finite and >= 0, and the weights are valid with resemblance and collision > 0.
   void validate() const;
 };
 
 /// What the clearance step did (RefineResult::clearance).
 struct ClearanceReport {
-  bool attempted = false;  ///< the step ran (enabled, and the plain refinement succeeded)
+  bool attempted = false;  ///< the step ran (enabled, and a feasible trajectory to start from)
   bool improved = false;   ///< the returned trajectory is a clearance iterate, not the plain one
   int rounds = 0;          ///< rounds that added attracting points
   int solves = 0;          ///< QP solves of the step
   int points = 0;          ///< attracting points the step added
-  /// Minimum clearance (m, the checker's minClearance) of the plain refined and of the returned trajectory.
+  /// Minimum clearance (m, the checker's minClearance) of the starting and of the returned trajectory.
   double min_clearance_before_m = 0.0;
   double min_clearance_after_m = 0.0;
   /// Smallest target the trajectory's places allow (m): min over its samples of
   /// min(target_margin_m, the clearance the local free space gives); what "auto" can achieve there.
   double min_local_target_m = 0.0;
-  /// Cost J = ∫(ρ + ½|j|²)dt of the plain refined and of the returned trajectory.
+  /// Cost J = ∫(ρ + ½|j|²)dt of the starting and of the returned trajectory.
   double cost_before = 0.0;
   double cost_after = 0.0;
 };
