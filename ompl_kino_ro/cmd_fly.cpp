@@ -109,23 +109,27 @@ int runFly(const Args& a) {
                    "no-rate-feedforward"});
   const fs::path out = a.require("out");
   sim::SimOptions options = simOptions(a);
-  const double margin = marginArg(a);
+  const Margin margin = marginArg(a, a.has("trajectory") ? "0" : "auto");
   if (a.has("margin") && a.has("trajectory"))
     throw UsageError("--margin is a planning option: it applies only without --trajectory");
 
   // Without --trajectory, plan first exactly as `ompl_kino_ro plan --scene S --seed N --refine
-  // [--margin M] --out DIR/plan` does (same command, same defaults), then fly its result.
+  // --margin M --out DIR/plan` does (same command; M defaults to auto), then fly its result.
   std::string traj_path = a.get("trajectory", "");
   if (traj_path.empty()) {
     if (!a.has("scene")) throw UsageError("give --scene (to plan first) or --trajectory RESULT.json");
     const fs::path plan_dir = out / "plan";
-    std::vector<std::string> words = {
-        "--scene", a.get("scene", ""), "--seed", std::to_string(options.seed), "--refine", "--time", a.get("time", "1"),
-        "--out",   plan_dir.string()};
-    if (a.has("margin")) {
-      words.push_back("--margin");
-      words.push_back(a.get("margin", "0"));
-    }
+    std::vector<std::string> words = {"--scene",
+                                      a.get("scene", ""),
+                                      "--seed",
+                                      std::to_string(options.seed),
+                                      "--refine",
+                                      "--time",
+                                      a.get("time", "1"),
+                                      "--out",
+                                      plan_dir.string(),
+                                      "--margin",
+                                      a.get("margin", "auto")};
     std::vector<char*> argv;
     for (auto& w : words) argv.push_back(w.data());
     const Command& plan = registry().at("plan");
@@ -181,7 +185,10 @@ int runFly(const Args& a) {
   summary["trajectory"] = traj_path;
   summary["scene"] = a.get("scene", "");
   summary["seed"] = options.seed;
-  if (a.has("margin")) summary["safety_margin_m"] = margin;
+  if (a.get("trajectory", "").empty()) {
+    summary["safety_margin_m"] = margin.hard_m;
+    summary["clearance_target_m"] = margin.soft_target_m;
+  }
   summary["wind_mps"] = toJson(options.environment.wind_velocity_mps);
   summary["wind_force_N"] = toJson(options.environment.external_force_N);
   summary["gusts_std_mps"] = options.gusts.std_mps;

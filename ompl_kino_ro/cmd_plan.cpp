@@ -9,6 +9,7 @@
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/evaluation/trajectory_metrics.h"
+#include "ompl_kino_ro/optimization/clearance_options.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/scenes/scene_io.h"
 #include "result_json.h"
@@ -27,14 +28,21 @@ Eigen::Vector3d positionArg(const Args& a, const std::string& key, const Eigen::
 
 }  // namespace
 
-double marginArg(const Args& a) {
-  const double m = a.getDouble("margin", 0.0);
+Margin marginArg(const Args& a, const std::string& fallback) {
+  Margin margin;
+  if (a.get("margin", fallback) == "auto") {
+    margin.soft_target_m = optimization::ClearanceOptions::kAutoMarginCapM;
+    return margin;
+  }
+  const double m = a.has("margin") ? a.getDouble("margin", 0.0) : std::stod(fallback);
   if (!(m >= 0.0 && m <= adapters::SetupOptions::kMaxSafetyMarginM)) {
     char buf[96];
-    std::snprintf(buf, sizeof buf, "--margin must be in [0, %g] m", adapters::SetupOptions::kMaxSafetyMarginM);
+    std::snprintf(buf, sizeof buf, "--margin must be 'auto' or in [0, %g] m",
+                  adapters::SetupOptions::kMaxSafetyMarginM);
     throw UsageError(buf);
   }
-  return m;
+  margin.hard_m = m;
+  return margin;
 }
 
 namespace {
@@ -49,8 +57,11 @@ int runPlan(const Args& a) {
     throw UsageError("--planner: only krrtstar is available (got '" + planner_name + "')");
   const double time_s = a.getDouble("time", 1.0);
   if (!(time_s > 0 && time_s <= 3600)) throw UsageError("--time must be in (0, 3600] seconds");
-  const double margin = marginArg(a);
+  const Margin margin_arg = marginArg(a);
+  const double margin = margin_arg.hard_m;
   const bool ro = !a.has("no-ro"), refine = a.has("refine");
+  if (margin_arg.automatic() && !refine)
+    throw UsageError("--margin auto is pursued by the refiner's clearance step: give --refine as well");
   if (!a.has("verbose")) ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
 
   scenes::Scene scene;
@@ -76,6 +87,7 @@ int runPlan(const Args& a) {
                  {"limits", limitsToJson(ss->limits())},
                  {"rho", ss->rho()},
                  {"safety_margin_m", margin},
+                 {"clearance_target_m", margin_arg.soft_target_m},
                  {"robot_radius_m", scene.robot_radius},
                  {"start", vec3(start)},
                  {"goal", vec3(goal)}};
@@ -90,6 +102,7 @@ int runPlan(const Args& a) {
   auto planner = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
   planner->setRegionalOptimization(ro);
   planner->setRefine(refine);
+  planner->setRefineClearance(margin_arg.soft_target_m);
   planner->setSeed(static_cast<unsigned long>(seed) + 1);  // 0 would mean "from OMPL's RNG"
   ss->setPlanner(planner);
   const ob::PlannerStatus status = ss->solve(time_s);
@@ -124,6 +137,7 @@ int runPlan(const Args& a) {
     metrics["refine_time_s"] = st.refine_time_s;
     metrics["refined"] = st.refined;
   }
+  if (st.clearance.attempted) result["clearance_step"] = clearanceReportToJson(st.clearance, ss->rho());
   if (auto path = ss->trajectoryPath()) {
     const evaluation::TrajectoryMetrics m = evaluation::computeMetrics(path->trajectory(), ss->rho(), world);
     metrics.update(metricsToJson(m));

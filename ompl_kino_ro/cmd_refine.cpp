@@ -25,7 +25,8 @@ int runRefine(const Args& a) {
   const long seed = a.getInt("seed", 1);
   const double rho = a.getDouble("rho", dynamics::kDefaultRho);
   if (!(rho > 0)) throw UsageError("--rho must be > 0");
-  const double margin = marginArg(a);
+  const Margin margin_arg = marginArg(a);
+  const double margin = margin_arg.hard_m;
   scenes::Scene scene;
   core::PiecewiseTrajectory input;
   try {
@@ -39,7 +40,9 @@ int runRefine(const Args& a) {
   const std::shared_ptr<const collision::World> world = adapters::buildPlanningWorld(scene, margin);
   const std::shared_ptr<const collision::World> true_world = margin > 0.0 ? scenes::buildWorld(scene) : world;
   const dynamics::DynamicLimits limits;
-  const optimization::ProposedRefiner refiner(world, limits, rho);
+  optimization::ProposedRefinerOptions refiner_options;
+  refiner_options.clearance.target_margin_m = margin_arg.soft_target_m;
+  const optimization::ProposedRefiner refiner(world, limits, rho, refiner_options);
   const auto t0 = std::chrono::steady_clock::now();
   const optimization::RefineResult r = refiner.refine(input);
   const double refine_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -58,6 +61,7 @@ int runRefine(const Args& a) {
                  {"limits", limitsToJson(limits)},
                  {"rho", rho},
                  {"safety_margin_m", margin},
+                 {"clearance_target_m", margin_arg.soft_target_m},
                  {"start", vec3(input.position(0.0))},
                  {"goal", vec3(input.position(input.duration()))},
                  {"refine_status", optimization::toString(r.status)},
@@ -65,6 +69,7 @@ int runRefine(const Args& a) {
                  {"input_trajectory", trajectoryToJson(input)},
                  {"metrics", metrics}};
   if (!report.valid) result["validation_message"] = report.message;
+  if (r.clearance.attempted) result["clearance_step"] = clearanceReportToJson(r.clearance, rho);
   writeResult(out, result);
   printMetrics(result);
   return 0;

@@ -45,9 +45,16 @@ struct Command {
 
 std::map<std::string, Command>& registry();
 
-/// `--margin M` (plan, fly): the planning safety margin in metres, default 0; a UsageError unless
-/// M is a finite number in [0, adapters::SetupOptions::kMaxSafetyMarginM]. Defined in cmd_plan.cpp.
-double marginArg(const Args& a);
+/// `--margin M|auto` (plan, refine, fly). M: a hard safety margin in metres (the obstacles inflated
+/// by M), a UsageError unless M is a finite number in [0, adapters::SetupOptions::kMaxSafetyMarginM].
+/// auto: no hard margin; the refiner's clearance step pursues up to
+/// optimization::ClearanceOptions::kAutoMarginCapM wherever the free space allows it. Defined in cmd_plan.cpp.
+struct Margin {
+  double hard_m = 0.0;       ///< the obstacles are inflated by this (m)
+  double soft_target_m = 0;  ///< the clearance step's target (m); 0 = off
+  bool automatic() const { return soft_target_m > 0.0; }
+};
+Margin marginArg(const Args& a, const std::string& fallback = "0");
 
 /// Registers a subcommand at static-initialisation time: `static Registrar r{{...}};`.
 struct Registrar {

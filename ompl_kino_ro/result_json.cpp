@@ -25,6 +25,18 @@ json trajectoryToJson(const core::PiecewiseTrajectory& t) {
   return {{"segments", segs}};
 }
 
+json clearanceReportToJson(const optimization::ClearanceReport& r, double rho) {
+  return {{"attempted", r.attempted},
+          {"improved", r.improved},
+          {"rounds", r.rounds},
+          {"solves", r.solves},
+          {"min_clearance_before_m", r.min_clearance_before_m},
+          {"min_clearance_after_m", r.min_clearance_after_m},
+          {"min_local_target_m", r.min_local_target_m},
+          {"cost_over_rho_before", r.cost_before / rho},
+          {"cost_over_rho_after", r.cost_after / rho}};
+}
+
 json metricsToJson(const evaluation::TrajectoryMetrics& m) {
   return {{"cost", m.cost},         {"cost_over_rho", m.cost_over_rho}, {"duration_s", m.duration_s},
           {"length_m", m.length_m}, {"jerk_integral", m.jerk_integral}, {"max_speed", m.max_speed},

@@ -8,6 +8,7 @@
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 #include "ompl_kino_ro/evaluation/trajectory_metrics.h"
+#include "ompl_kino_ro/optimization/clearance_options.h"
 
 namespace ompl_kino_ro::cli {
 
@@ -17,6 +18,10 @@ nlohmann::json trajectoryToJson(const core::PiecewiseTrajectory& t);
 /// The stable metric keys of a trajectory (docs/result-format.md): cost, cost_over_rho, duration_s,
 /// length_m, jerk_integral, max_speed, max_acc, max_jerk, min_clearance_m.
 nlohmann::json metricsToJson(const evaluation::TrajectoryMetrics& m);
+
+/// The refiner's clearance step (result.json `clearance_step`): attempted, improved, rounds, solves,
+/// min clearance before/after (m, the planning world), smallest local target (m), J/ρ before/after.
+nlohmann::json clearanceReportToJson(const optimization::ClearanceReport& r, double rho);
 
 nlohmann::json limitsToJson(const dynamics::DynamicLimits& l);
 nlohmann::json vec3(const Eigen::Vector3d& v);
