@@ -1,5 +1,6 @@
 // The flight study (issue 13): seeded trials per scene of plan -> refine -> fly, as
-// `ompl_kino_ro fly --scene S --seed N` does with its defaults, and the same planned trajectory flown
+// `ompl_kino_ro fly --scene S --seed N` does with its defaults (--margin auto; --margin 0 plans as
+// before the clearance step), and the same planned trajectory flown
 // again with the feed-forward off, with the authors' controller, in a 3 m/s wind with 1 cm position
 // noise, and in that wind without the disturbance observer (with --ablation also with each piece of
 // the controller off in turn; with --slalom the variants fly the tests' 20 s slalom at the paper's
@@ -7,11 +8,12 @@
 // min and median flown clearance, contacts (flown min clearance <= 0), median and worst RMS and max
 // tracking error, median time within 5 cm of an obstacle; and the planned trajectories' min clearance
 // and maxima of |v|, |a|, |j|. A program, not a unit test; ctest runs a one-trial version with
-// --check (exit status 1 if the default flights miss RMS <= 0.02 m or max <= 0.05 m, or the flights
-// without feed-forward do not track at least twice as badly).
+// --check (exit status 1 if the default flights miss RMS <= 0.02 m or max <= 0.05 m or touch an
+// obstacle, or the flights without feed-forward do not track at least twice as badly).
 //
 //   eval_sim_flight_study [--trials 20] [--first-seed 1] [--time 1.0]
-//                         [--scenes forest,cave,corridor,walls] [--json FILE] [--check] [--ablation] [--slalom]
+//                         [--scenes forest,cave,corridor,walls] [--margin auto|0] [--json FILE] [--check]
+//                         [--ablation] [--slalom]
 #include <ompl/util/Console.h>
 
 #include <algorithm>
@@ -31,6 +33,7 @@
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/evaluation/trajectory_metrics.h"
+#include "ompl_kino_ro/optimization/clearance_options.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/scenes/scene_io.h"
 #include "ompl_kino_ro/sim/simulator.h"
@@ -120,7 +123,7 @@ struct Plan {
   std::string scene;
   unsigned long seed = 0;
   bool exact = false;
-  double min_clearance_m = 0, max_speed = 0, max_acc = 0, max_jerk = 0, duration_s = 0;
+  double min_clearance_m = 0, max_speed = 0, max_acc = 0, max_jerk = 0, duration_s = 0, cost_over_rho = 0;
 };
 
 double median(std::vector<double> v) {
@@ -139,16 +142,18 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-/// Plans as `ompl_kino_ro plan --scene S --seed N --refine --time T` does (scene seed N, planner
-/// seed N + 1, no safety margin), then flies every variant on the returned trajectory.
-Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, const std::vector<Variant>& variants,
-              std::vector<Flight>& flights) {
+/// Plans as `ompl_kino_ro plan --scene S --seed N --refine --time T --margin auto|0` does (scene
+/// seed N, planner seed N + 1, no hard margin, the refiner's clearance step at `clearance_target_m`),
+/// then flies every variant on the returned trajectory.
+Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, double clearance_target_m,
+              const std::vector<Variant>& variants, std::vector<Flight>& flights) {
   const scenes::Scene scene = scenes::loadOrGenerateScene(scene_name, seed);
   auto ss = adapters::makeSetup(scene, dynamics::KinoState::atRest(scene.start),
                                 dynamics::KinoState::atRest(scene.goal), adapters::SetupOptions{});
   auto planner = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
   planner->setRegionalOptimization(true);
   planner->setRefine(true);
+  planner->setRefineClearance(clearance_target_m);
   planner->setSeed(seed + 1);
   ss->setPlanner(planner);
   Plan plan;
@@ -165,6 +170,7 @@ Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, 
   plan.max_acc = tm.max_acc;
   plan.max_jerk = tm.max_jerk;
   plan.duration_s = tm.duration_s;
+  plan.cost_over_rho = tm.cost_over_rho;
   for (const Variant& v : variants) {
     sim::SimOptions o;  // the `fly` defaults
     o.seed = seed;
@@ -200,7 +206,7 @@ int main(int argc, char** argv) try {
   double time_s = 1.0;
   unsigned long first_seed = 1;
   bool check = false, ablation = false, slalom = false;
-  std::string json_path, scenes_arg = "forest,cave,corridor,walls";
+  std::string json_path, scenes_arg = "forest,cave,corridor,walls", margin = "auto";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&]() -> std::string {
@@ -217,6 +223,8 @@ int main(int argc, char** argv) try {
       scenes_arg = next();
     else if (a == "--json")
       json_path = next();
+    else if (a == "--margin")
+      margin = next();
     else if (a == "--check")
       check = true;
     else if (a == "--ablation")
@@ -226,8 +234,11 @@ int main(int argc, char** argv) try {
     else
       throw std::invalid_argument(
           "usage: " + std::string(argv[0]) +
-          " [--trials N] [--first-seed K] [--time S] [--scenes a,b] [--json FILE] [--check] [--ablation] [--slalom]");
+          " [--trials N] [--first-seed K] [--time S] [--scenes a,b] [--margin auto|0] [--json FILE] [--check] "
+          "[--ablation] [--slalom]");
   }
+  if (margin != "auto" && margin != "0") throw std::invalid_argument("--margin must be auto or 0");
+  const double clearance_target_m = margin == "auto" ? optimization::ClearanceOptions::kAutoMarginCapM : 0.0;
   if (trials < 1 || !(time_s > 0.0)) throw std::invalid_argument("--trials must be >= 1 and --time > 0");
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
@@ -241,14 +252,18 @@ int main(int argc, char** argv) try {
   std::vector<Flight> flights;
   const std::vector<std::string> scenes = split(scenes_arg);
   for (const std::string& scene : scenes)
-    for (int k = 0; k < trials; ++k) plans.push_back(runTrial(scene, first_seed + k, time_s, variants, flights));
+    for (int k = 0; k < trials; ++k)
+      plans.push_back(runTrial(scene, first_seed + k, time_s, clearance_target_m, variants, flights));
 
-  std::printf("flight study: %d trials per scene (seeds %lu..%lu), plan --refine --time %.2f, fly defaults\n\n", trials,
-              first_seed, first_seed + trials - 1, time_s);
-  std::printf("%-9s %6s %10s %10s %7s %7s %7s\n", "scene", "exact", "plan_clr", "plan_clr", "max_v", "max_a", "max_j");
-  std::printf("%-9s %6s %10s %10s %7s %7s %7s\n", "", "", "min (m)", "median", "(m/s)", "(m/s2)", "(m/s3)");
+  std::printf(
+      "flight study: %d trials per scene (seeds %lu..%lu), plan --refine --time %.2f --margin %s, fly defaults\n\n",
+      trials, first_seed, first_seed + trials - 1, time_s, margin.c_str());
+  std::printf("%-9s %6s %10s %10s %7s %7s %7s %8s\n", "scene", "exact", "plan_clr", "plan_clr", "max_v", "max_a",
+              "max_j", "J/rho");
+  std::printf("%-9s %6s %10s %10s %7s %7s %7s %8s\n", "", "", "min (m)", "median", "(m/s)", "(m/s2)", "(m/s3)",
+              "median");
   for (const std::string& scene : scenes) {
-    std::vector<double> clr, v, acc, j;
+    std::vector<double> clr, v, acc, j, cost;
     int exact = 0;
     for (const Plan& p : plans) {
       if (p.scene != scene || !p.exact) continue;
@@ -257,9 +272,10 @@ int main(int argc, char** argv) try {
       v.push_back(p.max_speed);
       acc.push_back(p.max_acc);
       j.push_back(p.max_jerk);
+      cost.push_back(p.cost_over_rho);
     }
-    std::printf("%-9s %3d/%-2d %10.4f %10.4f %7.2f %7.2f %7.2f\n", scene.c_str(), exact, trials, least(clr),
-                median(clr), worst(v), worst(acc), worst(j));
+    std::printf("%-9s %3d/%-2d %10.4f %10.4f %7.2f %7.2f %7.2f %8.3f\n", scene.c_str(), exact, trials, least(clr),
+                median(clr), worst(v), worst(acc), worst(j), median(cost));
   }
 
   std::printf("\n%-9s %-24s %4s %9s %9s %8s %9s %9s %9s %9s %8s\n", "scene", "variant", "n", "clr_min", "clr_med",
@@ -291,6 +307,11 @@ int main(int argc, char** argv) try {
                       scene.c_str(), worst(rms), kMaxRmsM, worst(mx), kMaxErrorM);
           ok = false;
         }
+        if (contacts > 0) {
+          std::printf("CHECK FAILED: %s default flights: %d contacts (flown min clearance %.4f m)\n", scene.c_str(),
+                      contacts, least(clr));
+          ok = false;
+        }
       } else if (var.name == "no feed-forward" && !(median(rms) >= kNoFeedForwardWorseBy * default_rms[scene])) {
         std::printf("CHECK FAILED: %s without feed-forward: median rms %.4f m, not %.0fx the default's %.4f m\n",
                     scene.c_str(), median(rms), kNoFeedForwardWorseBy, default_rms[scene]);
@@ -304,8 +325,11 @@ int main(int argc, char** argv) try {
   }
 
   if (!json_path.empty()) {
-    nlohmann::json out = {
-        {"command", "eval_sim_flight_study"}, {"trials", trials}, {"time_s", time_s}, {"first_seed", first_seed}};
+    nlohmann::json out = {{"command", "eval_sim_flight_study"},
+                          {"trials", trials},
+                          {"time_s", time_s},
+                          {"first_seed", first_seed},
+                          {"margin", margin}};
     for (const Plan& p : plans)
       out["plans"].push_back({{"scene", p.scene},
                               {"seed", p.seed},
@@ -314,7 +338,8 @@ int main(int argc, char** argv) try {
                               {"max_speed", p.max_speed},
                               {"max_acc", p.max_acc},
                               {"max_jerk", p.max_jerk},
-                              {"duration_s", p.duration_s}});
+                              {"duration_s", p.duration_s},
+                              {"cost_over_rho", p.cost_over_rho}});
     for (const Flight& f : flights)
       out["flights"].push_back({{"scene", f.scene},
                                 {"variant", f.variant},
