@@ -24,8 +24,10 @@ constexpr double kMinNormalGradient = 1e-3;
 // Speeds (m/s) below this give no tangent (the trajectory is at rest there).
 constexpr double kMinTangentSpeedMps = 1e-6;
 constexpr double kPi = 3.14159265358979323846;
-// An iterate is taken only when it shortens the worst shortfall by more than this (m).
+// An iterate is taken only when it shortens the total shortfall by more than this (m).
 constexpr double kMinGainM = 1e-4;
+// The step gives up when a round would ask for less than this fraction of the shift.
+constexpr double kMinShiftFraction = 0.1;
 
 struct ShortSample {
   int index = 0;  ///< sample index (time = index · sample_dt_s, clipped to the duration)
@@ -37,8 +39,16 @@ struct ClearanceProfile {
   int samples = 0;  ///< sample indices 0..samples-1
   std::vector<ShortSample> short_samples;
   double worst_shortfall_m = 0.0;
+  double total_shortfall_m = 0.0;  ///< sum over the short samples
+  double min_clearance_m = 0.0;    ///< least sample clearance (target_margin_m if all have it)
   double min_local_target_m = 0.0;
 };
+
+/// An iterate is better when its total shortfall is smaller and its least sample clearance is not
+/// lower by more than the ascent's resolution (a gain elsewhere never pays for getting closer).
+bool better(const ClearanceProfile& a, const ClearanceProfile& b) {
+  return a.total_shortfall_m < b.total_shortfall_m - kMinGainM && a.min_clearance_m >= b.min_clearance_m - kMinStepM;
+}
 
 double sampleTime(int index, double dt_s, double duration_s) { return std::min(duration_s, index * dt_s); }
 
@@ -46,6 +56,7 @@ ClearanceProfile profileOf(const core::PiecewiseTrajectory& traj, const collisio
                            const ClearanceOptions& o) {
   ClearanceProfile prof;
   prof.min_local_target_m = o.target_margin_m;
+  prof.min_clearance_m = o.target_margin_m;
   const double T = traj.duration();
   prof.samples = std::max(1, static_cast<int>(std::ceil(T / o.sample_dt_s))) + 1;
   for (int i = 0; i < prof.samples; ++i) {
@@ -53,6 +64,7 @@ ClearanceProfile profileOf(const core::PiecewiseTrajectory& traj, const collisio
     const Eigen::Vector3d p = traj.position(t);
     if (world.clearanceLowerBound(p) >= o.target_margin_m) continue;  // one grid lookup in open space
     const double c = world.clearance(p);
+    prof.min_clearance_m = std::min(prof.min_clearance_m, c);
     if (c >= o.target_margin_m - o.tolerance_m) continue;
     const Eigen::Vector3d v = traj.velocity(t);
     const double speed = v.norm();
@@ -62,6 +74,7 @@ ClearanceProfile profileOf(const core::PiecewiseTrajectory& traj, const collisio
     const double shortfall = target.clearance_m - c;
     if (shortfall <= o.tolerance_m) continue;
     prof.worst_shortfall_m = std::max(prof.worst_shortfall_m, shortfall);
+    prof.total_shortfall_m += shortfall;
     prof.short_samples.push_back({i, target.position - p, shortfall});
   }
   return prof;
@@ -75,7 +88,7 @@ ClearanceProfile profileOf(const core::PiecewiseTrajectory& traj, const collisio
 /// pointwise equilibrium at traj + δ; the smoothness term keeps it a little short, which the next
 /// round corrects.
 int addShiftPoints(const core::PiecewiseTrajectory& traj, const ClearanceProfile& prof, const ClearanceOptions& o,
-                   SplineQP& qp) {
+                   double fraction, SplineQP& qp) {
   const double dt = o.sample_dt_s, T = traj.duration();
   const int reach = static_cast<int>(std::ceil(o.taper_s / dt));
   std::vector<double> weight(static_cast<std::size_t>(prof.samples), 0.0);
@@ -92,7 +105,7 @@ int addShiftPoints(const core::PiecewiseTrajectory& traj, const ClearanceProfile
   for (int j = 0; j < prof.samples; ++j)
     shift[static_cast<std::size_t>(j)] /= std::max(1.0, weight[static_cast<std::size_t>(j)]);
   const QPWeights& w = qp.weights();
-  const double gain = (w.resemblance + w.collision) / w.collision;
+  const double gain = fraction * (w.resemblance + w.collision) / w.collision;
   std::vector<AttractingPoint> tuples;
   int points = 0;
   for (int j = 0; j < prof.samples; ++j) {
@@ -111,8 +124,8 @@ int addShiftPoints(const core::PiecewiseTrajectory& traj, const ClearanceProfile
 void ClearanceOptions::validate() const {
   if (!(target_margin_m >= 0.0 && target_margin_m <= 10.0))
     throw std::invalid_argument("ClearanceOptions: target_margin_m must be in [0, 10] m");
-  if (max_rounds < 1 || max_solves < 1)
-    throw std::invalid_argument("ClearanceOptions: max_rounds and max_solves must be >= 1");
+  if (max_rounds < 1 || max_solves < 1 || max_solves_per_round < 1)
+    throw std::invalid_argument("ClearanceOptions: max_rounds, max_solves and max_solves_per_round must be >= 1");
   for (const double v : {sample_dt_s, tolerance_m, taper_s, max_piece_s})
     if (!(v > 0.0) || !std::isfinite(v))
       throw std::invalid_argument(
@@ -170,20 +183,21 @@ ClearanceReport improveClearance(core::PiecewiseTrajectory& trajectory, const Cl
   report.min_clearance_before_m = checker.minClearance(trajectory);
   const double max_cost = (1.0 + o.max_cost_increase) * report.cost_before;
 
-  ClearanceProfile best_profile = profileOf(trajectory, world, o);
-  ClearanceProfile profile = best_profile;
+  ClearanceProfile profile = profileOf(trajectory, world, o);
   // Short pieces give the QP the freedom to move one part sideways without the rest.
   core::PiecewiseTrajectory current = subdivided(trajectory, o.max_piece_s), candidate;
   SplineQP qp;
   int solves_left = o.max_solves;
-  while (report.rounds < o.max_rounds && solves_left > 0 && !profile.short_samples.empty()) {
+  double fraction = 1.0;  // of the shift a round asks for; halved after a round that fails
+  while (report.rounds < o.max_rounds && solves_left > 0 && !profile.short_samples.empty() &&
+         fraction >= kMinShiftFraction) {
     // Each round stays like the last accepted iterate, shifted where it is short.
     qp.reset(current);
     qp.setWeights(o.weights);
-    report.points += addShiftPoints(current, profile, o, qp);
+    report.points += addShiftPoints(current, profile, o, fraction, qp);
     ++report.rounds;
     SolveLoopOptions loop = in.loop;
-    loop.max_iterations = solves_left;
+    loop.max_iterations = std::min(solves_left, o.max_solves_per_round);
     const SolveLoopResult r = solveUntilFeasible(
         qp, checker, in.limits, loop, candidate,
         [&](const core::PiecewiseTrajectory& traj, const std::vector<collision::CollisionInterval>& intervals,
@@ -193,16 +207,21 @@ ClearanceReport improveClearance(core::PiecewiseTrajectory& trajectory, const Cl
         });
     solves_left -= r.iterations;
     report.solves += r.iterations;
-    if (r.status != SolveLoopStatus::kFeasible || dynamics::trajectoryCost(candidate, in.rho) > max_cost) break;
-    current = candidate;
-    profile = profileOf(current, world, o);
-    if (profile.worst_shortfall_m < best_profile.worst_shortfall_m - kMinGainM) {
-      best_profile = profile;
-      trajectory = current;
-      report.improved = true;
+    if (r.status != SolveLoopStatus::kFeasible || dynamics::trajectoryCost(candidate, in.rho) > max_cost) {
+      fraction *= 0.5;  // asked too much at once (into another obstacle, over the limits or the budget)
+      continue;
     }
+    const ClearanceProfile next = profileOf(candidate, world, o);
+    if (!better(next, profile)) {
+      fraction *= 0.5;
+      continue;
+    }
+    current = candidate;
+    profile = next;
+    trajectory = current;
+    report.improved = true;
   }
-  report.min_local_target_m = best_profile.min_local_target_m;
+  report.min_local_target_m = profile.min_local_target_m;
   report.cost_after = report.improved ? dynamics::trajectoryCost(trajectory, in.rho) : report.cost_before;
   report.min_clearance_after_m = report.improved ? checker.minClearance(trajectory) : report.min_clearance_before_m;
   return report;

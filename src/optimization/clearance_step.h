@@ -1,14 +1,15 @@
 #pragma once
 // Internal: the refiner's clearance step (docs/optimizer.md, "Clearance step").
 //
-// Starting from a feasible trajectory, each round samples the clearance along it, finds for every
-// sample the free place it can reach sideways (the local target, localClearanceTarget), and where a
-// sample is short of its target sets up a QP whose reference is the trajectory and whose attracting
-// points shift it smoothly (a raised-cosine bump in time) towards the targets; then solves until
-// feasible again (collisions repaired with the back-end's mirrored rule about the last accepted
-// iterate, limits by time enlargement). An accepted iterate is collision-free by the
-// continuous checker, within the limits and within the cost budget; the best accepted one (least
-// worst shortfall) is returned, and the input when no iterate beats it.
+// Starting from a feasible trajectory (split into short pieces), each round samples the clearance
+// along it, finds for every sample the free place it can reach sideways (the local target,
+// localClearanceTarget), and where a sample is short of its target sets up a QP whose reference is
+// the trajectory and whose attracting points shift it smoothly (blended raised-cosine bumps in time)
+// towards the targets; then solves until feasible again (collisions repaired with the back-end's
+// mirrored rule about the last accepted iterate, limits by time enlargement). An iterate is taken
+// when it is collision-free by the continuous checker, within the limits and the cost budget, and
+// better: a smaller total shortfall without a lower least clearance. A round that yields no such
+// iterate is retried with half the shift. The last taken iterate is returned, the input if none.
 // Units: m, s. Clearances are for the checker's world.
 
 #include <Eigen/Core>

@@ -16,9 +16,12 @@ struct ClearanceOptions {
   /// Desired clearance (m) between the robot sphere and every obstacle; 0 turns the step off.
   double target_margin_m = 0.0;
   /// Rounds of "sample the clearance, add attracting points, re-solve until feasible" at most.
-  int max_rounds = 8;
+  int max_rounds = 10;
   /// QP solves in all (collision repairs and time enlargements included) at most.
-  int max_solves = 40;
+  int max_solves = 50;
+  /// QP solves of one round at most; a round that does not reach a better feasible iterate within
+  /// them is retried from the last one with half the shift.
+  int max_solves_per_round = 8;
   /// Spacing (s) of the clearance samples along the trajectory.
   double sample_dt_s = 0.02;
   /// A sample is short when its clearance is more than this (m) below what its place allows.
@@ -43,9 +46,9 @@ struct ClearanceOptions {
   static constexpr double kAutoMarginCapM = 0.15;
 
   bool enabled() const { return target_margin_m > 0.0; }
-  /// Throws std::invalid_argument unless target_margin_m is finite and in [0, 10], max_rounds and
-  /// max_solves are >= 1, sample_dt_s, tolerance_m, taper_s, max_piece_s are finite and > 0 and
-  /// max_cost_increase is finite and >= 0, and the weights are valid with resemblance and collision > 0.
+  /// Throws std::invalid_argument unless target_margin_m is finite and in [0, 10], max_rounds,
+  /// max_solves and max_solves_per_round are >= 1, sample_dt_s, tolerance_m, taper_s, max_piece_s are finite and > 0
+  /// and max_cost_increase is finite and >= 0, and the weights are valid with resemblance and collision > 0.
   void validate() const;
 };
 
