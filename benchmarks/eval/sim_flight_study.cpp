@@ -124,6 +124,8 @@ struct Plan {
   unsigned long seed = 0;
   bool exact = false;
   double min_clearance_m = 0, max_speed = 0, max_acc = 0, max_jerk = 0, duration_s = 0, cost_over_rho = 0;
+  bool refined = false;
+  optimization::ClearanceReport clearance;  ///< the refiner's clearance step
 };
 
 double median(std::vector<double> v) {
@@ -171,6 +173,8 @@ Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, 
   plan.max_jerk = tm.max_jerk;
   plan.duration_s = tm.duration_s;
   plan.cost_over_rho = tm.cost_over_rho;
+  plan.refined = planner->statistics().refined;
+  plan.clearance = planner->statistics().clearance;
   for (const Variant& v : variants) {
     sim::SimOptions o;  // the `fly` defaults
     o.seed = seed;
@@ -339,7 +343,17 @@ int main(int argc, char** argv) try {
                               {"max_acc", p.max_acc},
                               {"max_jerk", p.max_jerk},
                               {"duration_s", p.duration_s},
-                              {"cost_over_rho", p.cost_over_rho}});
+                              {"cost_over_rho", p.cost_over_rho},
+                              {"refined", p.refined},
+                              {"clearance_step",
+                               {{"attempted", p.clearance.attempted},
+                                {"improved", p.clearance.improved},
+                                {"rounds", p.clearance.rounds},
+                                {"solves", p.clearance.solves},
+                                {"min_clearance_before_m", p.clearance.min_clearance_before_m},
+                                {"min_clearance_after_m", p.clearance.min_clearance_after_m},
+                                {"cost_before", p.clearance.cost_before},
+                                {"cost_after", p.clearance.cost_after}}}});
     for (const Flight& f : flights)
       out["flights"].push_back({{"scene", f.scene},
                                 {"variant", f.variant},

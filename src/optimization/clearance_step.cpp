@@ -198,6 +198,7 @@ ClearanceReport improveClearance(core::PiecewiseTrajectory& trajectory, const Cl
     ++report.rounds;
     SolveLoopOptions loop = in.loop;
     loop.max_iterations = std::min(solves_left, o.max_solves_per_round);
+    loop.max_enlargements = 0;  // over the limits: ask for less shift rather than slow down
     const SolveLoopResult r = solveUntilFeasible(
         qp, checker, in.limits, loop, candidate,
         [&](const core::PiecewiseTrajectory& traj, const std::vector<collision::CollisionInterval>& intervals,

@@ -6,7 +6,7 @@
 // localClearanceTarget), and where a sample is short of its target sets up a QP whose reference is
 // the trajectory and whose attracting points shift it smoothly (blended raised-cosine bumps in time)
 // towards the targets; then solves until feasible again (collisions repaired with the back-end's
-// mirrored rule about the last accepted iterate, limits by time enlargement). An iterate is taken
+// mirrored rule about the last accepted iterate). An iterate is taken
 // when it is collision-free by the continuous checker, within the limits and the cost budget, and
 // better: a smaller total shortfall without a lower least clearance. A round that yields no such
 // iterate is retried with half the shift. The last taken iterate is returned, the input if none.
@@ -43,7 +43,8 @@ struct ClearanceStepInput {
   const collision::TrajectoryChecker* checker = nullptr;
   dynamics::DynamicLimits limits;
   double rho = 0.0;  ///< for the cost J = ∫(ρ + ½|j|²)dt
-  /// Time enlargement as in the refiner; max_iterations is replaced by the step's solve budget.
+  /// The refiner's loop options; the step replaces max_iterations by its own budget and allows no
+  /// time enlargement (an iterate over the limits makes the next round ask for half the shift).
   SolveLoopOptions loop;
   /// Collision repair: the back-end rule's window and candidate spacing (ProposedRefinerOptions).
   double window_s = 0.2;
