@@ -8,8 +8,10 @@ def main():
     with open(sys.argv[1]) as f:
         res = json.load(f)
     m = res.get("metrics", {})
+    margin = (f'auto (clearance up to {res["clearance_target_m"]} m where the free space allows)'
+              if res.get("clearance_target_m", 0) > 0 else f'{res.get("safety_margin_m", 0)} m')
     print(f'plan:   status {res.get("status")}, planner {res.get("planner")}, seed {res.get("seed")}, '
-          f'safety margin {res.get("safety_margin_m", 0)} m')
+          f'margin {margin}')
     keys = [("planning_time_s", "planning time [s]"), ("first_solution_time_s", "first solution [s]"),
             ("refine_time_s", "refine time [s]"), ("cost_over_rho", "cost/rho (= paper's cost/100)"),
             ("duration_s", "duration [s]"), ("length_m", "length [m]"), ("jerk_integral", "jerk integral"),

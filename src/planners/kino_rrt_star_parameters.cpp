@@ -74,9 +74,10 @@ Table makeTable() {
           row<double>(
               "refine_clearance", [](Options& o) -> double& { return o.refine_clearance.target_margin_m; },
               "0.:0.01:1.",
-              "the refiner's clearance step: desired clearance (m) from every obstacle, pursued as far as the "
-              "local free space allows (half the slack of a narrower gap); 0 = off. Soft: the result is "
-              "checked like the refiner's, and the plain refined trajectory is kept if no iterate is better"),
+              "with refine = 1, the refiner's clearance step: desired clearance (m) from every obstacle, "
+              "pursued as far as each part's free space allows (the middle of a narrower gap); 0 = off, the "
+              "CLI's --margin auto = 0.15. Soft: the step's iterates are checked like the refiner's, and the "
+              "returned trajectory passes the independent check"),
           row<unsigned long>(
               "seed", [](Options& o) -> unsigned long& { return o.seed; }, "",
               "seed of the planner's random numbers; 0 = drawn from OMPL's RNG (reproducible with "
