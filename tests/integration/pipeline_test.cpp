@@ -309,6 +309,30 @@ TEST(Pipeline, FlyPassesTheMarginToItsPlan) {
   EXPECT_EQ(both.status, 2) << both.output;
 }
 
+// fly without --margin plans with --margin auto: no hard margin, the refiner's clearance step at 0.15 m.
+TEST(Pipeline, FlyDefaultsToTheAutoMargin) {
+  const fs::path d = tempDir("margin_auto");
+  const fs::path scenePath = writeSmallScene(d);
+  const CliRun r = run("fly --scene " + scenePath.string() + " --time 0.3 --out " + (d / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json plan = readJson(d / "out" / "plan" / "result.json");
+  ASSERT_EQ(plan["status"], "exact") << r.output;
+  EXPECT_DOUBLE_EQ(plan["safety_margin_m"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(plan["clearance_target_m"].get<double>(), 0.15);
+  ASSERT_TRUE(plan.contains("clearance_step")) << plan.dump();
+  EXPECT_TRUE(plan["clearance_step"]["attempted"].get<bool>());
+  // Never closer than before the step (it keeps its start when no iterate is better).
+  EXPECT_GE(plan["clearance_step"]["min_clearance_after_m"].get<double>(),
+            plan["clearance_step"]["min_clearance_before_m"].get<double>() - 1e-3);
+  const json summary = readJson(d / "out" / "summary.json");
+  EXPECT_DOUBLE_EQ(summary["clearance_target_m"].get<double>(), 0.15);
+  EXPECT_FALSE(summary["contact"].get<bool>()) << summary.dump();
+  // auto is the refiner's: plan --margin auto without --refine is a usage error naming --refine.
+  const CliRun bad = run("plan --scene " + scenePath.string() + " --margin auto --out " + (d / "x").string());
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--refine"), std::string::npos) << bad.output;
+}
+
 TEST(Pipeline, MalformedSceneFilesNameTheFileAndTheProblem) {
   const fs::path d = tempDir("malformed");
   std::string small = kSmallScene;
