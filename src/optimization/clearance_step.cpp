@@ -83,7 +83,8 @@ ClearanceProfile profileOf(const core::PiecewiseTrajectory& traj, const collisio
 /// One round's points on a QP whose reference is `traj`: the shift field δ(t) blends the short
 /// samples' shifts δ_i with raised-cosine weights τ_i(t) of half-width taper_s,
 /// δ(t) = Σ τ_i δ_i / max(1, Σ τ_i) (the shift itself inside a run of short samples, tapering to 0
-/// beyond it), and one point per sample at traj(t) + gain δ(t) over that sample's time step. With
+/// beyond it), faded in and out at the trajectory's ends, and one point per sample at
+/// traj(t) + gain δ(t) over that sample's time step. With
 /// resemblance weight λr (to traj) and collision weight λc, gain = (λr + λc) / λc puts the QP's
 /// pointwise equilibrium at traj + δ; the smoothness term keeps it a little short, which the next
 /// round corrects.
@@ -102,8 +103,13 @@ int addShiftPoints(const core::PiecewiseTrajectory& traj, const ClearanceProfile
       shift[static_cast<std::size_t>(j)] += taper * s.shift;
     }
   }
-  for (int j = 0; j < prof.samples; ++j)
-    shift[static_cast<std::size_t>(j)] /= std::max(1.0, weight[static_cast<std::size_t>(j)]);
+  for (int j = 0; j < prof.samples; ++j) {
+    // The start and end states are fixed: the shift fades in and out over taper_s from each end, or
+    // the QP would bend the first and last pieces sharply (over the jerk limit).
+    const double t = sampleTime(j, dt, T), from_end = std::min(1.0, std::min(t, T - t) / o.taper_s);
+    const double envelope = 0.5 * (1.0 - std::cos(kPi * from_end));
+    shift[static_cast<std::size_t>(j)] *= envelope / std::max(1.0, weight[static_cast<std::size_t>(j)]);
+  }
   const QPWeights& w = qp.weights();
   const double gain = fraction * (w.resemblance + w.collision) / w.collision;
   std::vector<AttractingPoint> tuples;
