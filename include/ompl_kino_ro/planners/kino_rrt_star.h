@@ -67,9 +67,9 @@ class KinoRRTstar : public ::ompl::base::Planner {
     double guide_time_s = 0.0;            ///< included in the planning time
     double first_solution_time_s = -1.0;  ///< from the start of solve(); -1 if none
     double first_solution_cost = 0.0;
-    double front_end_cost = 0.0;  ///< best tree solution at the end of the loop
-    double refine_time_s = 0.0;   ///< included in the planning time
-    bool refined = false;         ///< the returned trajectory is the refiner's
+    double front_end_cost = 0.0;              ///< best tree solution at the end of the loop
+    double refine_time_s = 0.0;               ///< included in the planning time
+    bool refined = false;                     ///< the returned trajectory is the refiner's
     optimization::ClearanceReport clearance;  ///< the refiner's clearance step (refine_clearance > 0)
     double validation_time_s = 0.0;
     bool validated = false;  ///< the returned exact solution passed the independent check

@@ -50,10 +50,10 @@ struct KinoRRTstarOptions {
   int max_near_candidates = 30;    ///< steer calls per near-set query at most
   bool rewire = true;
   bool time_enlargement = true;
-  bool refine = false;     ///< back-end refiner (ProposedRefiner) after the search
+  bool refine = false;                              ///< back-end refiner (ProposedRefiner) after the search
   optimization::ClearanceOptions refine_clearance;  ///< the refiner's clearance step (off by default)
-  unsigned long seed = 0;  ///< 0 = drawn from OMPL's RNG
-  bool guide = true;       ///< compute a guide path to bias the sampler
+  unsigned long seed = 0;                           ///< 0 = drawn from OMPL's RNG
+  bool guide = true;                                ///< compute a guide path to bias the sampler
   GuideOptions guide_path;
   GuideSamplerOptions sampler;
   int max_tree_size = 200000;  ///< node cap (memory bound)
