@@ -10,6 +10,7 @@
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/evaluation/trajectory_metrics.h"
+#include "ompl_kino_ro/optimization/clearance_options.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/scenes/scene_io.h"
@@ -83,9 +84,12 @@ int runPlan(const Args& a) {
   const bool kastar = planner_name == "kastar";
   const double time_s = a.getDouble("time", 1.0);
   if (!(time_s > 0 && time_s <= 3600)) throw UsageError("--time must be in (0, 3600] seconds");
-  const double margin = marginArg(a);
+  const Margin margin_arg = marginArg(a);
+  const double margin = margin_arg.hard_m;
   const bool ro = !kastar && !a.has("no-ro"), refine = a.has("refine");
   if (kastar && refine) throw UsageError("--refine is available with --planner krrtstar only");
+  if (margin_arg.automatic() && !refine)
+    throw UsageError("--margin auto is pursued by the refiner's clearance step: give --refine as well");
   const auto assignments = assignmentsArg(a, "set");
   if (!a.has("verbose")) ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
 
@@ -112,6 +116,7 @@ int runPlan(const Args& a) {
                  {"limits", limitsToJson(ss->limits())},
                  {"rho", ss->rho()},
                  {"safety_margin_m", margin},
+                 {"clearance_target_m", margin_arg.soft_target_m},
                  {"robot_radius_m", scene.robot_radius},
                  {"start", vec3(start)},
                  {"goal", vec3(goal)}};
@@ -150,6 +155,7 @@ int runPlan(const Args& a) {
   auto planner = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
   planner->setRegionalOptimization(ro);
   planner->setRefine(refine);
+  planner->setRefineClearance(margin_arg.soft_target_m);
   planner->setSeed(static_cast<unsigned long>(seed) + 1);  // 0 would mean "from OMPL's RNG"
   applyAssignments(assignments, "set",
                    [&](const std::string& n, const std::string& v) { planner->setParameter(n, v); });
@@ -170,6 +176,7 @@ int runPlan(const Args& a) {
     metrics["refine_time_s"] = st.refine_time_s;
     metrics["refined"] = st.refined;
   }
+  if (st.clearance.attempted) result["clearance_step"] = clearanceReportToJson(st.clearance, ss->rho());
   if (st.refined && ss->trajectoryPath())
     result["front_end_trajectory"] = trajectoryToJson(planner->frontEndTrajectory());
   if (!st.validation_message.empty()) result["validation_message"] = st.validation_message;
@@ -189,7 +196,8 @@ const Registrar kRegistrar{
       {"start", "x,y,z", "start position at rest, m (default: the scene's start)"},
       {"goal", "x,y,z", "goal position at rest, m (default: the scene's goal)"},
       {"time", "SECONDS", "planning time budget, in (0, 3600] s (default 1)"},
-      marginOption("safety margin: plan with the robot radius inflated by M"),
+      marginOption("safety margin: plan with the robot radius inflated by M; auto (with --refine): the refiner "
+                   "keeps up to 0.15 m wherever the free space allows"),
       {"set", "name=value,...", "planner parameters by their OMPL names (ompl_kino_ro params --planner NAME)"},
       {"out", "DIR", "output folder; writes DIR/result.json (required)"},
       {"verbose", "", "print OMPL's informational messages"}},

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "command.h"
+#include "ompl_kino_ro/optimization/clearance_options.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/dynamics/trajectory_cost.h"
 
@@ -23,18 +24,25 @@ Option sceneOption(const std::string& extra) {
 
 Option marginOption(const std::string& what) {
   return {"margin", "M",
-          what + ", in [0, " + numberText(adapters::SetupOptions::kMaxSafetyMarginM) + "] m (default 0)"};
+          what + ", in [0, " + numberText(adapters::SetupOptions::kMaxSafetyMarginM) + "] m, or auto (default 0)"};
 }
 
 Option rhoOption(const std::string& what) {
   return {"rho", "R", what + ", > 0 (default " + numberText(dynamics::kDefaultRho) + ")"};
 }
 
-double marginArg(const Args& a) {
-  const double m = a.getDouble("margin", 0.0);
+Margin marginArg(const Args& a, const std::string& fallback) {
+  Margin margin;
+  if (a.get("margin", fallback) == "auto") {
+    margin.soft_target_m = optimization::ClearanceOptions::kAutoMarginCapM;
+    return margin;
+  }
+  const double m = a.has("margin") ? a.getDouble("margin", 0.0) : std::stod(fallback);
   if (!(m >= 0.0 && m <= adapters::SetupOptions::kMaxSafetyMarginM))
-    throw UsageError("--margin must be in [0, " + numberText(adapters::SetupOptions::kMaxSafetyMarginM) + "] m");
-  return m;
+    throw UsageError("--margin must be 'auto' or in [0, " + numberText(adapters::SetupOptions::kMaxSafetyMarginM) +
+                     "] m");
+  margin.hard_m = m;
+  return margin;
 }
 
 }  // namespace ompl_kino_ro::cli

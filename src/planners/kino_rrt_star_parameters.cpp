@@ -70,6 +70,13 @@ Table makeTable() {
               "refine", [](Options& o) -> bool& { return o.refine; }, "0,1",
               "post-process the best trajectory with the back-end refiner (paper §III-E); the refined one is "
               "returned when it passes the independent check"),
+          row<double>(
+              "refine_clearance", [](Options& o) -> double& { return o.refine_clearance.target_margin_m; },
+              "0.:0.01:1.",
+              "with refine = 1, the refiner's clearance step: desired clearance (m) from every obstacle, "
+              "pursued as far as each part's free space allows (the middle of a narrower gap); 0 = off, the "
+              "CLI's --margin auto = 0.15. Soft: the step's iterates are checked like the refiner's, and the "
+              "returned trajectory passes the independent check"),
           row<unsigned long>(
               "seed", [](Options& o) -> unsigned long& { return o.seed; }, "",
               "seed of the planner's random numbers; 0 = drawn from OMPL's RNG (reproducible with "
@@ -124,6 +131,9 @@ const ParameterTable<KinoRRTstarOptions>& kinoRRTstarParameters() {
   return table;
 }
 
-void KinoRRTstarOptions::validate() const { kinoRRTstarParameters().validate(*this); }
+void KinoRRTstarOptions::validate() const {
+  kinoRRTstarParameters().validate(*this);
+  refine_clearance.validate();
+}
 
 }  // namespace ompl_kino_ro::planners

@@ -7,6 +7,7 @@
 #include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
+#include "ompl_kino_ro/optimization/clearance_options.h"
 
 namespace ompl_kino_ro::optimization {
 
@@ -34,6 +35,7 @@ struct RefineResult {
   /// Build time (s) of the distance field the refiner needs before it can run, not part of
   /// time_s (Base 3; 0 for the refiners without one).
   double distance_field_time_s = 0.0;
+  ClearanceReport clearance;  ///< the clearance step (Proposed, when enabled)
 };
 
 }  // namespace ompl_kino_ro::optimization
