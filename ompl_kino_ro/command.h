@@ -75,17 +75,16 @@ Option sceneOption(const std::string& extra = "");
 Option marginOption(const std::string& what);
 /// `--rho R`, > 0, default dynamics::kDefaultRho; `what` it weighs.
 Option rhoOption(const std::string& what);
-/// The value of `--margin M|auto` (plan, refine, fly; `fallback` without the option). M: a hard safety margin in metres (the obstacles inflated
-/// by M), a UsageError unless M is a finite number in [0, adapters::SetupOptions::kMaxSafetyMarginM].
-/// auto: no hard margin; the refiner's clearance step pursues up to
-/// optimization::ClearanceOptions::kAutoMarginCapM wherever the free space allows it. 
+/// The value of `--margin M|auto` (plan, refine, fly; `fallback` without the option). M: a hard safety margin in metres
+/// (the obstacles inflated by M), a UsageError unless M is a finite number in [0,
+/// adapters::SetupOptions::kMaxSafetyMarginM]. auto: no hard margin; the refiner's clearance step pursues up to
+/// optimization::ClearanceOptions::kAutoMarginCapM wherever the free space allows it.
 struct Margin {
   double hard_m = 0.0;       ///< the obstacles are inflated by this (m)
   double soft_target_m = 0;  ///< the clearance step's target (m); 0 = off
   bool automatic() const { return soft_target_m > 0.0; }
 };
 Margin marginArg(const Args& a, const std::string& fallback = "0");
-
 
 /// `--KEY name=value[,name=value...]` (plan --set, bench --kastar-set): planner parameters in the
 /// given order; a UsageError for an item without '=' or a name. Empty if the option is absent.

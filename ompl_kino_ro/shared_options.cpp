@@ -3,9 +3,9 @@
 #include <cstdio>
 
 #include "command.h"
-#include "ompl_kino_ro/optimization/clearance_options.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/dynamics/trajectory_cost.h"
+#include "ompl_kino_ro/optimization/clearance_options.h"
 
 namespace ompl_kino_ro::cli {
 
