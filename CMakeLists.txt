@@ -20,14 +20,9 @@ if(OKR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 option(OKR_WERROR "Treat warnings as errors (CI turns this on)" OFF)
-option(OKR_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(OKR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OKR_BUILD_BENCHMARKS "Build the Google Benchmark and OMPL Benchmark programs" ON)
-
-if(OKR_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
-endif()
+include(cmake/sanitizers.cmake)  # OKR_SANITIZE=ON|thread, OKR_FUZZ=ON
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -1,3 +1,9 @@
+# Fuzz harnesses: libFuzzer targets (OKR_FUZZ=ON, which builds nothing else here) or replay tests.
+add_subdirectory(fuzz)
+if(OKR_FUZZ)
+  return()
+endif()
+
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -35,9 +41,12 @@ foreach(_demo ${OKR_DEMOS})
 endforeach()
 
 # The installed package works for a separate project: install into a temporary prefix, then
-# configure, build and run tests/package/consumer against it.
+# configure, build and run tests/package/consumer against it (with this build's sanitizer flags:
+# a sanitized library needs its runtime in the executable).
+string(REPLACE ";" " " _okr_consumer_flags "${OKR_SANITIZER_FLAGS}")
 add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+          "-DSANITIZER_FLAGS=${_okr_consumer_flags}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 600)
 

@@ -143,6 +143,7 @@ SteerResult solveDuration(const KinoState& from, const KinoState& to, const Stee
   const core::RootSet roots = core::realRootsInInterval(p, 0.0, Tmax);
   double bestT = 0.0, bestE = 0.0, bestJ = std::numeric_limits<double>::infinity();
   for (const double t : roots) {
+    if (!(t > 0.0)) continue;  // τ* lies in (0, T_max]; p(0) = 0 when e5 underflows to 0
     const double e = L.at(t);
     const double J = o.rho * t + 0.5 * e;
     if (J < bestJ) {
@@ -153,7 +154,12 @@ SteerResult solveDuration(const KinoState& from, const KinoState& to, const Stee
   }
   const double Emax = L.at(Tmax);
   const double Jmax = o.rho * Tmax + 0.5 * Emax;
-  if (roots.count == 0 || Jmax < bestJ) {
+  if (!std::isfinite(bestJ) && !std::isfinite(Jmax)) {
+    // J overflows at every candidate (e.g. T_max so short that E(T_max) ~ |Δ|²/T⁵ is inf).
+    r.status = SteerStatus::kInvalidInput;
+    return r;
+  }
+  if (!std::isfinite(bestJ) || Jmax < bestJ) {
     // J still decreases at T_max: the unconstrained optimum lies beyond it.
     r.status = SteerStatus::kNoRootInRange;
     r.duration = Tmax;

@@ -12,6 +12,7 @@ bool enlargeUntilFeasible(const KinoState& from, const KinoState& to, const Stee
   double T = result.duration;
   for (int k = 0; k < options.max_steps; ++k) {
     T *= options.factor;
+    if (!std::isfinite(T)) return false;  // a huge factor overflows the duration: no feasible re-solve
     core::PolySegment s = minimumJerkSegment(from, to, T, steer_options.variant);
     if (withinLimits(s, limits)) {
       result.segment = s;

@@ -35,8 +35,9 @@ enum class SteerStatus {
   /// The minimum of J over (0, T_max] is at T_max (J still decreases there): the unconstrained
   /// optimum lies beyond T_max. duration = T_max, cost = J(T_max); steer() returns that segment.
   kNoRootInRange,
-  /// A non-finite entry, ρ <= 0 or not finite, T_max <= 0 or not finite, or values so large that
-  /// the cost overflows (e.g. |Δp| > 1e150 m). duration = cost = 0, no segment.
+  /// A non-finite entry, ρ <= 0 or not finite, T_max <= 0 or not finite, or values so extreme
+  /// that the cost overflows at every candidate duration (e.g. |Δp| > 1e150 m, or T_max = 1e-270 s).
+  /// duration = cost = 0, no segment.
   kInvalidInput,
 };
 

@@ -15,7 +15,8 @@ struct TimeEnlargementOptions {
 };
 
 /// From an optimal steer result that violates `limits`, re-solve at T·factor^k, k = 1..max_steps,
-/// and return the first feasible one. Returns false (and leaves `result` unchanged) if none is.
+/// and return the first feasible one. Returns false (and leaves `result` unchanged) if none is
+/// (also when T·factor^k overflows to inf).
 /// A result that is already feasible is returned unchanged (true).
 bool enlargeUntilFeasible(const KinoState& from, const KinoState& to, const SteerOptions& steer_options,
                           const DynamicLimits& limits, const TimeEnlargementOptions& options, SteerResult& result);

@@ -1,0 +1,43 @@
+# Sanitizer and fuzzing builds (docs/testing.md).
+#
+#   -DOKR_SANITIZE=OFF                 normal build (default)
+#   -DOKR_SANITIZE=ON | address        AddressSanitizer + LeakSanitizer + UndefinedBehaviorSanitizer
+#   -DOKR_SANITIZE=thread              ThreadSanitizer
+#   -DOKR_FUZZ=ON                      libFuzzer targets (tests/fuzz), ASan + UBSan; clang only
+#
+# Every target of the build is instrumented. OKR_SANITIZER_FLAGS holds the flags, so that
+# separate projects built by the tests (the package consumer) can use the same ones. Reports of
+# code we cannot instrument (Debian's OMPL) are suppressed only with evidence:
+# tests/sanitizers/*.supp.
+
+set(OKR_SANITIZE OFF CACHE STRING "Sanitizers: OFF, ON/address (ASan + UBSan) or thread (TSan)")
+set_property(CACHE OKR_SANITIZE PROPERTY STRINGS OFF ON address thread)
+option(OKR_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies ASan + UBSan)" OFF)
+
+# UBSan: every check of the group, float-to-integer overflow too (GCC leaves it out of
+# -fsanitize=undefined), and no recovery, so that a report fails the test that caused it.
+set(_okr_ubsan -fsanitize=undefined -fsanitize=float-cast-overflow -fno-sanitize-recover=undefined)
+
+string(TOLOWER "${OKR_SANITIZE}" _okr_sanitize)
+set(OKR_SANITIZER_FLAGS "")
+if(OKR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "OKR_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  if(NOT _okr_sanitize MATCHES "^(off|false|no|0|)$")
+    message(FATAL_ERROR "OKR_FUZZ already builds with ASan + UBSan; leave OKR_SANITIZE off")
+  endif()
+  set(OKR_SANITIZER_FLAGS -fsanitize=address ${_okr_ubsan})
+  add_compile_options(-fsanitize=fuzzer-no-link)
+elseif(_okr_sanitize MATCHES "^(on|true|yes|1|address)$")
+  set(OKR_SANITIZER_FLAGS -fsanitize=address ${_okr_ubsan})
+elseif(_okr_sanitize STREQUAL "thread")
+  set(OKR_SANITIZER_FLAGS -fsanitize=thread)
+elseif(NOT _okr_sanitize MATCHES "^(off|false|no|0|)$")
+  message(FATAL_ERROR "OKR_SANITIZE='${OKR_SANITIZE}': expected OFF, ON, address or thread")
+endif()
+
+if(OKR_SANITIZER_FLAGS)
+  add_compile_options(${OKR_SANITIZER_FLAGS} -fno-omit-frame-pointer)
+  add_link_options(${OKR_SANITIZER_FLAGS})
+endif()
