@@ -41,3 +41,22 @@ if(OKR_SANITIZER_FLAGS)
   add_compile_options(${OKR_SANITIZER_FLAGS} -fno-omit-frame-pointer)
   add_link_options(${OKR_SANITIZER_FLAGS})
 endif()
+
+# Test properties for the tests of a sanitizer build: the suppression file of the reports that
+# belong to OMPL (one variable only: gtest_discover_tests splits list-valued properties).
+# Processes the tests start (the CLI) inherit it. Empty in other builds.
+#   OKR_SANITIZER_TEST_PROPERTIES         every test
+#   OKR_SANITIZER_OMPL_TEST_PROPERTIES    tests that run OMPL's control planners (SST): LeakSanitizer
+#     records allocation stacks by the slow unwinder there, because Debian's OMPL has no frame
+#     pointers and the fast unwinder stops in it, before the OMPL function the suppression names.
+set(OKR_SANITIZER_TEST_PROPERTIES "")
+set(OKR_SANITIZER_OMPL_TEST_PROPERTIES "")
+set(_okr_supp ${PROJECT_SOURCE_DIR}/tests/sanitizers)
+if(OKR_SANITIZER_FLAGS AND NOT _okr_sanitize STREQUAL "thread")
+  set(_okr_lsan "LSAN_OPTIONS=suppressions=${_okr_supp}/lsan.supp")
+  set(OKR_SANITIZER_TEST_PROPERTIES ENVIRONMENT "${_okr_lsan}")
+  set(OKR_SANITIZER_OMPL_TEST_PROPERTIES ENVIRONMENT "${_okr_lsan}:fast_unwind_on_malloc=0")
+elseif(_okr_sanitize STREQUAL "thread")
+  set(OKR_SANITIZER_TEST_PROPERTIES ENVIRONMENT "TSAN_OPTIONS=suppressions=${_okr_supp}/tsan.supp")
+  set(OKR_SANITIZER_OMPL_TEST_PROPERTIES ${OKR_SANITIZER_TEST_PROPERTIES})
+endif()

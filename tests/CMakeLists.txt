@@ -17,7 +17,11 @@ foreach(_layer core dynamics sim world optimization ompl planners)
     target_compile_definitions(test_${_layer} PRIVATE
       OKR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OKR_BINARY_DIR="${PROJECT_BINARY_DIR}")
     okr_apply_warnings(test_${_layer})
-    gtest_discover_tests(test_${_layer} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${_layer})
+    set(_props ${OKR_SANITIZER_TEST_PROPERTIES})
+    if(_layer STREQUAL "planners")  # runs OMPL's control::SST next to kRRT*
+      set(_props ${OKR_SANITIZER_OMPL_TEST_PROPERTIES})
+    endif()
+    gtest_discover_tests(test_${_layer} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${_layer} ${_props})
   endif()
 endforeach()
 
@@ -31,13 +35,14 @@ if(_srcs)
     OKR_CLI="$<TARGET_FILE:ompl_kino_ro_cli>")
   add_dependencies(test_integration ompl_kino_ro_cli ${OKR_DEMOS})
   okr_apply_warnings(test_integration)
-  gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
+  gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration
+                       ${OKR_SANITIZER_OMPL_TEST_PROPERTIES})  # `bench` runs control::SST
 endif()
 
 # Every demo runs and exits 0.
 foreach(_demo ${OKR_DEMOS})
   add_test(NAME ${_demo} COMMAND ${_demo} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-  set_tests_properties(${_demo} PROPERTIES LABELS demo TIMEOUT 300)
+  set_tests_properties(${_demo} PROPERTIES LABELS demo TIMEOUT 300 ${OKR_SANITIZER_TEST_PROPERTIES})
 endforeach()
 
 # The installed package works for a separate project: install into a temporary prefix, then
@@ -48,7 +53,7 @@ add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
           "-DSANITIZER_FLAGS=${_okr_consumer_flags}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
-set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 600)
+set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 600 ${OKR_SANITIZER_TEST_PROPERTIES})
 
 # The code stays formatted with the repository's .clang-format.
 find_program(OKR_CLANG_FORMAT clang-format)

@@ -101,6 +101,8 @@ bool certifiedSingleMinimum(const core::Polynomial& p, const EnergyLaurent& L, d
   if (!(lo < hi)) return false;
   const double r = core::rootInBracket(p, lo, hi, -1.0, 1.0);
   const double Er = L.at(r);
+  // τ* > 0 with a finite energy; a root at 0 (bounds.lower underflowed) is left to full isolation.
+  if (!(r > 0.0) || !std::isfinite(Er)) return false;
   const double horizon = std::min(Tmax, (r + 0.5 * Er / rho) * (1.0 + 1e-9));
   if (!(r < horizon) || !core::isOnlyRootIn(p, r, 0.0, horizon)) return false;
   T = r;

@@ -231,14 +231,13 @@ Scene loadOctomap(const std::string& path, const MapLoadOptions& options) {
   VoxelMap vm(Eigen::Vector3d(coord(occ_lo[0]), coord(occ_lo[1]), coord(occ_lo[2])), res, occ_hi[0] - occ_lo[0],
               occ_hi[1] - occ_lo[1], occ_hi[2] - occ_lo[2]);
 
-  // Pass 2: mark the occupied leaves (a pruned leaf covers span^3 voxels).
+  // Pass 2: mark the occupied leaves (a pruned leaf covers span^3 voxels: span^2 runs along x).
   walk([&](int level, const std::uint32_t key[3], bool occupied) {
     if (!occupied) return;
     const long span = 1L << (kTreeDepth - level);
     const long i0 = key[0] - occ_lo[0], j0 = key[1] - occ_lo[1], k0 = key[2] - occ_lo[2];
     for (long k = k0; k < k0 + span; ++k)
-      for (long j = j0; j < j0 + span; ++j)
-        for (long i = i0; i < i0 + span; ++i) vm.set(i, j, k);
+      for (long j = j0; j < j0 + span; ++j) vm.setRun(i0, j, k, span);
   });
   return detail::sceneFromVoxels(vm, path, extent, options, binary ? "octomap_bt" : "octomap_ot");
 }

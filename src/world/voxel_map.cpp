@@ -21,14 +21,20 @@ bool allSet(const std::vector<std::uint64_t>& w, std::uint64_t b, std::uint64_t 
   return true;
 }
 
-void clearRange(std::vector<std::uint64_t>& w, std::uint64_t b, std::uint64_t n) {
+// Applies op(word, mask) to the words covering the bit range [b, b + n).
+template <typename Op>
+void forRange(std::vector<std::uint64_t>& w, std::uint64_t b, std::uint64_t n, Op op) {
   while (n > 0) {
     const std::uint64_t off = b & 63, take = std::min<std::uint64_t>(n, 64 - off);
     const std::uint64_t mask = (take == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << take) - 1)) << off;
-    w[b >> 6] &= ~mask;
+    op(w[b >> 6], mask);
     b += take;
     n -= take;
   }
+}
+
+void clearRange(std::vector<std::uint64_t>& w, std::uint64_t b, std::uint64_t n) {
+  forRange(w, b, n, [](std::uint64_t& word, std::uint64_t mask) { word &= ~mask; });
 }
 
 }  // namespace
@@ -49,6 +55,11 @@ VoxelMap::VoxelMap(const Eigen::Vector3d& origin, double voxel_size, long nx, lo
     throw std::invalid_argument(s.str());
   }
   bits_.assign((static_cast<std::uint64_t>(total) + 63) / 64, 0);
+}
+
+void VoxelMap::setRun(long i, long j, long k, long n) {
+  forRange(bits_, bit(i, j, k), static_cast<std::uint64_t>(n),
+           [](std::uint64_t& word, std::uint64_t mask) { word |= mask; });
 }
 
 void VoxelMap::setPoint(const Eigen::Vector3d& p) {

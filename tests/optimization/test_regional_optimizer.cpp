@@ -132,6 +132,8 @@ TEST(RegionalOptimizer, RepairsAnEdgeThroughAPillar) {
   for (int pieces : {2, 3, 4}) {
     optimization::RegionalOptimizerOptions o;
     o.pieces = pieces;
+    // Deterministic: the expansion budget only (the 1 ms A* clock runs out under the sanitizers).
+    o.astar_max_time_s = 0.0;
     const RegionalOptimizer ro(w, limits, 50.0, o);
     const optimization::RegionalResult r = ro.optimize(edge, c);
     EXPECT_GE(r.iterations, 1);

@@ -40,6 +40,9 @@ class VoxelMap {
     else
       bits_[b >> 6] &= ~(std::uint64_t{1} << (b & 63));
   }
+  /// Marks the run of voxels (i, j, k) .. (i + n - 1, j, k), word by word (a pruned octree leaf
+  /// of side n fills n² runs instead of n³ single voxels). The run must lie inside the map.
+  void setRun(long i, long j, long k, long n);
   /// Marks the voxel holding p (ignored if p lies outside the map).
   void setPoint(const Eigen::Vector3d& p);
   Eigen::Vector3d center(long i, long j, long k) const {
