@@ -4,8 +4,10 @@
 #include <stdexcept>
 
 #include "ompl_kino_ro/dynamics/derivative_limits.h"
-#include "ompl_kino_ro/optimization/attracting_points.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
 #include "ompl_kino_ro/optimization/spline_qp.h"
+#include "optimization/attracting_points.h"
+#include "optimization/solve_loop.h"
 
 namespace ompl_kino_ro::optimization {
 namespace {
@@ -39,8 +41,9 @@ const char* toString(RegionalStatus s) {
   return "unknown";
 }
 
-RegionalOptimizer::RegionalOptimizer(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits,
-                                     double rho, const RegionalOptimizerOptions& options)
+RegionalOptimizer::RegionalOptimizer(std::shared_ptr<const collision::World> world,
+                                     const dynamics::DynamicLimits& limits, double rho,
+                                     const RegionalOptimizerOptions& options)
     : world_(std::move(world)),
       checker_(world_ ? world_ : throw std::invalid_argument("RegionalOptimizer: null world")),
       limits_(limits),
@@ -48,21 +51,34 @@ RegionalOptimizer::RegionalOptimizer(std::shared_ptr<const world::World> world, 
       options_(options) {
   if (!limits.isValid()) throw std::invalid_argument("RegionalOptimizer: invalid dynamic limits");
   if (!(rho > 0.0) || !std::isfinite(rho)) throw std::invalid_argument("RegionalOptimizer: rho must be > 0");
-  const auto& o = options_;
-  if (o.pieces < 1 || o.max_iterations < 1 || !(o.window_s >= 0.0) || !(o.min_push_m >= 0.0) ||
-      !(o.enlarge_factor > 1.0) || o.max_enlargements < 0 || !(o.lambda_smooth >= 0.0) ||
-      !(o.lambda_resemblance > 0.0) || !(o.lambda_collision >= 0.0))
-    throw std::invalid_argument(
-        "RegionalOptimizer: options need pieces >= 1, max_iterations >= 1, window_s >= 0, min_push_m >= 0, "
-        "enlarge_factor > 1, max_enlargements >= 0, lambda_resemblance > 0, other weights >= 0");
+  options_.validate();
 }
 
-double RegionalOptimizer::cost(const core::PiecewiseTrajectory& t) const {
-  return rho_ * t.duration() + 0.5 * t.jerkIntegral();
+GridAstarOptions regionalAstarOptions() {
+  GridAstarOptions o;
+  o.heuristic_weight = 2.0;
+  return o;
 }
+
+void RegionalOptimizerOptions::validate() const {
+  if (pieces < 1 || !(window_s >= 0.0) || !(min_push_m >= 0.0) || !(weights.smooth >= 0.0) ||
+      !(weights.resemblance > 0.0) || !(weights.collision >= 0.0))
+    throw std::invalid_argument(
+        "RegionalOptimizer: options need pieces >= 1, window_s >= 0, min_push_m >= 0, weights.resemblance > 0, "
+        "other weights >= 0");
+  try {
+    loop.validate();
+    weights.validate();
+    astar.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("RegionalOptimizer: ") + e.what());
+  }
+}
+
+double RegionalOptimizer::cost(const core::PiecewiseTrajectory& t) const { return dynamics::trajectoryCost(t, rho_); }
 
 RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
-                                           const std::vector<world::CollisionInterval>& collisions) const {
+                                           const std::vector<collision::CollisionInterval>& collisions) const {
   RegionalResult result;
   if (!edge.isFinite()) return result;  // kInvalidInput
   const RegionalOptimizerOptions& o = options_;
@@ -83,21 +99,15 @@ RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
   // The pieces' boundary states come from Taylor shifts; pin the ends to the edge's own states.
   qp.setStartState(dynamics::stateAt(edge, 0.0));
   qp.setEndState(dynamics::stateAt(edge, T));
-  qp.setWeights({o.lambda_smooth, o.lambda_resemblance, o.lambda_collision});
-
-  GridAstarOptions astar;
-  astar.resolution_m = o.astar_resolution_m;
-  astar.window_margin_m = o.astar_window_margin_m;
-  astar.max_expansions = o.astar_max_expansions;
-  astar.max_time_s = o.astar_max_time_s;
-  astar.heuristic_weight = o.astar_heuristic_weight;
+  qp.setWeights(o.weights);
+  const GridAstarOptions& astar = o.astar;
   std::vector<AttractingPoint> tuples;
 
   // §7.5: one attracting point per collision interval of `traj` (global times), on every piece
   // its padded window touches.
-  auto addPoints = [&](const auto& position_at, const std::vector<world::CollisionInterval>& intervals) {
+  auto addPoints = [&](const auto& position_at, const std::vector<collision::CollisionInterval>& intervals) {
     PointsOutcome out;
-    for (const world::CollisionInterval& c : intervals) {
+    for (const collision::CollisionInterval& c : intervals) {
       if (!c.exits) {
         out.ends_in_collision = true;
         return out;
@@ -136,20 +146,16 @@ RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
     }
   }
 
-  SolveLoopOptions loop;
-  loop.max_iterations = o.max_iterations;
-  loop.enlarge_factor = o.enlarge_factor;
-  loop.max_enlargements = o.max_enlargements;
   bool ends_in_collision = false;
-  const SolveLoopResult r = solveUntilFeasible(qp, checker_, limits_, loop, result.trajectory,
-                                               [&](const core::PiecewiseTrajectory& candidate,
-                                                   const std::vector<world::CollisionInterval>& intervals, SplineQP&) {
-                                                 const PointsOutcome next = addPoints(
-                                                     [&](double t) { return candidate.position(t); }, intervals);
-                                                 result.astar_failures += next.astar_failures;
-                                                 ends_in_collision = next.ends_in_collision;
-                                                 return next.added > 0;
-                                               });
+  const SolveLoopResult r = solveUntilFeasible(
+      qp, checker_, limits_, o.loop, result.trajectory,
+      [&](const core::PiecewiseTrajectory& candidate, const std::vector<collision::CollisionInterval>& intervals,
+          SplineQP&) {
+        const PointsOutcome next = addPoints([&](double t) { return candidate.position(t); }, intervals);
+        result.astar_failures += next.astar_failures;
+        ends_in_collision = next.ends_in_collision;
+        return next.added > 0;
+      });
   result.iterations = r.iterations;
   result.enlargements = r.enlargements;
   result.attracting_points = static_cast<int>(qp.attractingPoints().size());

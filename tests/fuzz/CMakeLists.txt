@@ -7,7 +7,7 @@
 # Otherwise: replay executables fuzz_replay_<target> (the same harness, replay_main.cpp as driver),
 #   so the normal and sanitizer suites run every corpus and regression input too.
 
-set(_okr_fuzz_targets scene_json:world octomap:world pcd:world steer:dynamics)
+set(_okr_fuzz_targets scene_json:scenes octomap:scenes pcd:scenes steer:dynamics)
 set(OKR_FUZZ_SMOKE_SECONDS 20 CACHE STRING "Seconds of fuzzing per target in the ctest smoke run (OKR_FUZZ=ON)")
 
 foreach(_entry ${_okr_fuzz_targets})

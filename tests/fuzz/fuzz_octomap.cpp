@@ -8,11 +8,11 @@
 #include <string>
 
 #include "fuzz_support.h"
-#include "ompl_kino_ro/world/scene_io.h"
+#include "ompl_kino_ro/scenes/scene_io.h"
 
 namespace {
 
-namespace world = ompl_kino_ro::world;
+namespace scenes = ompl_kino_ro::scenes;
 
 constexpr char kBinaryMagic[] = "# Octomap OcTree binary file";
 
@@ -28,8 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   okr_fuzz::ScratchFile& file = startsWithBinaryMagic(data, size) ? bt : ot;
   const std::string& path = file.write(data, size);
   try {
-    const world::Scene scene = world::loadOctomap(path);
-    world::validateScene(scene);  // what the loader returns is usable as is
+    const scenes::Scene scene = scenes::loadOctomap(path);
+    scenes::validateScene(scene);  // what the loader returns is usable as is
   } catch (const std::exception& e) {
     okr_fuzz::checkLoaderError(e, path);
   }

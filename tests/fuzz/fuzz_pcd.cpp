@@ -6,16 +6,16 @@
 #include <string>
 
 #include "fuzz_support.h"
-#include "ompl_kino_ro/world/scene_io.h"
+#include "ompl_kino_ro/scenes/scene_io.h"
 
-namespace world = ompl_kino_ro::world;
+namespace scenes = ompl_kino_ro::scenes;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static okr_fuzz::ScratchFile file(".pcd");
   const std::string& path = file.write(data, size);
   try {
-    const world::Scene scene = world::loadPcd(path);
-    world::validateScene(scene);  // what the loader returns is usable as is
+    const scenes::Scene scene = scenes::loadPcd(path);
+    scenes::validateScene(scene);  // what the loader returns is usable as is
   } catch (const std::exception& e) {
     okr_fuzz::checkLoaderError(e, path);
   }

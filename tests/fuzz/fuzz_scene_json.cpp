@@ -9,11 +9,13 @@
 #include <string>
 
 #include "fuzz_support.h"
-#include "ompl_kino_ro/world/scene_io.h"
+#include "ompl_kino_ro/collision/world.h"
+#include "ompl_kino_ro/scenes/scene_io.h"
 
 namespace {
 
-namespace world = ompl_kino_ro::world;
+namespace scenes = ompl_kino_ro::scenes;
+namespace collision = ompl_kino_ro::collision;
 
 constexpr const char* kOrigin = "fuzz.json";
 /// A small fast-grid budget (cells) keeps one World build in the millisecond range; a larger
@@ -22,13 +24,13 @@ constexpr std::size_t kFuzzGridCells = 1 << 15;
 /// World::clearance equals clearanceExact to this (world.h).
 constexpr double kClearanceAgreement_m = 1e-6;
 
-void queryWorld(const world::Scene& scene) {
-  world::WorldOptions o;
+void queryWorld(const scenes::Scene& scene) {
+  collision::WorldOptions o;
   o.robot_radius = scene.robot_radius;
   o.resolution = scene.resolution;
   o.max_grid_cells = kFuzzGridCells;
   try {
-    const world::World w(scene.bounds, scene.obstacles, o);
+    const collision::World w(scene.bounds, scene.obstacles, o);
     const Eigen::Vector3d mid = 0.5 * (scene.bounds.min + scene.bounds.max);
     for (const Eigen::Vector3d& p : {mid, scene.bounds.min, scene.bounds.max, scene.start, scene.goal}) {
       const bool fast = w.isFree(p);
@@ -47,15 +49,15 @@ void queryWorld(const world::Scene& scene) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  world::Scene scene;
+  scenes::Scene scene;
   try {
-    scene = world::sceneFromJson(text, kOrigin);
+    scene = scenes::sceneFromJson(text, kOrigin);
   } catch (const std::exception& e) {
     okr_fuzz::checkLoaderError(e, kOrigin);
     return 0;
   }
   // An accepted scene writes and reads back to the same obstacles and bounds.
-  const world::Scene again = world::sceneFromJson(world::sceneToJson(scene), kOrigin);
+  const scenes::Scene again = scenes::sceneFromJson(scenes::sceneToJson(scene), kOrigin);
   okr_fuzz::check(again.obstacles.size() == scene.obstacles.size() && again.bounds.min == scene.bounds.min &&
                       again.bounds.max == scene.bounds.max,
                   "scene JSON does not round-trip");

@@ -1,5 +1,5 @@
 #pragma once
-// Local grid A* between the two free ends of a collision (paper §III-D; notes §7.5 step 1).
+// Local grid A* between the two free ends of a collision (paper §III-D).
 //
 // A lattice of step `resolution` anchored at the start point, 26-connected, edge cost = Euclidean
 // step, heuristic = 3-D octile distance × heuristic_weight (default 1 + 1e-4: the reference's
@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "ompl_kino_ro/world/world.h"
+#include "ompl_kino_ro/collision/world.h"
 
 namespace ompl_kino_ro::optimization {
 
@@ -35,6 +35,10 @@ struct GridAstarOptions {
   /// 0 = World::isFree alone. With clearance >= step·√3/2 the straight moves between free
   /// lattice points are free too.
   double min_clearance_m = 0.0;
+
+  /// Throws std::invalid_argument unless heuristic_weight >= 1 (the lattice step is checked by
+  /// gridAstar(), where the world's resolution is known).
+  void validate() const;
 };
 
 struct GridAstarResult {
@@ -46,7 +50,7 @@ struct GridAstarResult {
 
 /// A* from `start` to `goal` (both should be free). The goal is reached at any free lattice point
 /// within one lattice step (Chebyshev) of it. Throws std::invalid_argument on non-finite input.
-GridAstarResult gridAstar(const world::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+GridAstarResult gridAstar(const collision::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                           const GridAstarOptions& options = {});
 
 }  // namespace ompl_kino_ro::optimization

@@ -1,19 +1,19 @@
 #pragma once
 // The regional optimizer (RO): repairs one colliding tree edge in closed form (paper §III-B to
-// §III-D, Alg. 3 "RegionalOptimize"; notes §7).
+// §III-D, Alg. 3 "RegionalOptimize").
 //
 // The edge (a quintic from the parent state to the sample state) is split uniformly in time into
-// `pieces` quintics (the original split edge is the resemblance target p* and the first guess:
-// notes §7.1). For every collision interval, a local grid A* between the last free point before and
+// `pieces` quintics (the original split edge is the resemblance target p* and the first guess). For every
+// collision interval, a local grid A* between the last free point before and
 // the first free point after the collision gives a free path; with P_m its middle point and P_c the
 // trajectory's point at the middle of the collision, the attracting point is
 // P_a = P_m + max(|P_m - P_c|, min_push_m) · unit(P_m - P_c), acting on [t_entry - window_s,
-// t_exit + window_s] (notes §7.5). Then: solve (SplineQP, weights 0.5/50/300: notes §7.4) -> check
-// -> add attracting points for the new collisions (old ones persist: notes §7.3) ..., at most
-// `max_iterations` solves; the first iterate that is collision-free and within the limits is
-// returned (notes §7.6). On a limit violation the durations are enlarged and the QP re-solved with
+// t_exit + window_s]. Then: solve (SplineQP, weights 0.5/50/300) -> check
+// -> add attracting points for the new collisions (old ones persist) ..., at most
+// `loop.max_iterations` solves; the first iterate that is collision-free and within the limits is
+// returned. On a limit violation the durations are enlarged and the QP re-solved with
 // the same boundary states, so the result still starts at the parent state and ends at the sample
-// state exactly (never plain time scaling: notes §7.8).
+// state exactly (never plain time scaling).
 //
 // @par External documentation
 // H. Ye, X. Liu, C. Xu, F. Gao, "Integrating Fast Regional Optimization into Sampling-based
@@ -22,40 +22,42 @@
 #include <memory>
 #include <vector>
 
+#include "ompl_kino_ro/collision/trajectory_checker.h"
+#include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 #include "ompl_kino_ro/optimization/grid_astar.h"
 #include "ompl_kino_ro/optimization/need_optimize.h"
-#include "ompl_kino_ro/optimization/solve_loop.h"
-#include "ompl_kino_ro/world/trajectory_checker.h"
-#include "ompl_kino_ro/world/world.h"
+#include "ompl_kino_ro/optimization/solve_loop_options.h"
+#include "ompl_kino_ro/optimization/spline_qp.h"
 
 namespace ompl_kino_ro::optimization {
 
+/// The regional optimizer's local A*: GridAstarOptions' defaults with a heuristic weight of 2, which
+/// halves the A* time on the forest harvest with the same RO success (docs/optimizer.md); the
+/// authors' code uses the tie-breaker weight 1.0001 (GridAstarOptions' default).
+GridAstarOptions regionalAstarOptions();
+
 struct RegionalOptimizerOptions {
-  /// j: pieces the edge is split into (notes §7.1 / §13.3: 2). More pieces add freedom and cost.
+  /// j: pieces the edge is split into (the paper: 2). More pieces add freedom and cost.
   int pieces = 2;
-  /// QP solves at most (enlargement re-solves included). Reference: 15 (HEAD) / 30 (INIT).
-  int max_iterations = 15;
-  /// QP weights λs, λr, λc (notes §7.4).
-  double lambda_smooth = 0.5, lambda_resemblance = 50, lambda_collision = 300;
-  /// Padding (s) of an attracting window around its collision interval (notes §7.5: 0.2).
+  /// QP solves (enlargement re-solves included) and time enlargement.
+  SolveLoopOptions loop;
+  /// QP weights λs, λr, λc (QPWeights' defaults are the regional optimizer's).
+  QPWeights weights;
+  /// Padding (s) of an attracting window around its collision interval.
   double window_s = 0.2;
-  /// Smallest push (m) of an attracting point beyond the A* middle point (notes §7.5: 0.6).
+  /// Smallest push (m) of an attracting point beyond the A* middle point.
   double min_push_m = 0.6;
-  /// Local A* limits (notes §7.5: 1 ms). See GridAstarOptions.
-  double astar_max_time_s = 1e-3;
-  double astar_window_margin_m = 1.0;
-  int astar_max_expansions = 20000;
-  double astar_resolution_m = 0.0;  ///< <= 0: the world's resolution
-  /// Weighted A* (GridAstarOptions::heuristic_weight). 2 halves the A* time on the forest harvest
-  /// with the same RO success (docs/optimizer.md); the reference uses 1.0001.
-  double astar_heuristic_weight = 2.0;
-  /// HEAD: an A* failure on any interval fails the call; INIT (default): that interval is skipped.
+  /// The local A* between the free ends of a collision.
+  GridAstarOptions astar = regionalAstarOptions();
+  /// true: an A* failure on any interval fails the call; false (default, the paper's version):
+  /// that interval is skipped.
   bool fail_on_astar_failure = false;
-  /// Time enlargement on a limit violation: durations × factor, at most max_enlargements times.
-  double enlarge_factor = 1.0 / 0.9;
-  int max_enlargements = 8;
+
+  /// Throws std::invalid_argument unless pieces >= 1, the loop is valid, window_s >= 0,
+  /// min_push_m >= 0, weights.resemblance > 0 and the other weights >= 0.
+  void validate() const;
 };
 
 enum class RegionalStatus {
@@ -87,12 +89,13 @@ class RegionalOptimizer {
   /// `rho` is the planner's time weight (J = ∫(ρ + ½|j|²)dt); it is kept for the cost of the
   /// result (see cost()) and does not enter the QP. Throws std::invalid_argument on a null world,
   /// invalid limits or options.
-  RegionalOptimizer(std::shared_ptr<const world::World> world, const dynamics::DynamicLimits& limits, double rho,
+  RegionalOptimizer(std::shared_ptr<const collision::World> world, const dynamics::DynamicLimits& limits, double rho,
                     const RegionalOptimizerOptions& options = {});
 
   /// Repairs `edge`; `collisions` in edge-local time, as given by TrajectoryChecker::collisionIntervals(edge).
   /// Thread-safe (const, no shared scratch).
-  RegionalResult optimize(const core::PolySegment& edge, const std::vector<world::CollisionInterval>& collisions) const;
+  RegionalResult optimize(const core::PolySegment& edge,
+                          const std::vector<collision::CollisionInterval>& collisions) const;
 
   /// J = Σ (ρ T_k + ½ ∫|j|²) of a result, the planner's edge cost.
   double cost(const core::PiecewiseTrajectory& t) const;
@@ -102,8 +105,8 @@ class RegionalOptimizer {
   double rho() const { return rho_; }
 
  private:
-  std::shared_ptr<const world::World> world_;
-  world::TrajectoryChecker checker_;
+  std::shared_ptr<const collision::World> world_;
+  collision::TrajectoryChecker checker_;
   dynamics::DynamicLimits limits_;
   double rho_;
   RegionalOptimizerOptions options_;

@@ -1,9 +1,9 @@
 #pragma once
-// The closed-form trajectory QP of the paper (§III-C Eq. 4-7, §III-D; notes §7.2-§7.3), solved in O(m).
+// The closed-form trajectory QP of the paper (§III-C Eq. 4-7, §III-D), solved in O(m).
 //
 // An m-piece quintic spline with fixed durations T_0..T_{m-1} and fixed start and end states
 // (p, v, a). The decision variables are p, v, a at the m - 1 internal junctions (one value shared by
-// the two adjoining pieces, so p/v/a continuity holds by construction: notes §7.2). The objective is
+// the two adjoining pieces, so p/v/a continuity holds by construction). The objective is
 //
 //   J = λs ∫|p'''|² dt  +  λr ∫|p - p*|² dt  +  λc Σ_ap ∫_{window(ap)} |p - q_ap|² dt,
 //
@@ -25,15 +25,27 @@
 
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
-#include "ompl_kino_ro/optimization/attracting_points.h"
 
 namespace ompl_kino_ro::optimization {
 
-/// Weights of the three terms (notes §7.4 for the values each user takes).
+/// An attracting point: it pulls one time window of one piece toward a fixed position,
+/// J_ap = ∫_{t_begin}^{t_end} |p(t) - q|² dt (piece-local time). Stored as a (piece, position,
+/// window) tuple, so a point can never act on another piece than the one it was made for.
+struct AttractingPoint {
+  int piece = 0;                                       ///< index of the piece it acts on (0-based)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< q (m)
+  double t_begin = 0.0;                                ///< window start, piece-local (s), >= 0
+  double t_end = 0.0;                                  ///< window end, piece-local (s), <= piece duration
+};
+
+/// Weights of the three terms (each user sets its own: RegionalOptimizerOptions, ProposedRefinerOptions).
 struct QPWeights {
   double smooth = 0.5;        ///< λs, on ∫|jerk|² (m²/s⁵)
   double resemblance = 50.0;  ///< λr, on ∫|p - p*|² (m²·s)
   double collision = 300.0;   ///< λc, on Σ ∫_window |p - q|² (m²·s)
+
+  /// Throws std::invalid_argument unless every weight is finite and >= 0.
+  void validate() const;
 };
 
 class SplineQP {
@@ -65,15 +77,15 @@ class SplineQP {
 
   /// Time enlargement (paper §III-D: "we increase the time duration of the whole trajectory"):
   /// T_k <- factor · T_k for every piece, with the boundary states kept fixed (never plain time
-  /// scaling: notes §7.8). The resemblance target becomes the reference path re-timed,
+  /// scaling). The resemblance target becomes the reference path re-timed,
   /// p*(t / factor), and each attracting window scales with its piece. factor > 0.
   void scaleDurations(double factor);
 
-  /// Fixes the position of internal junction i (1..m-1); v and a stay free (Base 2, notes §8.4).
+  /// Fixes the position of internal junction i (1..m-1); v and a stay free (Base 2).
   void fixJunctionPosition(int junction, const Eigen::Vector3d& p);
   bool isJunctionPositionFixed(int junction) const;
 
-  /// Adds an attracting point (accumulates: notes §7.3). Its window is piece-local at the current
+  /// Adds an attracting point (accumulates). Its window is piece-local at the current
   /// durations and is clipped to [0, T_piece]. Throws std::invalid_argument on a bad piece index,
   /// a non-finite value or an empty window.
   void addAttractingPoint(const AttractingPoint& ap);
