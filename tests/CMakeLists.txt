@@ -57,7 +57,8 @@ endforeach()
 if(TARGET demo_06_plan_and_fly)
   set_tests_properties(demo_06_plan_and_fly PROPERTIES FIXTURES_SETUP demo_06_out)
   add_test(NAME demo_06_view COMMAND ompl_kino_ro_cli view demo_06_out WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-  set_tests_properties(demo_06_view PROPERTIES LABELS demo FIXTURES_REQUIRED demo_06_out)
+  set_tests_properties(demo_06_view PROPERTIES LABELS demo FIXTURES_REQUIRED demo_06_out
+                                             ${OKR_SANITIZER_TEST_PROPERTIES})
 endif()
 
 # The installed package works for a separate project: install into a temporary prefix, then
@@ -89,7 +90,8 @@ find_program(OKR_GRAPH2TREE graph2tree)
 if(OKR_GRAPH2TREE)
   add_test(NAME readme_tour COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tour/run_readme_tour.sh ${PROJECT_SOURCE_DIR}/README.md
                                     $<TARGET_FILE_DIR:ompl_kino_ro_cli> ${PROJECT_BINARY_DIR}/readme_tour)
-  set_tests_properties(readme_tour PROPERTIES LABELS integration TIMEOUT 600)
+  set_tests_properties(readme_tour PROPERTIES LABELS integration TIMEOUT 600
+                                   ${OKR_SANITIZER_OMPL_TEST_PROPERTIES})  # the tour runs `bench`
 else()
   message(STATUS "graph2tree (octomap-tools) not found: the readme_tour test is not built")
 endif()
