@@ -2,12 +2,13 @@
 //
 //   ompl_kino_ro bench --suite frontend|backend|convergence [--runs N] [--shard i/n] --out DIR
 //                      [--time S] [--scenes a,b] [--first-seed K] [--progress-period S]
-//                      [--no-report] [--python PATH] [--report-script FILE] [--statistics FILE]
+//                      [--no-report] [--resume] [--python PATH] [--report-script FILE] [--statistics FILE]
 //
 // Every trial seed k in [K, K + N) whose (k - K) % n == i - 1 is one experiment ("<suite>-<scene>-seed-<k>",
 // one run per planner) on the scene generated with seed k, written to DIR/<experiment>.log. Then the
 // report step (scripts/bench_report.py) builds DIR/benchmark.db with ompl_benchmark_statistics from
-// every DIR/*.log and writes DIR/report.md and its figures.
+// every DIR/*.log and writes DIR/report.md and its figures. Logs and .skipped files are written to a
+// temporary name and renamed, so one that exists is complete: --resume keeps them and runs only the rest.
 #include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/control/planners/sst/SST.h>
 #include <ompl/util/Console.h>
@@ -20,6 +21,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -126,9 +128,25 @@ std::shared_ptr<planners::KinoRRTstar> makeKrrt(const ::ompl::control::SpaceInfo
   return p;
 }
 
+/// Writes `file` through `write` into file.tmp, then renames it: a killed run never leaves a partial file.
+bool writeAtomically(const fs::path& file, const std::function<bool(std::ostream&)>& write) {
+  const fs::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out || !write(out) || !out.flush()) return false;
+  }
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  return !ec;
+}
+
 bool save(const adapters::KinoBenchmark& b, const fs::path& file) {
-  std::ofstream out(file);
-  return out && b.saveResultsToStream(out);
+  return writeAtomically(file, [&b](std::ostream& out) { return b.saveResultsToStream(out); });
+}
+
+void writeSkipped(const fs::path& file, const std::string& why) {
+  if (!writeAtomically(file, [&why](std::ostream& out) { return static_cast<bool>(out << why << "\n"); }))
+    throw std::runtime_error("cannot write " + file.string());
 }
 
 /// One experiment of the frontend or convergence suite. Returns false if the problem is invalid.
@@ -137,6 +155,7 @@ bool runPlannerExperiment(const BenchOptions& o, const std::string& scene_name, 
   auto ss = adapters::makeSetup(scene);
   if (const std::string err = ss->problemError(); !err.empty()) {
     std::cerr << "ompl_kino_ro bench: skipping " << scene_name << " seed " << seed << ": " << err << "\n";
+    writeSkipped(fs::path(log).replace_extension(".skipped"), "invalid problem: " + err);
     return false;
   }
   const std::string name = o.suite + "-" + scene_name + "-seed-" + std::to_string(seed);
@@ -164,7 +183,7 @@ bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, 
   auto ss = adapters::makeSetup(scene);
   const fs::path skipped = fs::path(log).replace_extension(".skipped");
   if (const std::string err = ss->problemError(); !err.empty()) {
-    std::ofstream(skipped) << "invalid problem: " << err << "\n";
+    writeSkipped(skipped, "invalid problem: " + err);
     return false;
   }
   const auto& si = ss->getSpaceInformation();
@@ -175,8 +194,8 @@ bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, 
   const double front_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto path = ss->trajectoryPath();
   if (st != ::ompl::base::PlannerStatus::EXACT_SOLUTION || !path || !front->statistics().validated) {
-    std::ofstream(skipped) << "front-end kRRTstar_RO found no validated exact solution in " << o.time_s << " s ("
-                           << st.asString() << ")\n";
+    writeSkipped(skipped, "front-end kRRTstar_RO found no validated exact solution in " + ::ompl::toString(o.time_s) +
+                              " s (" + st.asString() + ")");
     return false;
   }
   const core::PiecewiseTrajectory input = path->trajectory();
@@ -287,7 +306,7 @@ int runReport(const Args& a, const BenchOptions& o) {
 
 int runBench(const Args& a) {
   a.rejectUnknown({"suite", "runs", "shard", "out", "time", "scenes", "first-seed", "progress-period", "no-report",
-                   "python", "report-script", "statistics"});
+                   "resume", "python", "report-script", "statistics"});
   BenchOptions o;
   o.suite = a.require("suite");
   if (o.suite != "frontend" && o.suite != "backend" && o.suite != "convergence")
@@ -319,10 +338,15 @@ int runBench(const Args& a) {
   for (long k : seeds) std::printf(" %ld", k);
   std::printf(" (shard %ld/%ld), %.3g s per run -> %s\n", o.shard_index, o.shard_count, o.time_s, o.out.c_str());
   std::fflush(stdout);
-  int written = 0, skipped = 0;
+  int written = 0, skipped = 0, kept = 0;
   for (const auto& scene : o.scenes) {
     for (long k : seeds) {
       const fs::path log = o.out / (o.suite + "-" + scene + "-seed-" + std::to_string(k) + ".log");
+      if (a.has("resume") && (fs::exists(log) || fs::exists(fs::path(log).replace_extension(".skipped")))) {
+        ++kept;
+        std::printf("  %s: kept (--resume)\n", log.stem().c_str());
+        continue;
+      }
       bool ok = false;
       try {
         ok = o.suite == "backend" ? runBackendExperiment(o, scene, k, log) : runPlannerExperiment(o, scene, k, log);
@@ -340,7 +364,7 @@ int runBench(const Args& a) {
       std::fflush(stdout);
     }
   }
-  std::printf("bench %s: %d experiment log(s) written, %d skipped\n", o.suite.c_str(), written, skipped);
+  std::printf("bench %s: %d experiment log(s) written, %d skipped, %d kept\n", o.suite.c_str(), written, skipped, kept);
   std::fflush(stdout);
   if (a.has("no-report")) return 0;
   return runReport(a, o);
@@ -348,7 +372,7 @@ int runBench(const Args& a) {
 
 const Registrar kRegistrar{{"bench",
                             "run a benchmark suite (frontend, backend, convergence): OMPL logs, database, report.md",
-                            {"no-report"},
+                            {"no-report", "resume"},
                             runBench}};
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.h"
 #include "cli_runner.h"
 
 namespace {
@@ -17,17 +18,11 @@ namespace {
 namespace fs = std::filesystem;
 
 using okr_test::CliRun;
+using okr_test::query;
+using okr_test::readFile;
 using okr_test::run;
 using okr_test::shell;
 using okr_test::tempDir;
-
-/// One value (first row, first column) of an SQL query on the database, via the sqlite3 CLI.
-std::string query(const fs::path& db, const std::string& sql) {
-  const CliRun r = shell("sqlite3 '" + db.string() + "' \"" + sql + "\"");
-  std::string out = r.output;
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
-}
 
 /// query() of the `solved` column of the (first) run of the planner named `name` in plannerConfigs.
 std::string solvedOf(const fs::path& db, const std::string& name) {
@@ -41,13 +36,6 @@ std::vector<std::string> logsIn(const fs::path& d) {
     if (e.path().extension() == ".log") logs.push_back(e.path().filename().string());
   std::sort(logs.begin(), logs.end());
   return logs;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
