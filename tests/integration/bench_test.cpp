@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.h"
 #include "cli_runner.h"
 
 namespace {
@@ -17,17 +18,11 @@ namespace {
 namespace fs = std::filesystem;
 
 using okr_test::CliRun;
+using okr_test::query;
+using okr_test::readFile;
 using okr_test::run;
 using okr_test::shell;
 using okr_test::tempDir;
-
-/// One value (first row, first column) of an SQL query on the database, via the sqlite3 CLI.
-std::string query(const fs::path& db, const std::string& sql) {
-  const CliRun r = shell("sqlite3 '" + db.string() + "' \"" + sql + "\"");
-  std::string out = r.output;
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
-}
 
 /// query() of the `solved` column of the (first) run of the planner named `name` in plannerConfigs.
 std::string solvedOf(const fs::path& db, const std::string& name) {
@@ -43,13 +38,6 @@ std::vector<std::string> logsIn(const fs::path& d) {
   return logs;
 }
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
   const fs::path d = tempDir("bench_frontend");
   const CliRun r = run("bench --suite frontend --scenes forest --runs 2 --time 0.2 --out " + d.string());
@@ -58,8 +46,9 @@ TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
   const fs::path db = d / "benchmark.db";
   ASSERT_TRUE(fs::exists(db)) << r.output;
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM experiments"), "2");
-  EXPECT_EQ(query(db, "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT name FROM plannerConfigs ORDER BY name)"),
-            "control_EST,control_KPIECE1,control_PDST,control_RRT,control_SST,control_kRRTstar_RO,control_kRRTstar_noRO");
+  EXPECT_EQ(
+      query(db, "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT name FROM plannerConfigs ORDER BY name)"),
+      "control_EST,control_KPIECE1,control_PDST,control_RRT,control_SST,control_kRRTstar_RO,control_kRRTstar_noRO");
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "14");
   EXPECT_EQ(query(db, "SELECT MIN(version) FROM experiments"), "OMPL 1.5.2");
   // Every kRRT* run finds the forest's easy solution within 0.2 s and it is validated.
