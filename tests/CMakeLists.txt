@@ -1,3 +1,9 @@
+# Fuzz harnesses: libFuzzer targets (OKR_FUZZ=ON, which builds nothing else here) or replay tests.
+add_subdirectory(fuzz)
+if(OKR_FUZZ)
+  return()
+endif()
+
 find_package(GTest REQUIRED)
 # The scene tests write OctoMap files with liboctomap to check our own decoder against it.
 find_package(octomap REQUIRED)
@@ -20,7 +26,11 @@ foreach(_layer core dynamics sim collision scenes optimization evaluation adapte
     if(_layer STREQUAL "scenes")
       target_link_libraries(test_scenes PRIVATE octomap)
     endif()
-    gtest_discover_tests(test_${_layer} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${_layer})
+    set(_props ${OKR_SANITIZER_TEST_PROPERTIES})
+    if(_layer STREQUAL "planners")  # runs OMPL's control::SST next to kRRT*
+      set(_props ${OKR_SANITIZER_OMPL_TEST_PROPERTIES})
+    endif()
+    gtest_discover_tests(test_${_layer} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${_layer} ${_props})
   endif()
 endforeach()
 
@@ -44,27 +54,32 @@ if(_srcs)
     OKR_CLI="$<TARGET_FILE:ompl_kino_ro_cli>" OKR_VERSION="${PROJECT_VERSION}")
   add_dependencies(test_integration ompl_kino_ro_cli ${OKR_DEMOS})
   okr_apply_warnings(test_integration)
-  gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
+  gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration
+                       ${OKR_SANITIZER_OMPL_TEST_PROPERTIES})  # `bench` runs control::SST
 endif()
 
 # Every demo runs and exits 0 (each exits non-zero when its plan fails).
 foreach(_demo ${OKR_DEMOS})
   add_test(NAME ${_demo} COMMAND ${_demo} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-  set_tests_properties(${_demo} PROPERTIES LABELS demo TIMEOUT 300)
+  set_tests_properties(${_demo} PROPERTIES LABELS demo TIMEOUT 300 ${OKR_SANITIZER_TEST_PROPERTIES})
 endforeach()
 # Demo 06's result folder opens in the viewer.
 if(TARGET demo_06_plan_and_fly)
   set_tests_properties(demo_06_plan_and_fly PROPERTIES FIXTURES_SETUP demo_06_out)
   add_test(NAME demo_06_view COMMAND ompl_kino_ro_cli view demo_06_out WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-  set_tests_properties(demo_06_view PROPERTIES LABELS demo FIXTURES_REQUIRED demo_06_out)
+  set_tests_properties(demo_06_view PROPERTIES LABELS demo FIXTURES_REQUIRED demo_06_out
+                                             ${OKR_SANITIZER_TEST_PROPERTIES})
 endif()
 
 # The installed package works for a separate project: install into a temporary prefix, then
-# configure, build and run tests/package/consumer against it.
+# configure, build and run tests/package/consumer against it (with this build's sanitizer flags:
+# a sanitized library needs its runtime in the executable).
+string(REPLACE ";" " " _okr_consumer_flags "${OKR_SANITIZER_FLAGS}")
 add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+          "-DSANITIZER_FLAGS=${_okr_consumer_flags}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
-set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 600)
+set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 600 ${OKR_SANITIZER_TEST_PROPERTIES})
 
 # The code stays formatted with the repository's .clang-format.
 find_program(OKR_CLANG_FORMAT clang-format)
@@ -85,7 +100,8 @@ find_program(OKR_GRAPH2TREE graph2tree)
 if(OKR_GRAPH2TREE)
   add_test(NAME readme_tour COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tour/run_readme_tour.sh ${PROJECT_SOURCE_DIR}/README.md
                                     $<TARGET_FILE_DIR:ompl_kino_ro_cli> ${PROJECT_BINARY_DIR}/readme_tour)
-  set_tests_properties(readme_tour PROPERTIES LABELS integration TIMEOUT 600)
+  set_tests_properties(readme_tour PROPERTIES LABELS integration TIMEOUT 600
+                                   ${OKR_SANITIZER_OMPL_TEST_PROPERTIES})  # the tour runs `bench`
 else()
   message(STATUS "graph2tree (octomap-tools) not found: the readme_tour test is not built")
 endif()

@@ -101,6 +101,8 @@ bool certifiedSingleMinimum(const core::Polynomial& p, const EnergyLaurent& L, d
   if (!(lo < hi)) return false;
   const double r = core::rootInBracket(p, lo, hi, -1.0, 1.0);
   const double Er = L.at(r);
+  // τ* > 0 with a finite energy; a root at 0 (bounds.lower underflowed) is left to full isolation.
+  if (!(r > 0.0) || !std::isfinite(Er)) return false;
   const double horizon = std::min(Tmax, (r + 0.5 * Er / rho) * (1.0 + 1e-9));
   if (!(r < horizon) || !core::isOnlyRootIn(p, r, 0.0, horizon)) return false;
   T = r;
@@ -143,6 +145,7 @@ SteerResult solveDuration(const KinoState& from, const KinoState& to, const Stee
   const core::RootSet roots = core::realRootsInInterval(p, 0.0, Tmax);
   double bestT = 0.0, bestE = 0.0, bestJ = std::numeric_limits<double>::infinity();
   for (const double t : roots) {
+    if (!(t > 0.0)) continue;  // τ* lies in (0, T_max]; p(0) = 0 when e5 underflows to 0
     const double e = L.at(t);
     const double J = o.rho * t + 0.5 * e;
     if (J < bestJ) {
@@ -153,7 +156,12 @@ SteerResult solveDuration(const KinoState& from, const KinoState& to, const Stee
   }
   const double Emax = L.at(Tmax);
   const double Jmax = o.rho * Tmax + 0.5 * Emax;
-  if (roots.count == 0 || Jmax < bestJ) {
+  if (!std::isfinite(bestJ) && !std::isfinite(Jmax)) {
+    // J overflows at every candidate (e.g. T_max so short that E(T_max) ~ |Δ|²/T⁵ is inf).
+    r.status = SteerStatus::kInvalidInput;
+    return r;
+  }
+  if (!std::isfinite(bestJ) || Jmax < bestJ) {
     // J still decreases at T_max: the unconstrained optimum lies beyond it.
     r.status = SteerStatus::kNoRootInRange;
     r.duration = Tmax;
