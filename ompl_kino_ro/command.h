@@ -22,6 +22,8 @@ class Args {
   Args(int argc, char** argv, const std::vector<std::string>& boolean_flags);
   bool has(const std::string& key) const { return values_.count(key) > 0; }
   std::string get(const std::string& key, const std::string& fallback) const;
+  /// Every value given for a repeatable `--key value` (e.g. --param), in command-line order.
+  std::vector<std::string> getAll(const std::string& key) const;
   std::string require(const std::string& key) const;
   double getDouble(const std::string& key, double fallback) const;
   long getInt(const std::string& key, long fallback) const;
@@ -32,7 +34,8 @@ class Args {
   void rejectUnknown(const std::vector<std::string>& known) const;
 
  private:
-  std::map<std::string, std::string> values_;
+  std::map<std::string, std::string> values_;  // the last value of each key
+  std::map<std::string, std::vector<std::string>> all_values_;
   std::vector<std::string> positionals_;
 };
 

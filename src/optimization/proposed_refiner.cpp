@@ -27,7 +27,10 @@ void ProposedRefinerOptions::validate() const {
     throw std::invalid_argument("ProposedRefiner: the resemblance weights must be > 0 (the QP needs them)");
 }
 
-RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end) const {
+RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end) const { return refine(front_end, {}); }
+
+RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end,
+                                     const std::function<bool()>& should_stop) const {
   const auto t0 = std::chrono::steady_clock::now();
   RefineResult result;
   result.trajectory = front_end;
@@ -49,10 +52,15 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end)
   std::vector<double> last_point(front.size());
 
   core::PiecewiseTrajectory candidate;
+  bool interrupted = false;
   const SolveLoopResult r =
       solveUntilFeasible(qp, checker_, limits_, o.loop, candidate,
                          [&](const core::PiecewiseTrajectory& traj,
                              const std::vector<collision::CollisionInterval>& intervals, SplineQP& q) {
+                           if (should_stop && should_stop()) {
+                             interrupted = true;
+                             return false;
+                           }
                            if (!switched) {
                              q.setWeights(o.weights_after_collision);
                              switched = true;
@@ -83,7 +91,7 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end)
   result.iterations = r.iterations;
   result.enlargements = r.enlargements;
   result.attracting_points = static_cast<int>(qp.attractingPoints().size());
-  result.status = toRefineStatus(r.status);
+  result.status = interrupted ? RefineStatus::kInterrupted : toRefineStatus(r.status);
   if (r.status == SolveLoopStatus::kFeasible) {
     result.success = true;
     result.trajectory = std::move(candidate);

@@ -24,6 +24,8 @@ const char* toString(RefineStatus s) {
       return "limits_not_met";
     case RefineStatus::kNoImprovement:
       return "no_improvement";
+    case RefineStatus::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }

@@ -76,6 +76,7 @@ bool EdgeConnector::regionalConnect(const core::PolySegment& colliding, Edge& ou
   if (collisions.empty() || !optimization::worthOptimizing(colliding, collisions)) return false;
   ++counters_.ro_calls;
   const optimization::RegionalResult res = optimizer_->optimize(colliding, collisions);
+  counters_.ro_qp_solves += static_cast<unsigned long>(res.iterations);
   if (!res.success || res.trajectory.empty()) return false;
   // The optimizer's own checks are not trusted blindly: same ends, then the tests of a direct edge.
   const auto same = [](const dynamics::KinoState& x, const dynamics::KinoState& y) {

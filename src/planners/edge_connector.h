@@ -33,6 +33,7 @@ struct EdgeCounters {
   unsigned long collision_checks = 0;
   unsigned long ro_calls = 0;
   unsigned long ro_successes = 0;
+  unsigned long ro_qp_solves = 0;  ///< QP solves inside the optimizer (the deterministic RO budget's unit)
 };
 
 /// A feasible edge: one segment (steer) or `ro_pieces` segments (regional optimizer).

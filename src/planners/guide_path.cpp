@@ -87,10 +87,19 @@ class GuideGrid {
 
 namespace {
 
+// Expansions between two looks at the clock and the stop condition.
+constexpr std::size_t kStopCheckPeriod = 256;
+
+bool timeUp(const GuideOptions& options, Clock::time_point t0) {
+  return std::isfinite(options.max_time_s) &&
+         std::chrono::duration<double>(Clock::now() - t0).count() > options.max_time_s;
+}
+
 // One weighted A* on the grid whose cells are passable above `min_clearance`; the time limit counts
-// from t0 (shared by both passes of findGuidePath).
+// from t0 and the expansion budget from `spent` (both shared by the passes of findGuidePath).
 GuideResult searchGuide(const collision::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                        const GuideOptions& options, double min_clearance, Clock::time_point t0) {
+                        const GuideOptions& options, double min_clearance, Clock::time_point t0, std::size_t spent,
+                        const std::function<bool()>& should_stop) {
   GuideResult result;
   GuideGrid grid(world, options.cell_size_m, min_clearance);
   const std::size_t s = grid.index(grid.cellOf(start)), g = grid.index(grid.cellOf(goal));
@@ -121,9 +130,8 @@ GuideResult searchGuide(const collision::World& world, const Eigen::Vector3d& st
       found = true;
       break;
     }
-    if ((result.expansions & 1023u) == 0 &&
-        std::chrono::duration<double>(Clock::now() - t0).count() > options.max_time_s)
-      break;
+    if (spent + result.expansions >= static_cast<std::size_t>(options.max_expansions)) break;
+    if (result.expansions % kStopCheckPeriod == 0 && (timeUp(options, t0) || (should_stop && should_stop()))) break;
     const Eigen::Vector3i c = grid.cell(i);
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
@@ -165,18 +173,22 @@ GuideResult searchGuide(const collision::World& world, const Eigen::Vector3d& st
 }  // namespace
 
 GuideResult findGuidePath(const collision::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                          const GuideOptions& options) {
+                          const GuideOptions& options, const std::function<bool()>& should_stop) {
   const auto t0 = Clock::now();
-  if (!(options.cell_size_m > 0) || !(options.heuristic_weight >= 1.0))
-    throw std::invalid_argument("findGuidePath: need cell_size_m > 0 and heuristic_weight >= 1");
+  if (!(options.cell_size_m > 0) || !(options.heuristic_weight >= 1.0) || !(options.max_time_s > 0) ||
+      options.max_expansions < 1)
+    throw std::invalid_argument(
+        "findGuidePath: need cell_size_m > 0, heuristic_weight >= 1, max_time_s > 0 and max_expansions >= 1");
   // Pass 1: cells whose centre is free for the sphere (a guide through gaps the robot fits).
-  GuideResult result = searchGuide(world, start, goal, options, options.min_clearance_m, t0);
-  if (!result.found && std::chrono::duration<double>(Clock::now() - t0).count() < options.max_time_s) {
+  GuideResult result = searchGuide(world, start, goal, options, options.min_clearance_m, t0, 0, should_stop);
+  if (!result.found && !timeUp(options, t0) && result.expansions < static_cast<std::size_t>(options.max_expansions) &&
+      !(should_stop && should_stop())) {
     // Pass 2: a passage narrower than a cell can hide between free centres (e.g. a 0.75 m gap leaves a
     // 0.15 m band for the centre); relax to "some point of the cell could be free" (clearance is
     // 1-Lipschitz: > -cell·√3/2), which keeps every real passage connected at any cell size.
     const std::size_t strict_expansions = result.expansions;
-    result = searchGuide(world, start, goal, options, -options.cell_size_m * std::sqrt(3.0) / 2.0, t0);
+    result = searchGuide(world, start, goal, options, -options.cell_size_m * std::sqrt(3.0) / 2.0, t0,
+                         strict_expansions, should_stop);
     result.expansions += strict_expansions;
     result.relaxed = true;
   }

@@ -10,6 +10,7 @@
 // The guide only biases sampling, so it need not be collision-free itself.
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "ompl_kino_ro/collision/world.h"
@@ -25,7 +26,10 @@ struct GuideResult {
   double time_s = 0.0;
 };
 
+/// Stops (found = false) after options.max_time_s (an infinite one never reads the clock), after
+/// options.max_expansions, or when `should_stop` returns true (asked every 256 expansions: the
+/// planner's termination condition).
 GuideResult findGuidePath(const collision::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                          const GuideOptions& options = {});
+                          const GuideOptions& options = {}, const std::function<bool()>& should_stop = {});
 
 }  // namespace ompl_kino_ro::planners

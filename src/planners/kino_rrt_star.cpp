@@ -1,5 +1,5 @@
-// KinoRRTstar: parameters, setup, clear, planner data, publishing and the final validation.
-// The search loop itself is in kino_rrt_star_search.cpp.
+// KinoRRTstar: parameters, setup, clear and planner data. The search loop is in
+// kino_rrt_star_search.cpp, checking, publishing and the refine step in kino_rrt_star_solutions.cpp.
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/dynamics/trajectory_cost.h"
 
@@ -23,8 +23,6 @@
 #include "planners/guide_sampler.h"
 #include "planners/kino_tree.h"
 #include "planners/position_index.h"
-
-#include "ompl_kino_ro/optimization/proposed_refiner.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -105,14 +103,30 @@ void KinoRRTstar::setup() {
         "(build the problem with adapters::KinoSetup)");
   if (si_->getStateDimension() != 9) throw ::ompl::Exception("KinoRRTstar: needs the 9-D triple-integrator space");
   world_ = checker->world();
-  limits_ = checker->limits();
-  if (options_.v_max > 0) limits_.v_max = options_.v_max;
-  if (options_.a_max > 0) limits_.a_max = options_.a_max;
-  if (options_.j_max > 0) limits_.j_max = options_.j_max;
+  // Exact means exact for the problem: the check uses the validity checker's limits (KinoSetup's
+  // SetupOptions); the planner's own limits may only tighten them.
+  problem_limits_ = checker->limits();
+  limits_ = problem_limits_;
+  const auto tighten = [this](const char* name, double requested, double& limit) {
+    if (!(requested > 0.0)) return;  // 0: the problem's
+    if (requested > limit) {
+      OMPL_WARN("%s: %s = %g is above the problem's limit %g; planning with the problem's (a planner limit may "
+                "only tighten the problem's)",
+                getName().c_str(), name, requested, limit);
+      return;
+    }
+    limit = requested;
+  };
+  tighten("v_max", options_.v_max, limits_.v_max);
+  tighten("a_max", options_.a_max, limits_.a_max);
+  tighten("j_max", options_.j_max, limits_.j_max);
   edge_limits_ = {limits_.v_max * (1 - kLimitMargin), limits_.a_max * (1 - kLimitMargin),
                   limits_.j_max * (1 - kLimitMargin)};
+  validator_ = std::make_unique<evaluation::TrajectoryValidator>(world_, problem_limits_);
   resolveProblemSettings();
-  const EdgeOptions eo{edge_limits_, rho_, options_.time_enlargement, options_.regional.optimizer};
+  optimization::RegionalOptimizerOptions regional = options_.regional.optimizer;
+  if (options_.budget.deterministic) regional.astar.max_time_s = 0.0;  // its expansion cap alone
+  const EdgeOptions eo{edge_limits_, rho_, options_.time_enlargement, regional};
   connector_ = std::make_unique<EdgeConnector>(world_, eo, options_.regional.enabled);
   if (options_.regional.enabled && !connector_->regionalAvailable())
     OMPL_WARN("%s: regional optimization requested but the optimization layer has no RegionalOptimizer",
@@ -144,6 +158,8 @@ void KinoRRTstar::clear() {
   closest_ = nullptr;
   closest_distance_ = std::numeric_limits<double>::infinity();
   published_cost_ = std::numeric_limits<double>::infinity();
+  checked_cost_ = std::numeric_limits<double>::infinity();
+  checked_ = {};
   front_end_ = {};
   solution_ = {};
   stats_ = Statistics{};
@@ -179,6 +195,7 @@ void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
       data.addEdge(ob::PlannerDataVertex(n.parent->state), ob::PlannerDataVertex(n.state), ob::PlannerDataEdge(),
                    ob::Cost(n.edge.cost));
   data.properties["first solution time REAL"] = ::ompl::toString(stats_.first_solution_time_s);
+  data.properties["first exact solution time REAL"] = ::ompl::toString(stats_.first_exact_solution_time_s);
   data.properties["first solution cost REAL"] = ::ompl::toString(stats_.first_solution_cost);
   data.properties["front end cost REAL"] = ::ompl::toString(stats_.front_end_cost);
   data.properties["guide time REAL"] = ::ompl::toString(stats_.guide_time_s);
@@ -186,6 +203,10 @@ void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
   data.properties["refined BOOLEAN"] = stats_.refined ? "1" : "0";
   data.properties["validated BOOLEAN"] = stats_.validated ? "1" : "0";
   data.properties["validation time REAL"] = ::ompl::toString(stats_.validation_time_s);
+  data.properties["independent checks INTEGER"] = std::to_string(stats_.checks);
+  data.properties["independent checks failed INTEGER"] = std::to_string(stats_.checks_failed);
+  data.properties["finish time REAL"] = ::ompl::toString(stats_.finish_time_s);
+  data.properties["ro qp solves INTEGER"] = std::to_string(stats_.ro_qp_solves);
   data.properties["steer calls per sample REAL"] = ::ompl::toString(stats_.steerCallsPerSample());
   data.properties["ro time REAL"] = ::ompl::toString(stats_.ro_time_s);
   data.properties["ro skipped by budget INTEGER"] = std::to_string(stats_.ro_skipped_budget);
@@ -213,102 +234,6 @@ bool KinoRRTstar::treeIsConsistent() const {
     if (std::find(c.begin(), c.end(), &n) == c.end()) return false;
   }
   return true;
-}
-
-// --- solutions --------------------------------------------------------------------------------
-
-double KinoRRTstar::elapsed() const { return std::chrono::duration<double>(Clock::now() - solve_start_).count(); }
-
-TreeNode* KinoRRTstar::bestGoal() const {
-  TreeNode* best = nullptr;
-  for (const GoalTarget& g : goals_)
-    if (g.node && (!best || g.node->cost < best->cost)) best = g.node;
-  return best;
-}
-
-void KinoRRTstar::publish(const core::PiecewiseTrajectory& t, double cost, bool approximate, double difference) {
-  auto path = std::make_shared<adapters::TrajectoryPath>(std::static_pointer_cast<oc::SpaceInformation>(si_), t, rho_);
-  ob::PlannerSolution sol(path);
-  sol.setPlannerName(getName());
-  if (approximate) sol.setApproximate(difference);
-  // Always: without it, OMPL ranks exact solutions by PathControl::length().
-  sol.setOptimized(objective_, ob::Cost(cost), objective_->isSatisfied(ob::Cost(cost)));
-  pdef_->addSolutionPath(sol);
-}
-
-void KinoRRTstar::publishIfImproved() {
-  const TreeNode* g = bestGoal();
-  if (!g || !(g->cost < published_cost_ - 1e-9 * std::max(1.0, g->cost))) return;
-  published_cost_ = g->cost;
-  best_cost_ = g->cost;
-  ++stats_.improvements;
-  if (stats_.first_solution_time_s < 0) {
-    stats_.first_solution_time_s = elapsed();
-    stats_.first_solution_cost = g->cost;
-  }
-  publish(tree_->trajectoryTo(g), g->cost, false, 0.0);
-  // OMPL's intermediate-solution report (specs_.canReportIntermediateSolutions): the tree states
-  // from the root to the goal, in that order, and the tree cost.
-  if (const auto& report = pdef_->getIntermediateSolutionCallback()) {
-    std::vector<const ob::State*> states;
-    for (const TreeNode* n = g; n; n = n->parent) states.push_back(n->state);
-    std::reverse(states.begin(), states.end());
-    report(this, states, ob::Cost(g->cost));
-  }
-}
-
-bool KinoRRTstar::validateAndPublish(const core::PiecewiseTrajectory& t, const TreeNode* goal) {
-  const auto t0 = Clock::now();
-  const TreeNode* root = goal;
-  while (root->parent) root = root->parent;
-  const evaluation::TrajectoryValidator validator(world_, limits_);
-  const evaluation::ValidationReport report = validator.validate(t, root->x, goal->x);
-  stats_.validation_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
-  stats_.validation_message = report.message;
-  if (!report.valid) return false;
-  pdef_->clearSolutionPaths();
-  const double J = dynamics::trajectoryCost(t, rho_);
-  publish(t, J, false, 0.0);
-  solution_ = t;
-  stats_.validated = true;
-  return true;
-}
-
-ob::PlannerStatus KinoRRTstar::finish() {
-  TreeNode* g = bestGoal();
-  if (g) {
-    front_end_ = tree_->trajectoryTo(g);
-    stats_.front_end_cost = g->cost;
-    if (options_.refine) {
-      const auto t0 = Clock::now();
-      const optimization::ProposedRefiner refiner(world_, limits_, rho_);
-      const optimization::RefineResult rr = refiner.refine(front_end_);
-      stats_.refine_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-      if (rr.success && validateAndPublish(rr.trajectory, g)) {
-        stats_.refined = true;
-        stats_.solve_time_s = elapsed();
-        return ob::PlannerStatus::EXACT_SOLUTION;
-      }
-      if (rr.success)
-        OMPL_INFORM("%s: refined trajectory rejected by the independent check (%s); returning the front-end one",
-                    getName().c_str(), stats_.validation_message.c_str());
-    }
-    if (validateAndPublish(front_end_, g)) {
-      stats_.solve_time_s = elapsed();
-      return ob::PlannerStatus::EXACT_SOLUTION;
-    }
-    OMPL_ERROR("%s: the tree solution failed the independent check (%s); not reported as exact", getName().c_str(),
-               stats_.validation_message.c_str());
-    pdef_->clearSolutionPaths();
-  }
-  stats_.solve_time_s = elapsed();
-  if (closest_ && closest_->parent) {
-    const core::PiecewiseTrajectory t = tree_->trajectoryTo(closest_);
-    publish(t, closest_->cost, true, closest_distance_);
-    solution_ = t;
-    return ob::PlannerStatus::APPROXIMATE_SOLUTION;
-  }
-  return ob::PlannerStatus::TIMEOUT;
 }
 
 }  // namespace ompl_kino_ro::planners

@@ -26,15 +26,17 @@ Table makeTable() {
               kSetup),
           row<double>(
               "v_max", [](Options& o) -> double& { return o.v_max; }, "0.:0.5:50.",
-              "speed limit (m/s) on the Euclidean norm; 0 = the WorldValidityChecker's. Planned edges keep a "
-              "1e-3 relative margin so the re-propagated PathControl stays valid",
+              "speed limit (m/s) on the Euclidean norm; 0 = the problem's (WorldValidityChecker's). It may only "
+              "tighten the problem's limit: a larger value is clamped to it (with a warning), since exact "
+              "solutions are checked against the problem's limits. Planned edges keep a 1e-3 relative margin so "
+              "the re-propagated PathControl stays valid",
               kSetup),
           row<double>(
               "a_max", [](Options& o) -> double& { return o.a_max; }, "0.:0.5:50.",
-              "acceleration limit (m/s²); 0 = the WorldValidityChecker's", kSetup),
+              "acceleration limit (m/s²); 0 = the problem's; tightens only, as v_max", kSetup),
           row<double>(
               "j_max", [](Options& o) -> double& { return o.j_max; }, "0.:1.:200.",
-              "jerk limit (m/s³); 0 = the WorldValidityChecker's", kSetup),
+              "jerk limit (m/s³); 0 = the problem's; tightens only, as v_max", kSetup),
           row<bool>(
               "regional_optimization", [](Options& o) -> bool& { return o.regional.enabled; }, "0,1",
               "regional optimization of colliding edges in ChooseParent and TryConnectGoal (1: kRRT*-w/, "
@@ -54,7 +56,12 @@ Table makeTable() {
               "ro_time_fraction", [](Options& o) -> double& { return o.regional.time_fraction; }, "0.:0.05:1.",
               "RO time budget: an optimization is tried only while the time spent in RO is at most this "
               "share of the elapsed solve time (1 = no budget), scaled down by min(1, (successes + 1) / "
-              "(0.1 calls + 1))"),
+              "(0.1 calls + 1)); in deterministic mode the same share of a work count (see ro_qp_solves_per_sample)"),
+          row<double>(
+              "ro_qp_solves_per_sample", [](Options& o) -> double& { return o.regional.qp_solves_per_sample; },
+              "0.1:0.1:1000.",
+              "deterministic mode's RO budget: RO work is counted in the optimizer's QP solves and a sample counts as "
+              "this many (its measured cost ratio), so RO may make ro_time_fraction of the total work"),
           row<double>(
               "near_cost_bound", [](Options& o) -> double& { return o.near_cost_bound_s; }, "0.5:0.25:5.",
               "near-set cost bound R in seconds of J/ρ: candidates are nodes with J* <= ρR"),
@@ -112,6 +119,19 @@ Table makeTable() {
               "0:100:10000",
               "after this many guided samples without progress along the guide the window is dropped (whole "
               "guide sampled) until the progress advances; 0 = never"),
+          row<bool>(
+              "deterministic", [](Options& o) -> bool& { return o.budget.deterministic; }, "0,1",
+              "count-based budgets only (RO budget in QP solves, local A* and guide by expansion caps, refiner by "
+              "its QP solve cap): with a seed and max_iterations the trajectory is bit-identical across runs and "
+              "processes; 0 = the wall-clock budgets",
+              kSetup),
+          row<unsigned long>(
+              "max_iterations", [](Options& o) -> unsigned long& { return o.budget.max_iterations; }, "",
+              "end the search after this many samples (0 = only the termination condition ends it)"),
+          row<double>(
+              "refine_time_budget", [](Options& o) -> double& { return o.budget.refine_time_s; }, "0.:0.001:10.",
+              "wall time (s) the refiner may use after the termination condition; it stops between QP solves and "
+              "the checked front-end is returned (not in deterministic mode: there only its QP solve cap)"),
           row<int>(
               "max_tree_size", [](Options& o) -> int& { return o.max_tree_size; }, "1000:1000:1000000",
               "stop growing the tree at this many nodes (memory bound)"),

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
@@ -32,7 +33,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
   ob::PlannerStatus status;
   if (!initialize(ptc, status)) return status;
 
-  while (!ptc && tree_->size() < static_cast<std::size_t>(options_.max_tree_size)) {
+  while (searchBudgetLeft(ptc)) {
     ++stats_.iterations;
     iterations_ = stats_.iterations;
     dynamics::KinoState x;
@@ -59,6 +60,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
   stats_.steer_calls = c.steer_calls;
   stats_.ro_calls = c.ro_calls;
   stats_.ro_successes = c.ro_successes;
+  stats_.ro_qp_solves = c.ro_qp_solves;
   ro_calls_ = c.ro_calls;
   ro_successes_ = c.ro_successes;
   return finish();
@@ -108,7 +110,9 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
   const Eigen::Vector3d start = roots_.front()->x.p, goal = goals_.front().x.p;
   guide_path_ = {start, goal};
   if (options_.guide && !bestGoal()) {
-    const GuideResult gr = findGuidePath(*world_, start, goal, options_.guide_path);
+    GuideOptions guide = options_.guide_path;
+    if (options_.budget.deterministic) guide.max_time_s = std::numeric_limits<double>::infinity();  // expansion cap
+    const GuideResult gr = findGuidePath(*world_, start, goal, guide, [&ptc] { return ptc(); });
     stats_.guide_time_s = gr.time_s;
     if (gr.found) guide_path_ = gr.waypoints;
     OMPL_INFORM("%s: guide %s, %zu waypoints, %u expansions, %.3f s", getName().c_str(),
@@ -259,8 +263,9 @@ bool KinoRRTstar::tryRegional(const core::PolySegment& colliding, Edge& out) {
   const EdgeCounters& c = connector_->counters();
   const double rate_scale =
       std::min(1.0, (static_cast<double>(c.ro_successes) + 1.0) / (0.1 * static_cast<double>(c.ro_calls) + 1.0));
+  // The spent and total work are seconds, or in deterministic mode QP solves (roWorkSpent()).
   if (options_.regional.time_fraction < 1.0 &&
-      stats_.ro_time_s > options_.regional.time_fraction * rate_scale * elapsed()) {
+      roWorkSpent() > options_.regional.time_fraction * rate_scale * totalWork()) {
     ++stats_.ro_skipped_budget;
     return false;
   }

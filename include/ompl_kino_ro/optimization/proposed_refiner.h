@@ -18,6 +18,7 @@
 // H. Ye, X. Liu, C. Xu, F. Gao, "Integrating Fast Regional Optimization into Sampling-based
 // Kinodynamic Planning for Multirotor Flight", §III-E, Fig. 2b, Table II.
 
+#include <functional>
 #include <memory>
 
 #include "ompl_kino_ro/collision/trajectory_checker.h"
@@ -54,6 +55,11 @@ class ProposedRefiner : public TrajectoryRefiner {
                   const ProposedRefinerOptions& options = {});
 
   RefineResult refine(const core::PiecewiseTrajectory& front_end) const override;
+  /// As refine(front_end), but `should_stop` is asked before every QP solve that follows a
+  /// colliding iterate (an enlargement re-solve costs microseconds and is not interrupted); when it
+  /// returns true the refiner gives up with status kInterrupted and the input unchanged. The
+  /// planner uses it to keep its deadline.
+  RefineResult refine(const core::PiecewiseTrajectory& front_end, const std::function<bool()>& should_stop) const;
   std::string name() const override { return "Proposed"; }
 
   const ProposedRefinerOptions& options() const { return options_; }

@@ -18,6 +18,7 @@ enum class RefineStatus {
   kSolveFailed,     ///< a QP was not positive definite
   kLimitsNotMet,    ///< collision-free, but over the limits after the allowed time enlargements
   kNoImprovement,   ///< the method had nothing left to try (e.g. Base 1's last weight)
+  kInterrupted,     ///< the caller's stop condition fired between iterations (ProposedRefiner)
 };
 
 const char* toString(RefineStatus s);

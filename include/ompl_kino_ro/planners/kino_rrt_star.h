@@ -11,9 +11,12 @@
 // candidates within v_max·bound, a lower bound ρ·max(|Δp|/v_max, |Δv|/a_max) prunes them, at most
 // max_near_candidates get a steer call. Informed pruning: a node is kept only if
 // cost + J*(node -> goal) < the best goal cost; samples with J*(start -> x) + J*(x -> goal) >= best
-// are rejected before any near-set work. Anytime: runs until the termination condition, publishing
-// every improvement; then optionally refines (back-end, paper §III-E) and validates the result
-// independently (ompl/trajectory_validator.h) before calling it exact.
+// are rejected before any near-set work. Anytime: runs until the termination condition (or
+// max_iterations), publishing every improvement that passes the independent check
+// (evaluation/trajectory_validator.h, against the problem's limits): nothing unchecked is ever
+// exact in the ProblemDefinition. Then optionally refines (back-end, paper §III-E) within a small
+// time budget, and returns the refined trajectory if it passes the check too (docs/planner.md
+// § Exact solutions, § Budgets and determinism).
 //
 // The problem must come from adapters::KinoSetup (or equivalent: the triple-integrator state space,
 // a WorldValidityChecker). Goals: a GoalState or any GoalSampleableRegion (full goal states).
@@ -42,6 +45,9 @@
 namespace ompl_kino_ro::adapters {
 class TimeJerkObjective;
 }
+namespace ompl_kino_ro::evaluation {
+class TrajectoryValidator;
+}
 
 namespace ompl_kino_ro::planners {
 
@@ -61,18 +67,29 @@ class KinoRRTstar : public ::ompl::base::Planner {
     unsigned long steer_cost_calls = 0;  ///< J*-only steer calls
     unsigned long steer_calls = 0;       ///< full steer calls (coefficients, then limits and collision)
     unsigned long ro_calls = 0, ro_successes = 0;
-    unsigned long ro_skipped_budget = 0;  ///< RO candidates not tried because the RO time budget was spent
+    unsigned long ro_qp_solves = 0;       ///< QP solves inside the regional optimizer (deterministic RO budget)
+    unsigned long ro_skipped_budget = 0;  ///< RO candidates not tried because the RO budget was spent
     double ro_time_s = 0.0;               ///< wall time inside regionalConnect()
-    unsigned long improvements = 0;       ///< published solutions
+    unsigned long improvements = 0;       ///< solutions published (each passed the independent check)
     double guide_time_s = 0.0;            ///< included in the planning time
-    double first_solution_time_s = -1.0;  ///< from the start of solve(); -1 if none
+    /// When the tree first reached the goal (before its independent check), from the start of
+    /// solve(); -1 if never. The search time of the first solution.
+    double first_solution_time_s = -1.0;
     double first_solution_cost = 0.0;
-    double front_end_cost = 0.0;  ///< best tree solution at the end of the loop
+    /// When the first solution that passed the independent check was published (exact in the
+    /// ProblemDefinition), from the start of solve(); -1 if none. The headline time.
+    double first_exact_solution_time_s = -1.0;
+    double front_end_cost = 0.0;  ///< best checked tree solution at the end of the loop
     double refine_time_s = 0.0;   ///< included in the planning time
     bool refined = false;         ///< the returned trajectory is the refiner's
-    double validation_time_s = 0.0;
-    bool validated = false;  ///< the returned exact solution passed the independent check
-    std::string validation_message;
+    std::string refine_status;    ///< optimization::toString(RefineStatus) of the refiner's run, "" if none
+    unsigned long checks = 0;     ///< independent checks run (tree improvements and the refined trajectory)
+    unsigned long checks_failed = 0;  ///< of those, rejected (a planner bug if a tree solution)
+    double validation_time_s = 0.0;   ///< total time of the independent checks
+    bool validated = false;           ///< the returned exact solution passed the independent check
+    std::string validation_message;   ///< the last failed check's reason, "" if none failed
+    bool stopped_by_iterations = false;  ///< the search ended at max_iterations
+    double finish_time_s = 0.0;          ///< from the end of the search to the return of solve() (refine, check)
     double solve_time_s = 0.0;
     double steerCallsPerSample() const {
       return iterations ? static_cast<double>(steer_cost_calls + steer_calls) / static_cast<double>(iterations) : 0.0;
@@ -153,6 +170,20 @@ class KinoRRTstar : public ::ompl::base::Planner {
   void setMaxTreeSize(int n) { set("max_tree_size", n); }
   int getMaxTreeSize() const { return options_.max_tree_size; }
 
+  void setDeterministic(bool on) { set("deterministic", on); }
+  bool getDeterministic() const { return options_.budget.deterministic; }
+  void setMaxIterations(unsigned long n) { set("max_iterations", n); }
+  unsigned long getMaxIterations() const { return options_.budget.max_iterations; }
+  void setRefineTimeBudget(double s) { set("refine_time_budget", s); }
+  double getRefineTimeBudget() const { return options_.budget.refine_time_s; }
+
+  /// The limits the problem promises (its WorldValidityChecker's, i.e. KinoSetup's SetupOptions),
+  /// against which every exact solution is checked; valid after setup().
+  const dynamics::DynamicLimits& problemLimits() const { return problem_limits_; }
+  /// The limits the search plans with: the problem's, tightened by v_max/a_max/j_max where those
+  /// are set and smaller (a larger value is clamped to the problem's, with a warning).
+  const dynamics::DynamicLimits& planningLimits() const { return limits_; }
+
   const Statistics& statistics() const { return stats_; }
   /// The best front-end (tree) trajectory of the last solve; empty if none.
   const core::PiecewiseTrajectory& frontEndTrajectory() const { return front_end_; }
@@ -195,10 +226,21 @@ class KinoRRTstar : public ::ompl::base::Planner {
   TreeNode* bestGoal() const;
   void publishIfImproved();
   void attachGoal(GoalTarget& g, TreeNode* parent, Edge edge);
-  bool validateAndPublish(const core::PiecewiseTrajectory& t, const TreeNode* goal);
+  /// The independent check (evaluation::TrajectoryValidator, the problem's limits, start and goal
+  /// states); counts and times it.
+  bool passesCheck(const core::PiecewiseTrajectory& t, const dynamics::KinoState& start,
+                   const dynamics::KinoState& goal);
   void publish(const core::PiecewiseTrajectory& t, double cost, bool approximate, double difference);
+  void reportIntermediate(const TreeNode* goal);
   ::ompl::base::PlannerStatus finish();
+  /// The refiner on the checked front-end, within the refine budget; publishes its result if it
+  /// passes the check.
+  void refineFrontEnd();
   double elapsed() const;
+  /// Spent and total work of the RO budget: seconds, or in deterministic mode QP solves.
+  double roWorkSpent() const;
+  double totalWork() const;
+  bool searchBudgetLeft(const ::ompl::base::PlannerTerminationCondition& ptc);
 
   /// Sets one option through the parameter table (range check), then marks what it invalidates.
   template <class T>
@@ -214,8 +256,10 @@ class KinoRRTstar : public ::ompl::base::Planner {
   // Resolved at setup().
   const ::ompl::control::SpaceInformation* siC_;
   std::shared_ptr<const collision::World> world_;
-  dynamics::DynamicLimits limits_;       // as configured (validity checker or parameters)
-  dynamics::DynamicLimits edge_limits_;  // with the safety margin
+  dynamics::DynamicLimits problem_limits_;  // the WorldValidityChecker's: what "exact" promises
+  dynamics::DynamicLimits limits_;          // planning limits: the problem's, tightened by the parameters
+  dynamics::DynamicLimits edge_limits_;     // with the safety margin
+  std::unique_ptr<evaluation::TrajectoryValidator> validator_;
   double rho_ = dynamics::kDefaultRho;
   std::shared_ptr<adapters::TimeJerkObjective> objective_;
 
@@ -231,7 +275,10 @@ class KinoRRTstar : public ::ompl::base::Planner {
   std::vector<Eigen::Vector3d> guide_path_;
   TreeNode* closest_ = nullptr;
   double closest_distance_ = std::numeric_limits<double>::infinity();
-  double published_cost_ = std::numeric_limits<double>::infinity();
+  double published_cost_ = std::numeric_limits<double>::infinity();  // last tree cost checked
+  double checked_cost_ = std::numeric_limits<double>::infinity();    // best tree solution that passed
+  core::PiecewiseTrajectory checked_;
+  dynamics::KinoState checked_start_, checked_goal_;  // the end states checked_ was checked against
   core::PiecewiseTrajectory front_end_, solution_;
   Clock::time_point solve_start_;
   Statistics stats_;

@@ -14,7 +14,10 @@ struct GuideOptions {
   double heuristic_weight = 2.0;  ///< weighted A* (>= 1; 1 = optimal on the grid)
   double min_clearance_m =
       0.0;  ///< a cell is passable if its centre has at least this clearance (m, robot radius excluded)
-  double max_time_s = 0.25;  ///< give up after this (the planner then samples without a guide)
+  double max_time_s = 0.25;  ///< give up after this (the planner then samples without a guide); not in deterministic mode
+  /// Node expansions at most, both passes together: the count-based equivalent of max_time_s
+  /// (~3 µs an expansion in the cave, so ~0.3 s), the only limit in deterministic mode.
+  int max_expansions = 100000;
 };
 
 /// The guide-biased state sampler.
@@ -38,6 +41,23 @@ struct RegionalEdgeOptions {
   int max_attempts = 1;                              ///< optimizer calls per sample in ChooseParent
   bool junction_nodes = true;                        ///< a successful j-piece edge enters the tree as j nodes
   double time_fraction = 0.25;  ///< RO time budget: share of the elapsed solve time (1 = no budget)
+  /// Deterministic mode's RO budget counts work instead of time: RO work = the optimizer's QP
+  /// solves, search work = samples × this (a sample costs about as much as this many RO QP solves,
+  /// measured by eval_planners_budgets), and RO may take time_fraction of the total.
+  double qp_solves_per_sample = 1.0;
+};
+
+/// Budgets: how the search ends and what may read a clock. Every budget that reads a clock (the RO
+/// time budget, the local A*'s 1 ms, the guide's 0.25 s, the refiner's deadline) has a count-based
+/// equivalent that deterministic mode uses instead.
+struct BudgetOptions {
+  /// Count-based budgets only: with a seed and a termination that does not read a clock
+  /// (max_iterations), the trajectory is bit-identical across runs and processes.
+  bool deterministic = false;
+  unsigned long max_iterations = 0;  ///< end the search after this many samples (0 = no limit)
+  /// Wall time (s) the refiner may take after the termination condition (not in deterministic
+  /// mode, where its QP solve cap alone bounds it); when it runs out the front-end is returned.
+  double refine_time_s = 0.004;
 };
 
 struct KinoRRTstarOptions {
@@ -55,6 +75,7 @@ struct KinoRRTstarOptions {
   GuideOptions guide_path;
   GuideSamplerOptions sampler;
   int max_tree_size = 200000;  ///< node cap (memory bound)
+  BudgetOptions budget;
 
   /// Throws std::invalid_argument naming the first option outside its range (the parameter table).
   void validate() const;
