@@ -11,6 +11,7 @@
 #include "ompl_kino_ro/evaluation/trajectory_metrics.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/scenes/scene_io.h"
+#include "plan_controls.h"
 #include "result_json.h"
 
 namespace ompl_kino_ro::cli {
@@ -40,15 +41,16 @@ double marginArg(const Args& a) {
 namespace {
 
 int runPlan(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "planner", "no-ro", "refine", "start", "goal", "time", "margin", "out", "verbose"});
+  a.rejectUnknown({"scene", "seed", "planner", "no-ro", "refine", "start", "goal", "time", "iterations", "param",
+                   "margin", "out", "verbose"});
   const std::string out = a.require("out");
   const long seed = a.getInt("seed", 1);
   if (seed < 0) throw UsageError("--seed must be >= 0");
   const std::string planner_name = a.get("planner", "krrtstar");
   if (planner_name != "krrtstar")
     throw UsageError("--planner: only krrtstar is available (got '" + planner_name + "')");
-  const double time_s = a.getDouble("time", 1.0);
-  if (!(time_s > 0 && time_s <= 3600)) throw UsageError("--time must be in (0, 3600] seconds");
+  const PlanBudget budget = planBudgetArgs(a);
+  const auto params = paramArgs(a);
   const double margin = marginArg(a);
   const bool ro = !a.has("no-ro"), refine = a.has("refine");
   if (!a.has("verbose")) ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
@@ -72,7 +74,8 @@ int runPlan(const Args& a) {
                  {"scene", scene.name},
                  {"regional_optimization", ro},
                  {"refine", refine},
-                 {"time_budget_s", time_s},
+                 {"time_budget_s", budget.iterations > 0 ? json() : json(budget.time_s)},
+                 {"iteration_budget", budget.iterations > 0 ? json(budget.iterations) : json()},
                  {"limits", limitsToJson(ss->limits())},
                  {"rho", ss->rho()},
                  {"safety_margin_m", margin},
@@ -91,8 +94,10 @@ int runPlan(const Args& a) {
   planner->setRegionalOptimization(ro);
   planner->setRefine(refine);
   planner->setSeed(static_cast<unsigned long>(seed) + 1);  // 0 would mean "from OMPL's RNG"
+  configurePlanner(*planner, budget, params);
+  result["deterministic"] = planner->getDeterministic();
   ss->setPlanner(planner);
-  const ob::PlannerStatus status = ss->solve(time_s);
+  const ob::PlannerStatus status = ss->solve(terminationCondition(budget));
   const auto& st = planner->statistics();
 
   switch (ob::PlannerStatus::StatusType(status)) {
@@ -112,8 +117,13 @@ int runPlan(const Args& a) {
       result["status"] = "failed";
       break;
   }
+  const auto timeOrNull = [](double t_s) { return t_s >= 0 ? json(t_s) : json(); };
   json metrics = {{"planning_time_s", st.solve_time_s},
-                  {"first_solution_time_s", st.first_solution_time_s >= 0 ? json(st.first_solution_time_s) : json()},
+                  {"first_solution_time_s", timeOrNull(st.first_solution_time_s)},
+                  {"first_exact_solution_time_s", timeOrNull(st.first_exact_solution_time_s)},
+                  {"finish_time_s", st.finish_time_s},
+                  {"independent_checks", st.checks},
+                  {"validation_time_s", st.validation_time_s},
                   {"ro_calls", st.ro_calls},
                   {"ro_successes", st.ro_successes},
                   {"iterations", st.iterations},

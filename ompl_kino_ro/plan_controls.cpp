@@ -1,3 +1,4 @@
+// `plan`'s budget and planner parameters (plan_controls.h).
 #include "plan_controls.h"
 
 #include <stdexcept>
@@ -51,10 +52,8 @@ void configurePlanner(planners::KinoRRTstar& planner, const PlanBudget& budget,
     try {
       planner.setParameter(name, value);
     } catch (const std::invalid_argument& e) {
-      // An unknown name's message lists the valid ones already; a bad value's names its range.
-      const auto& table = planners::kinoRRTstarParameters();
-      throw UsageError(std::string("--param: ") + e.what() +
-                       (table.find(name) ? " (parameters: " + table.summary() + ")" : std::string()));
+      // An unknown name's message lists the valid names, a bad value's names the range.
+      throw UsageError(std::string("--param: ") + e.what());
     }
   }
 }

@@ -110,9 +110,10 @@ void KinoRRTstar::setup() {
   const auto tighten = [this](const char* name, double requested, double& limit) {
     if (!(requested > 0.0)) return;  // 0: the problem's
     if (requested > limit) {
-      OMPL_WARN("%s: %s = %g is above the problem's limit %g; planning with the problem's (a planner limit may "
-                "only tighten the problem's)",
-                getName().c_str(), name, requested, limit);
+      OMPL_WARN(
+          "%s: %s = %g is above the problem's limit %g; planning with the problem's (a planner limit may "
+          "only tighten the problem's)",
+          getName().c_str(), name, requested, limit);
       return;
     }
     limit = requested;
@@ -141,6 +142,16 @@ void KinoRRTstar::resolveProblemSettings() {
   objective_ = ours && ours->rho() == rho_ ? ours : std::make_shared<adapters::TimeJerkObjective>(si_, rho_);
 }
 
+void KinoRRTstar::seedRng() {
+  if (options_.seed != 0) {
+    rng_.seed(options_.seed);
+  } else {
+    ::ompl::RNG r;  // seeded from OMPL's global seed sequence
+    rng_.seed(static_cast<std::uint64_t>(r.uniformInt(1, std::numeric_limits<int>::max())));
+  }
+  rng_seeded_ = true;
+}
+
 void KinoRRTstar::freeMemory() {
   for (TreeNode& n : tree_->nodes())
     if (n.state) si_->freeState(n.state);
@@ -165,13 +176,7 @@ void KinoRRTstar::clear() {
   stats_ = Statistics{};
   initialized_ = false;
   if (connector_) connector_->resetCounters();
-  if (options_.seed != 0) {
-    rng_.seed(options_.seed);
-  } else {
-    ::ompl::RNG r;  // seeded from OMPL's global seed sequence
-    rng_.seed(static_cast<std::uint64_t>(r.uniformInt(1, std::numeric_limits<int>::max())));
-  }
-  rng_seeded_ = true;
+  seedRng();
   best_cost_ = std::numeric_limits<double>::infinity();
   iterations_ = 0;
   tree_size_ = 0;

@@ -68,6 +68,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
 
 bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::PlannerStatus& status) {
   if (initialized_) return true;
+  if (!rng_seeded_) seedRng();  // a seed set after the last clear()
   resolveProblemSettings();
   connector_->resetCounters();
   stats_ = Statistics{};

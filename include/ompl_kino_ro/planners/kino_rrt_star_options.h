@@ -14,7 +14,8 @@ struct GuideOptions {
   double heuristic_weight = 2.0;  ///< weighted A* (>= 1; 1 = optimal on the grid)
   double min_clearance_m =
       0.0;  ///< a cell is passable if its centre has at least this clearance (m, robot radius excluded)
-  double max_time_s = 0.25;  ///< give up after this (the planner then samples without a guide); not in deterministic mode
+  double max_time_s =
+      0.25;  ///< give up after this (the planner then samples without a guide); not in deterministic mode
   /// Node expansions at most, both passes together: the count-based equivalent of max_time_s
   /// (~3 µs an expansion in the cave, so ~0.3 s), the only limit in deterministic mode.
   int max_expansions = 100000;
