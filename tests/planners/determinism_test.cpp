@@ -3,7 +3,7 @@
 // bit-identical across planner objects and across solve/clear cycles of one object, RO on and off,
 // refined or not; clear() resets the statistics. The cross-process half is in
 // tests/integration/cli_determinism_test.cpp; the 1,000-cycle memory study in
-// benchmarks/eval/eval_planner_repeated_use.cpp.
+// benchmarks/eval/planners_repeated_use.cpp.
 #include <gtest/gtest.h>
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -88,7 +88,7 @@ TEST_P(Deterministic, SolveClearCyclesOnOnePlannerRepeatTheFirstSolve) {
   auto p = deterministicPlanner(*ss, GetParam(), 7);
   const Outcome first = solveOnce(*ss, *p);
   ASSERT_EQ(first.status, ob::PlannerStatus::EXACT_SOLUTION);
-  constexpr int kCycles = 3;  // 1,000 cycles and the memory growth: eval_planner_repeated_use
+  constexpr int kCycles = 3;  // 1,000 cycles and the memory growth: eval_planners_repeated_use
   for (int k = 0; k < kCycles; ++k) {
     ss->clear();
     const auto& st = p->statistics();
