@@ -21,9 +21,21 @@ std::string sceneJson(const std::string& obstacles,
          R"(, "start": [2, 5, 2], "goal": [18, 5, 2], "obstacles": [)" + obstacles + "]}";
 }
 
+// An ASCII PCD whose points fill a 2 m cube at 0.1 m: every voxel occupied.
+std::string fullPcd() {
+  std::string points;
+  int n = 0;
+  for (int x = 0; x < 20; ++x)
+    for (int y = 0; y < 20; ++y)
+      for (int z = 0; z < 20; ++z, ++n)
+        points += std::to_string(0.1 * x) + " " + std::to_string(0.1 * y) + " " + std::to_string(0.1 * z) + "\n";
+  return "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + std::to_string(n) +
+         "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(n) + "\nDATA ascii\n" + points;
+}
+
 struct Case {
   const char* name;
-  std::string scene;  ///< scene file contents ("" = the built-in forest)
+  std::string scene;  ///< scene file contents (JSON, or PCD if the name ends in "_pcd")
   const char* args;   ///< besides --scene, --iterations and --out
   int exit_status;
   const char* status;   ///< result.json status ("" = no result.json expected)
@@ -52,6 +64,7 @@ std::vector<Case> cases() {
       {"zero_size_bounds", sceneJson("", R"({"min": [0, 0, 0], "max": [0, 0, 0]})"), "", 2, "", "bounds"},
       {"flat_bounds", sceneJson("", R"({"min": [0, 0, 2], "max": [20, 10, 2]})"), "", 2, "", "bounds"},
       {"no_free_space", sceneJson(box + R"("size": [30, 30, 30]})"), "", 2, "invalid_start", "in collision"},
+      {"no_free_space_pcd", fullPcd(), "--start 0.5,0.5,0.5 --goal 1.5,1.5,1.5", 2, "invalid_start", "in collision"},
       {"sealed_wall", sceneJson(box + R"("size": [0.5, 12, 6]})"), "", 0, "approximate", ""},
       {"rho_negative", sceneJson(""), "--param rho=-1", 2, "", "rho = -1 is outside its range"},
       {"v_max_zero_is_the_problems", sceneJson(""), "--param v_max=0", 0, "exact", ""},
@@ -75,7 +88,9 @@ class CliBadProblem : public ::testing::TestWithParam<Case> {};
 TEST_P(CliBadProblem, ClearOutcome) {
   const Case c = GetParam();
   const auto dir = okr_test::tempDir(std::string("bad_") + c.name);
-  const auto scene = dir / "scene.json";
+  const std::string name = c.name;
+  const bool pcd = name.size() > 4 && name.compare(name.size() - 4, 4, "_pcd") == 0;
+  const auto scene = dir / (pcd ? "map.pcd" : "scene.json");
   std::ofstream(scene) << c.scene;
   // A budget option given by the case replaces the default iteration budget.
   const std::string args = c.args;

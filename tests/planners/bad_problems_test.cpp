@@ -94,11 +94,11 @@ TEST(BadProblems, StartOrGoalOverALimit) {
   fast.v = {8, 0, 0};  // v_max 7 m/s
   std::string why;
   EXPECT_EQ(planStates(fast, at(18, 5, 2), &why), ob::PlannerStatus::INVALID_START);
-  EXPECT_FALSE(why.empty());
+  EXPECT_NE(why.find("speed exceeds v_max"), std::string::npos) << why;
   dynamics::KinoState hard = at(18, 5, 2);
   hard.a = {0, 0, 6};  // a_max 5 m/s²
   EXPECT_EQ(planStates(at(2, 5, 2), hard, &why), ob::PlannerStatus::INVALID_GOAL);
-  EXPECT_FALSE(why.empty());
+  EXPECT_NE(why.find("acceleration exceeds a_max"), std::string::npos) << why;
 }
 
 TEST(BadProblems, NonFiniteStartOrGoal) {
@@ -107,7 +107,7 @@ TEST(BadProblems, NonFiniteStartOrGoal) {
     x.p.x() = bad;
     std::string why;
     EXPECT_EQ(planStates(x, at(18, 5, 2), &why), ob::PlannerStatus::INVALID_START) << bad;
-    EXPECT_FALSE(why.empty());
+    EXPECT_NE(why.find("non-finite"), std::string::npos) << why;
     dynamics::KinoState g = at(18, 5, 2);
     g.v.y() = bad;
     EXPECT_EQ(planStates(at(2, 5, 2), g, &why), ob::PlannerStatus::INVALID_GOAL) << bad;
