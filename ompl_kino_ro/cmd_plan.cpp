@@ -133,6 +133,7 @@ int runPlan(const Args& a) {
   if (refine) {
     metrics["refine_time_s"] = st.refine_time_s;
     metrics["refined"] = st.refined;
+    metrics["refine_status"] = st.refine_status;
   }
   if (auto path = ss->trajectoryPath()) {
     const evaluation::TrajectoryMetrics m = evaluation::computeMetrics(path->trajectory(), ss->rho(), world);
