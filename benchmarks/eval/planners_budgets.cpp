@@ -4,7 +4,8 @@
 // from the creation of the condition to the return. Prints the overrun (wall - budget) as median,
 // 99th percentile and worst, and the worst finish time (after the search loop: refine + last
 // check). The promise (docs/planner.md § Budgets and determinism): overrun <= 10 ms. Also the
-// deterministic mode's sample cost in RO QP solves (ro_qp_solves_per_sample). A program, not a
+// deterministic mode's sample cost in RO QP solves (ro_qp_solves_per_sample; measure it without
+// --refine). A program, not a
 // unit test: timing depends on the machine and its load.
 //
 //   eval_planners_budgets [--runs 200] [--time 0.2] [--scenes forest,cave,corridor,walls]
@@ -112,7 +113,10 @@ int main(int argc, char** argv) try {
     if (s.ro_qp_solves > 0 && s.iterations > 0) {
       // QP solves per sample spent in RO, against the share of time RO took: the sample's cost
       // in QP solves is (search time per sample) / (RO time per QP solve).
-      const double search_s = std::max(1e-9, s.solve_time_s - s.ro_time_s - s.guide_time_s - s.finish_time_s);
+      // Search time: without RO, the guide, the independent checks and the finish (run without
+      // --refine, the checks all fall inside the loop).
+      const double search_s =
+          std::max(1e-9, s.solve_time_s - s.ro_time_s - s.guide_time_s - s.finish_time_s - s.validation_time_s);
       qp_per_sample_sum +=
           (search_s / static_cast<double>(s.iterations)) / (s.ro_time_s / static_cast<double>(s.ro_qp_solves));
       ++ro_samples;
