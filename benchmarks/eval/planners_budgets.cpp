@@ -5,8 +5,7 @@
 // 99th percentile and worst, and the worst finish time (after the search loop: refine + last
 // check). The promise (docs/planner.md § Budgets and determinism): overrun <= 10 ms. Also the
 // deterministic mode's sample cost in RO QP solves (ro_qp_solves_per_sample; measure it without
-// --refine). A program, not a
-// unit test: timing depends on the machine and its load.
+// --refine). A program, not a unit test: timing depends on the machine and its load.
 //
 //   eval_planners_budgets [--runs 200] [--time 0.2] [--scenes forest,cave,corridor,walls]
 //                         [--no-ro] [--refine] [--first-seed 1]
