@@ -78,7 +78,7 @@ TEST_P(Deterministic, SameSeedGivesTheSameTrajectoryBitForBit) {
   const Outcome a = planFresh(scene, GetParam(), 5), b = planFresh(scene, GetParam(), 5);
   ASSERT_EQ(a.status, ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_EQ(a.iterations, kIterations);
-  EXPECT_EQ(b.status, a.status);
+  EXPECT_EQ(ob::PlannerStatus::StatusType(b.status), ob::PlannerStatus::StatusType(a.status));
   EXPECT_TRUE(bitIdentical(a.trajectory, b.trajectory));
 }
 
@@ -99,7 +99,7 @@ TEST_P(Deterministic, SolveClearCyclesOnOnePlannerRepeatTheFirstSolve) {
     EXPECT_LT(st.first_solution_time_s, 0.0);
     EXPECT_TRUE(p->solutionTrajectory().empty());
     const Outcome again = solveOnce(*ss, *p);
-    EXPECT_EQ(again.status, first.status);
+    EXPECT_EQ(ob::PlannerStatus::StatusType(again.status), ob::PlannerStatus::StatusType(first.status));
     EXPECT_TRUE(bitIdentical(again.trajectory, first.trajectory)) << "cycle " << k;
   }
 }
