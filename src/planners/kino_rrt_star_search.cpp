@@ -25,6 +25,10 @@ namespace ob = ::ompl::base;
 namespace {
 // Goal states drawn from a sampleable goal region at initialization (a GoalState gives one).
 constexpr unsigned kMaxGoalSamples = 8;
+// OMPL's nextGoal(ptc) waits for a valid goal sample (10 ms sleeps) until ptc fires; an invalid
+// GoalState never gives one. With a count-based budget (max_iterations, a condition that may
+// never fire) the wait ends after this many polls of the condition (~0.3 s).
+constexpr unsigned long kMaxGoalPolls = 64;
 }  // namespace
 
 ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -90,8 +94,12 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
     status = ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     return false;
   }
+  unsigned long goal_polls = 0;
+  const bool count_based = options_.budget.deterministic || options_.budget.max_iterations > 0;
+  const ob::PlannerTerminationCondition goal_wait(
+      [&] { return ptc() || (count_based && ++goal_polls > kMaxGoalPolls); });
   while (goals_.size() < kMaxGoalSamples && pis_.haveMoreGoalStates()) {
-    const ob::State* g = goals_.empty() ? pis_.nextGoal(ptc) : pis_.nextGoal();
+    const ob::State* g = goals_.empty() ? pis_.nextGoal(goal_wait) : pis_.nextGoal();
     if (!g) break;
     goals_.push_back({adapters::toKinoState(g), nullptr});
   }

@@ -136,7 +136,9 @@ TEST(BadProblems, PlannerParametersOutsideTheirRangeAreRejected) {
   EXPECT_THROW(p.setVMax(-1.0), std::invalid_argument);
   EXPECT_THROW(p.setAMax(kInf), std::invalid_argument);
   EXPECT_THROW(p.setJMax(kNaN), std::invalid_argument);
-  EXPECT_FALSE(p.params().setParam("v_max", "nan"));  // OMPL's interface: false, message logged
+  EXPECT_THROW(p.setParameter("v_max", "nan"), std::invalid_argument);
+  EXPECT_FALSE(p.params().setParam("v_max", "-1"));  // OMPL's interface: false, message logged
+  EXPECT_EQ(p.getVMax(), 0.0);                       // unchanged
 }
 
 TEST(BadProblems, NegativeOrNonFiniteRadiusAndBadBoundsAreRejectedByTheWorld) {

@@ -6,6 +6,7 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <cstdio>
+#include <set>
 
 #include "../oracle/from_library.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
@@ -63,9 +64,10 @@ TEST(ExactPromise, EveryExactPathInTheProblemDefinitionSolvesTheProblem) {
   const auto pdef = ss->getProblemDefinition();
   int reports = 0, exact_seen = 0, exact_rejected = 0;
   std::string why;
+  std::set<const ob::Path*> judged;  // each solution is judged once, when first seen
   const auto judgeAll = [&] {
     for (const ob::PlannerSolution& sol : pdef->getSolutions()) {
-      if (sol.approximate_) continue;
+      if (sol.approximate_ || !judged.insert(sol.path_.get()).second) continue;
       ++exact_seen;
       const auto path = std::dynamic_pointer_cast<adapters::TrajectoryPath>(sol.path_);
       const oracle::Report r = judge(file, *ss, path->trajectory(), options.limits);
@@ -82,7 +84,7 @@ TEST(ExactPromise, EveryExactPathInTheProblemDefinitionSolvesTheProblem) {
   ASSERT_EQ(ss->solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
   judgeAll();
   EXPECT_GT(reports, 0);
-  EXPECT_GT(exact_seen, reports);  // each report sees at least the one just published
+  EXPECT_GE(exact_seen, reports);  // each report sees the one just published
   EXPECT_EQ(exact_rejected, 0) << why;
   EXPECT_EQ(p->statistics().checks_failed, 0u) << p->statistics().validation_message;
   EXPECT_EQ(p->statistics().improvements, static_cast<unsigned long>(reports));
