@@ -3,7 +3,9 @@
 // SimpleSetup::solve() end to end (setup, guide, search, refinement, every independent check),
 // from the creation of the condition to the return. Prints the overrun (wall - budget) as median,
 // 99th percentile and worst, and the worst finish time (after the search loop: refine + last
-// check). The promise (docs/planner.md § Budgets and determinism): overrun <= 10 ms. Also the
+// check), and the process CPU time spent after the condition first answered true (the overrun
+// without the machine's load: on a loaded machine the wall overrun also holds the time the
+// process waited for a core). The promise (docs/planner.md § Budgets and determinism): overrun <= 10 ms. Also the
 // deterministic mode's sample cost in RO QP solves (ro_qp_solves_per_sample; measure it without
 // --refine). A program, not a unit test: timing depends on the machine and its load.
 //
@@ -16,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <sstream>
 #include <string>
@@ -78,6 +81,12 @@ Args parse(int argc, char** argv) {
   return a;
 }
 
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
@@ -88,7 +97,7 @@ double quantile(std::vector<double> v, double q) {
 int main(int argc, char** argv) try {
   const Args args = parse(argc, argv);
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  std::vector<double> overrun, finish;
+  std::vector<double> overrun, finish, cpu_overrun;
   double worst = -1.0, qp_per_sample_sum = 0.0;
   int worst_run = -1, exact = 0, ro_samples = 0;
   std::string worst_scene;
@@ -102,9 +111,19 @@ int main(int argc, char** argv) try {
     p->setRefine(args.refine);
     ss->setPlanner(p);
     const auto t0 = std::chrono::steady_clock::now();
-    const ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(args.time_s);
+    const ob::PlannerTerminationCondition timed = ob::timedPlannerTerminationCondition(args.time_s);
+    // The same condition, noting the process CPU time when it first answers true: the CPU time
+    // spent after that is the work the planner did past its deadline, whatever the machine's load.
+    double cpu_at_fire = -1.0;
+    const ob::PlannerTerminationCondition ptc([&] {
+      const bool fired = timed();
+      if (fired && cpu_at_fire < 0) cpu_at_fire = processCpuSeconds();
+      return fired;
+    });
     const ob::PlannerStatus st = ss->solve(ptc);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu_after = cpu_at_fire < 0 ? 0.0 : processCpuSeconds() - cpu_at_fire;
+    cpu_overrun.push_back(cpu_after);
     const auto& s = p->statistics();
     exact += st == ob::PlannerStatus::EXACT_SOLUTION;
     overrun.push_back(wall - args.time_s);
@@ -132,6 +151,9 @@ int main(int argc, char** argv) try {
   std::printf("\n  exact: %d / %d\n", exact, args.runs);
   std::printf("  overrun of solve() over the budget (ms): median %.2f, p99 %.2f, worst %.2f (run %d, %s)\n",
               1e3 * quantile(overrun, 0.5), 1e3 * quantile(overrun, 0.99), 1e3 * worst, worst_run, worst_scene.c_str());
+  std::printf("  CPU time after the condition fired (ms): median %.2f, p99 %.2f, worst %.2f\n",
+              1e3 * quantile(cpu_overrun, 0.5), 1e3 * quantile(cpu_overrun, 0.99),
+              1e3 * *std::max_element(cpu_overrun.begin(), cpu_overrun.end()));
   std::printf("  finish time after the search loop (ms): median %.2f, worst %.2f\n", 1e3 * quantile(finish, 0.5),
               1e3 * *std::max_element(finish.begin(), finish.end()));
   if (ro_samples > 0)

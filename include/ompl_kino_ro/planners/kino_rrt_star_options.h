@@ -43,9 +43,9 @@ struct RegionalEdgeOptions {
   bool junction_nodes = true;                        ///< a successful j-piece edge enters the tree as j nodes
   double time_fraction = 0.25;  ///< RO time budget: share of the elapsed solve time (1 = no budget)
   /// Deterministic mode's RO budget counts work instead of time: RO work = the optimizer's QP
-  /// solves, search work = samples × this (a sample costs about as much as this many RO QP solves,
-  /// measured by eval_planners_budgets), and RO may take time_fraction of the total.
-  double qp_solves_per_sample = 1.0;
+  /// solves, search work = samples × this, and RO may take time_fraction of the total. A sample
+  /// costs about as much time as 2-3 RO QP solves (eval_planners_budgets, docs/planner.md § Measured).
+  double qp_solves_per_sample = 3.0;
 };
 
 /// Budgets: how the search ends and what may read a clock. Every budget that reads a clock (the RO
