@@ -14,6 +14,7 @@
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/scenes/scene_io.h"
+#include "plan_controls.h"
 #include "result_json.h"
 
 namespace ompl_kino_ro::cli {
@@ -82,8 +83,10 @@ int runPlan(const Args& a) {
   if (planner_name != "krrtstar" && planner_name != "kastar")
     throw UsageError("--planner: krrtstar or kastar (got '" + planner_name + "')");
   const bool kastar = planner_name == "kastar";
-  const double time_s = a.getDouble("time", 1.0);
-  if (!(time_s > 0 && time_s <= 3600)) throw UsageError("--time must be in (0, 3600] seconds");
+  const PlanBudget budget = planBudgetArgs(a);
+  const double time_s = budget.time_s;
+  if (kastar && budget.iterations > 0) throw UsageError("--iterations is available with --planner krrtstar only");
+  const auto params = paramArgs(a);
   const Margin margin_arg = marginArg(a);
   const double margin = margin_arg.hard_m;
   const bool ro = !kastar && !a.has("no-ro"), refine = a.has("refine");
@@ -112,7 +115,8 @@ int runPlan(const Args& a) {
                  {"scene", scene.name},
                  {"regional_optimization", ro},
                  {"refine", refine},
-                 {"time_budget_s", time_s},
+                 {"time_budget_s", budget.iterations > 0 ? json() : json(budget.time_s)},
+                 {"iteration_budget", budget.iterations > 0 ? json(budget.iterations) : json()},
                  {"limits", limitsToJson(ss->limits())},
                  {"rho", ss->rho()},
                  {"safety_margin_m", margin},
@@ -160,12 +164,19 @@ int runPlan(const Args& a) {
   applyAssignments(assignments, "set",
                    [&](const std::string& n, const std::string& v) { planner->setParameter(n, v); });
   result["parameters"] = parametersToJson(planners::kinoRRTstarParameters(), planner->options());
+  configurePlanner(*planner, budget, params);
+  result["deterministic"] = planner->getDeterministic();
   ss->setPlanner(planner);
-  const ob::PlannerStatus status = ss->solve(time_s);
+  const ob::PlannerStatus status = ss->solve(terminationCondition(budget));
   const auto& st = planner->statistics();
 
+  const auto timeOrNull = [](double t_s) { return t_s >= 0 ? json(t_s) : json(); };
   json metrics = {{"planning_time_s", st.solve_time_s},
-                  {"first_solution_time_s", st.first_solution_time_s >= 0 ? json(st.first_solution_time_s) : json()},
+                  {"first_solution_time_s", timeOrNull(st.first_solution_time_s)},
+                  {"first_exact_solution_time_s", timeOrNull(st.first_exact_solution_time_s)},
+                  {"finish_time_s", st.finish_time_s},
+                  {"independent_checks", st.checks},
+                  {"validation_time_s", st.validation_time_s},
                   {"ro_calls", st.ro_calls},
                   {"ro_successes", st.ro_successes},
                   {"iterations", st.iterations},
@@ -175,6 +186,7 @@ int runPlan(const Args& a) {
   if (refine) {
     metrics["refine_time_s"] = st.refine_time_s;
     metrics["refined"] = st.refined;
+    metrics["refine_status"] = st.refine_status;
   }
   if (st.clearance.attempted) result["clearance_step"] = clearanceReportToJson(st.clearance, ss->rho());
   if (st.refined && ss->trajectoryPath())
@@ -195,7 +207,9 @@ const Registrar kRegistrar{
       {"refine", "", "post-process the solution with the back-end refiner"},
       {"start", "x,y,z", "start position at rest, m (default: the scene's start)"},
       {"goal", "x,y,z", "goal position at rest, m (default: the scene's goal)"},
-      {"time", "SECONDS", "planning time budget, in (0, 3600] s (default 1)"},
+      {"time", "SECONDS", "planning time budget, in (0, 3600] s (default 1; not with --iterations)"},
+      {"iterations", "N", "deterministic mode: stop after N samples (krrtstar; bit-identical for a seed)"},
+      {"param", "NAME=VALUE", "set one planner parameter (repeatable; ompl_kino_ro params --planner NAME)"},
       marginOption("safety margin: plan with the robot radius inflated by M; auto (with --refine): the refiner "
                    "keeps up to 0.15 m wherever the free space allows"),
       {"set", "name=value,...", "planner parameters by their OMPL names (ompl_kino_ro params --planner NAME)"},

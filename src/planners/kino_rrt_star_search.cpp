@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
@@ -24,6 +25,10 @@ namespace ob = ::ompl::base;
 namespace {
 // Goal states drawn from a sampleable goal region at initialization (a GoalState gives one).
 constexpr unsigned kMaxGoalSamples = 8;
+// OMPL's nextGoal(ptc) waits for a valid goal sample (10 ms sleeps) until ptc fires; an invalid
+// GoalState never gives one. With a count-based budget (max_iterations, a condition that may
+// never fire) the wait ends after this many polls of the condition (~0.3 s).
+constexpr unsigned long kMaxGoalPolls = 64;
 }  // namespace
 
 ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -32,7 +37,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
   ob::PlannerStatus status;
   if (!initialize(ptc, status)) return status;
 
-  while (!ptc && tree_->size() < static_cast<std::size_t>(options_.max_tree_size)) {
+  while (searchBudgetLeft(ptc)) {
     ++stats_.iterations;
     iterations_ = stats_.iterations;
     dynamics::KinoState x;
@@ -59,6 +64,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
   stats_.steer_calls = c.steer_calls;
   stats_.ro_calls = c.ro_calls;
   stats_.ro_successes = c.ro_successes;
+  stats_.ro_qp_solves = c.ro_qp_solves;
   ro_calls_ = c.ro_calls;
   ro_successes_ = c.ro_successes;
   return finish();
@@ -66,6 +72,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
 
 bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::PlannerStatus& status) {
   if (initialized_) return true;
+  if (!rng_seeded_) seedRng();  // a seed set after the last clear()
   resolveProblemSettings();
   connector_->resetCounters();
   stats_ = Statistics{};
@@ -87,8 +94,12 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
     status = ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     return false;
   }
+  unsigned long goal_polls = 0;
+  const bool count_based = options_.budget.deterministic || options_.budget.max_iterations > 0;
+  const ob::PlannerTerminationCondition goal_wait(
+      [&] { return ptc() || (count_based && ++goal_polls > kMaxGoalPolls); });
   while (goals_.size() < kMaxGoalSamples && pis_.haveMoreGoalStates()) {
-    const ob::State* g = goals_.empty() ? pis_.nextGoal(ptc) : pis_.nextGoal();
+    const ob::State* g = goals_.empty() ? pis_.nextGoal(goal_wait) : pis_.nextGoal();
     if (!g) break;
     goals_.push_back({adapters::toKinoState(g), nullptr});
   }
@@ -108,7 +119,9 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
   const Eigen::Vector3d start = roots_.front()->x.p, goal = goals_.front().x.p;
   guide_path_ = {start, goal};
   if (options_.guide && !bestGoal()) {
-    const GuideResult gr = findGuidePath(*world_, start, goal, options_.guide_path);
+    GuideOptions guide = options_.guide_path;
+    if (options_.budget.deterministic) guide.max_time_s = std::numeric_limits<double>::infinity();  // expansion cap
+    const GuideResult gr = findGuidePath(*world_, start, goal, guide, [&ptc] { return ptc(); });
     stats_.guide_time_s = gr.time_s;
     if (gr.found) guide_path_ = gr.waypoints;
     OMPL_INFORM("%s: guide %s, %zu waypoints, %u expansions, %.3f s", getName().c_str(),
@@ -259,8 +272,9 @@ bool KinoRRTstar::tryRegional(const core::PolySegment& colliding, Edge& out) {
   const EdgeCounters& c = connector_->counters();
   const double rate_scale =
       std::min(1.0, (static_cast<double>(c.ro_successes) + 1.0) / (0.1 * static_cast<double>(c.ro_calls) + 1.0));
+  // The spent and total work are seconds, or in deterministic mode QP solves (roWorkSpent()).
   if (options_.regional.time_fraction < 1.0 &&
-      stats_.ro_time_s > options_.regional.time_fraction * rate_scale * elapsed()) {
+      roWorkSpent() > options_.regional.time_fraction * rate_scale * totalWork()) {
     ++stats_.ro_skipped_budget;
     return false;
   }
