@@ -34,7 +34,7 @@ ob::PlannerTerminationCondition terminationCondition(const PlanBudget& budget) {
 
 std::vector<std::pair<std::string, std::string>> paramArgs(const Args& a) {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const std::string& p : a.getAll("param")) {
+  for (const std::string& p : a.all("param")) {
     const std::size_t eq = p.find('=');
     if (eq == std::string::npos || eq == 0) throw UsageError("--param expects NAME=VALUE, got '" + p + "'");
     out.emplace_back(p.substr(0, eq), p.substr(eq + 1));

@@ -13,10 +13,10 @@
 #include "ompl_kino_ro/dynamics/trajectory_cost.h"
 #include "ompl_kino_ro/evaluation/trajectory_validator.h"
 #include "ompl_kino_ro/optimization/proposed_refiner.h"
-#include "planners/planner_support.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "planners/edge_connector.h"
 #include "planners/kino_tree.h"
+#include "planners/planner_support.h"
 
 namespace ompl_kino_ro::planners {
 

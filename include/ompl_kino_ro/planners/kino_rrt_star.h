@@ -79,18 +79,18 @@ class KinoRRTstar : public ::ompl::base::Planner {
     /// When the first solution that passed the independent check was published (exact in the
     /// ProblemDefinition), from the start of solve(); -1 if none. The headline time.
     double first_exact_solution_time_s = -1.0;
-    double front_end_cost = 0.0;         ///< best checked tree solution at the end of the loop
-    double refine_time_s = 0.0;          ///< included in the planning time
-    bool refined = false;                ///< the returned trajectory is the refiner's
+    double front_end_cost = 0.0;              ///< best checked tree solution at the end of the loop
+    double refine_time_s = 0.0;               ///< included in the planning time
+    bool refined = false;                     ///< the returned trajectory is the refiner's
     optimization::ClearanceReport clearance;  ///< the refiner's clearance step (refine_clearance > 0)
-    std::string refine_status;           ///< optimization::toString(RefineStatus) of the refiner's run, "" if none
-    unsigned long checks = 0;            ///< independent checks run (tree improvements and the refined trajectory)
-    unsigned long checks_failed = 0;     ///< of those, rejected (a planner bug if a tree solution)
-    double validation_time_s = 0.0;      ///< total time of the independent checks
-    bool validated = false;              ///< the returned exact solution passed the independent check
-    std::string validation_message;      ///< the last failed check's reason, "" if none failed
-    bool stopped_by_iterations = false;  ///< the search ended at max_iterations
-    double finish_time_s = 0.0;          ///< from the end of the search to the return of solve() (refine, check)
+    std::string refine_status;                ///< optimization::toString(RefineStatus) of the refiner's run, "" if none
+    unsigned long checks = 0;                 ///< independent checks run (tree improvements and the refined trajectory)
+    unsigned long checks_failed = 0;          ///< of those, rejected (a planner bug if a tree solution)
+    double validation_time_s = 0.0;           ///< total time of the independent checks
+    bool validated = false;                   ///< the returned exact solution passed the independent check
+    std::string validation_message;           ///< the last failed check's reason, "" if none failed
+    bool stopped_by_iterations = false;       ///< the search ended at max_iterations
+    double finish_time_s = 0.0;               ///< from the end of the search to the return of solve() (refine, check)
     double solve_time_s = 0.0;
     double steerCallsPerSample() const {
       return iterations ? static_cast<double>(steer_cost_calls + steer_calls) / static_cast<double>(iterations) : 0.0;
