@@ -139,9 +139,7 @@ TEST(OraclePlannedLimits, PlannerVMaxAboveTheProblemsIsNotObeyedInstead) {
   const oracle::Report r =
       oracle::check(file.path, oracle::fromLibrary(planned.trajectory), oracle::fromLibrary(options.limits),
                     oracle::fromLibrary(planned.start), oracle::fromLibrary(planned.goal));
-  if (!r.within_limits)
-    GTEST_SKIP() << "known bug, issue 12: with the planner's v_max = 7 above the problem's 3 m/s, the exact "
-                    "trajectory reaches max |v| = "
-                 << r.max_speed << " m/s (" << r.message << ")";
+  // The planner clamps its v_max = 7 to the problem's 3 m/s, so an exact answer keeps the problem's limit.
+  EXPECT_TRUE(r.within_limits) << "max |v| = " << r.max_speed << " m/s (" << r.message << ")";
   EXPECT_TRUE(r.valid) << r.message;
 }
