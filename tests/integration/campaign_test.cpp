@@ -34,7 +34,7 @@ std::string tinyCampaign(const fs::path& out, int runs, const std::string& bin =
                          const std::string& options = "") {
   return kCampaign + " --suite frontend --scenes forest --runs " + std::to_string(runs) +
          " --shards 2 --jobs 2 --progress-every 1 " + options + " --bin '" + bin + "' --out '" + out.string() +
-         "' -- --time 0.1";
+         "' -- --time 0.1 --kastar-time 0";  // kinodynamic A* off: the campaign's mechanics, fast
 }
 
 /// How many (seed, planner) pairs of the merged database have `op` runs, e.g. "= 1" or "<> 1".
