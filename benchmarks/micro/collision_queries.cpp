@@ -1,7 +1,7 @@
 // World query costs (Google Benchmark): point queries and 2 s quintic edge checks, fast path
 // against FCL alone in the same run.
 //
-//   bench_world_queries --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   bench_collision_queries --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // Point queries cycle through 65 536 pre-drawn points (uniform in the bounds; "Free" keeps the
 // free ones), so caches see a realistic spread. Edge checks use 1000 quintics of 2 s between

@@ -1,6 +1,6 @@
 // World build and map load costs (Google Benchmark).
 //
-//   bench_world_build --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   bench_scenes_build --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // BM_ForestGrid: the distance grid alone (band + EDT far field + free-block bitmap) of the
 // default forest (seed 1). BM_ForestWorld: the whole World (grid, candidate lists, BVH, FCL).

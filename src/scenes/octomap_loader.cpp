@@ -6,7 +6,7 @@
 // ~50-100 bytes per node, which large maps cannot afford next to the World. Here two walks of the
 // byte stream (validate and measure, then fill) turn the occupied leaves straight into voxels.
 // The tests write files with liboctomap and compare our occupancy with liboctomap's own
-// (tests/world/scene_io_test.cpp).
+// (tests/scenes/scene_io_test.cpp).
 //
 // Formats (octomap 1.9, OccupancyOcTreeBase::readBinaryNode / OcTreeBaseImpl::readNodesRecurs):
 // - .bt: first line "# Octomap OcTree binary file", header lines (id, size, res), "data", then per

@@ -1,4 +1,4 @@
-// The separable squared EDT (internal, src/world/squared_edt.h) against brute force, including
+// The separable squared EDT (internal, src/collision/squared_edt.h) against brute force, including
 // sub-boxes and saturation.
 #include "collision/squared_edt.h"
 
