@@ -10,15 +10,12 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Exception.h>
 #include <chrono>
-#include <variant>
 
-#include "ompl_kino_ro/adapters/time_jerk_objective.h"
-#include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
-#include "ompl_kino_ro/adapters/world_validity_checker.h"
 #include "ompl_kino_ro/dynamics/trajectory_cost.h"
 #include "ompl_kino_ro/evaluation/trajectory_validator.h"
 #include "ompl_kino_ro/optimization/trajectory_refiner.h"
+#include "planners/planner_support.h"
 #include "planners/waypoint_spline.h"
 
 namespace ompl_kino_ro::planners {
@@ -86,18 +83,9 @@ GeometricPipeline::GeometricPipeline(const oc::SpaceInformationPtr& si, const st
 }
 
 void GeometricPipeline::declareParameters() {
-  for (const auto& row : geometricPipelineParameters().parameters()) {
-    std::visit(
-        [&](const auto& field) {
-          using T = std::remove_reference_t<decltype(field(options_))>;
-          const std::string name = row.name;
-          params_.declareParam<T>(
-              name, [this, name](T v) { geometricPipelineParameters().set(options_, name, v); },
-              [this, field] { return field(options_); });
-          if (!row.range.empty()) params_[name].setRangeSuggestion(row.range);
-        },
-        row.field);
-  }
+  declareTableParameters(params_, geometricPipelineParameters(), options_, [this](const std::string& name, auto v) {
+    geometricPipelineParameters().set(options_, name, v);
+  });
 }
 
 void GeometricPipeline::setOptions(const GeometricPipelineOptions& options) {
@@ -121,18 +109,18 @@ void GeometricPipeline::clear() {
 ob::PlannerStatus GeometricPipeline::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
   clear();
-  const auto* checker = dynamic_cast<const adapters::WorldValidityChecker*>(si_->getStateValidityChecker().get());
   const auto* goal = dynamic_cast<const ob::GoalState*>(pdef_->getGoal().get());
-  if (checker == nullptr || goal == nullptr)
-    throw ::ompl::Exception("GeometricPipeline: needs an adapters::KinoSetup problem (world checker, goal state)");
+  if (goal == nullptr)
+    throw ::ompl::Exception("GeometricPipeline: needs a goal state (an adapters::KinoSetup problem)");
+  const ProblemWorld problem = problemWorld(*si_, dynamics::DynamicLimits{0.0, 0.0, 0.0}, getName());
   const ob::State* start_state = pis_.nextStart();
   if (start_state == nullptr) return ob::PlannerStatus::INVALID_START;
   const dynamics::KinoState start = adapters::toKinoState(start_state);
   const dynamics::KinoState goal_state = adapters::toKinoState(goal->getState());
-  const std::shared_ptr<const collision::World>& world = checker->world();
-  const dynamics::DynamicLimits limits = checker->limits();
-  const auto objective = std::dynamic_pointer_cast<adapters::TimeJerkObjective>(pdef_->getOptimizationObjective());
-  const double rho = objective ? objective->rho() : dynamics::kDefaultRho;
+  const std::shared_ptr<const collision::World>& world = problem.world;
+  const dynamics::DynamicLimits limits = problem.limits;
+  const ResolvedObjective objective = resolveObjective(si_, pdef_, 0.0);
+  const double rho = objective.rho;
 
   // 1. The geometric planner on positions.
   stage_ = "geometric";
@@ -196,13 +184,8 @@ ob::PlannerStatus GeometricPipeline::solve(const ob::PlannerTerminationCondition
     return ob::PlannerStatus::TIMEOUT;
   }
   stage_ = "done";
-  auto solution =
-      std::make_shared<adapters::TrajectoryPath>(std::static_pointer_cast<oc::SpaceInformation>(si_), trajectory, rho);
-  ob::PlannerSolution sol(solution);
-  sol.setPlannerName(getName());
-  const double cost = dynamics::trajectoryCost(trajectory, rho);
-  if (objective) sol.setOptimized(objective, ob::Cost(cost), objective->isSatisfied(ob::Cost(cost)));
-  pdef_->addSolutionPath(sol);
+  publishTrajectory(pdef_, si_, getName(), objective, trajectory, dynamics::trajectoryCost(trajectory, rho), false,
+                    0.0);
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
