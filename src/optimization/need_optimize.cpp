@@ -1,6 +1,17 @@
 #include "ompl_kino_ro/optimization/need_optimize.h"
 
+#include <limits>
+
 namespace ompl_kino_ro::optimization {
+
+NeedOptimizeOptions collisionShapeGates() {
+  NeedOptimizeOptions o;
+  o.min_distance_m = 0.0;
+  o.max_distance_m = std::numeric_limits<double>::infinity();
+  o.max_collision_duration_s = std::numeric_limits<double>::infinity();
+  o.min_progress_m = 0.0;
+  return o;
+}
 
 bool worthOptimizing(const core::PolySegment& edge, const std::vector<collision::CollisionInterval>& collisions,
                      const NeedOptimizeOptions& o) {

@@ -21,6 +21,19 @@ struct PointsOutcome {
 
 }  // namespace
 
+const char* toString(RegionalMethod m) {
+  switch (m) {
+    case RegionalMethod::kPaper:
+      return "paper";
+  }
+  return "unknown";
+}
+
+RegionalMethod regionalMethodFromString(const std::string& name) {
+  if (name == "paper") return RegionalMethod::kPaper;
+  throw std::invalid_argument("RegionalOptimizer: unknown method \"" + name + "\" (paper)");
+}
+
 const char* toString(RegionalStatus s) {
   switch (s) {
     case RegionalStatus::kSuccess:

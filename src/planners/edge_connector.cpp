@@ -62,24 +62,36 @@ ConnectOutcome EdgeConnector::connect(const dynamics::KinoState& a, const dynami
   return ConnectOutcome::kFeasible;
 }
 
-bool EdgeConnector::mayOptimize(const core::PolySegment& colliding) const {
+bool EdgeConnector::mayOptimize(const core::PolySegment& colliding,
+                                const optimization::NeedOptimizeOptions& gates) const {
   if (!optimizer_) return false;
-  const optimization::NeedOptimizeOptions need;
   const double d = (colliding.position(colliding.duration) - colliding.position(0.0)).norm();
-  return d > need.min_distance_m && d < need.max_distance_m;
+  return d > gates.min_distance_m && d < gates.max_distance_m;
 }
 
-bool EdgeConnector::regionalConnect(const core::PolySegment& colliding, Edge& out) {
-  if (!mayOptimize(colliding)) return false;
+bool EdgeConnector::eligible(const core::PolySegment& colliding, const optimization::NeedOptimizeOptions& gates,
+                             std::vector<collision::CollisionInterval>& intervals) {
+  intervals.clear();
+  if (!mayOptimize(colliding, gates)) return false;
   ++counters_.collision_checks;
-  const std::vector<collision::CollisionInterval> collisions = checker_.collisionIntervals(colliding);
-  if (collisions.empty() || !optimization::worthOptimizing(colliding, collisions)) return false;
+  intervals = checker_.collisionIntervals(colliding);
+  if (intervals.empty() || !optimization::worthOptimizing(colliding, intervals, gates)) return false;
+  ++counters_.ro_eligible;
+  return true;
+}
+
+bool EdgeConnector::regionalConnect(const core::PolySegment& colliding,
+                                    const std::vector<collision::CollisionInterval>& intervals, Edge& out) {
+  if (!optimizer_) return false;
   ++counters_.ro_calls;
-  const optimization::RegionalResult res = optimizer_->optimize(colliding, collisions);
+  const optimization::RegionalResult res = optimizer_->optimize(colliding, intervals);
   if (!res.success || res.trajectory.empty()) return false;
   // The optimizer's own checks are not trusted blindly: same ends, then the tests of a direct edge.
-  const auto same = [](const dynamics::KinoState& x, const dynamics::KinoState& y) {
-    return dynamics::statesClose(x, y, kEndStateTolerance);
+  // (The retiming diagnostic changes the end velocities and accelerations by design: there only the
+  // end positions are required.)
+  const bool positions_only = options_.regional.retime_by_time_scaling;
+  const auto same = [positions_only](const dynamics::KinoState& x, const dynamics::KinoState& y) {
+    return positions_only ? (x.p - y.p).norm() <= kEndStateTolerance : dynamics::statesClose(x, y, kEndStateTolerance);
   };
   const auto& first = res.trajectory.segments().front();
   const auto& last = res.trajectory.segments().back();

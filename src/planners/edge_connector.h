@@ -31,8 +31,9 @@ struct EdgeCounters {
   unsigned long steer_cost_calls = 0;  ///< τ*/J* only
   unsigned long steer_calls = 0;       ///< with coefficients
   unsigned long collision_checks = 0;
-  unsigned long ro_calls = 0;
-  unsigned long ro_successes = 0;
+  unsigned long ro_eligible = 0;   ///< colliding edges that passed the gates (NeedOptimize)
+  unsigned long ro_calls = 0;      ///< regional optimizer runs
+  unsigned long ro_successes = 0;  ///< runs that returned an edge passing the tests of a direct edge
 };
 
 /// A feasible edge: one segment (steer) or `ro_pieces` segments (regional optimizer).
@@ -62,13 +63,19 @@ class EdgeConnector {
   ConnectOutcome connect(const dynamics::KinoState& a, const dynamics::KinoState& b, Edge& out,
                          core::PolySegment* colliding = nullptr);
 
-  /// Cheap pre-test of NeedOptimize's distance rule (2 m < |p(T) - p(0)| < 5 m by default), before
+  /// Cheap pre-test of the gates' distance rule (2 m < |p(T) - p(0)| < 5 m by default), before
   /// the collision intervals of a long edge are computed for nothing.
-  bool mayOptimize(const core::PolySegment& colliding) const;
+  bool mayOptimize(const core::PolySegment& colliding, const optimization::NeedOptimizeOptions& gates) const;
 
-  /// Regional optimization of a colliding edge (paper Alg. 2 lines 8-10): collision intervals,
-  /// NeedOptimize, the optimizer, then the same limit and collision tests as connect().
-  bool regionalConnect(const core::PolySegment& colliding, Edge& out);
+  /// The full test of a colliding edge (NeedOptimize, paper Alg. 2 line 8): its collision
+  /// intervals (into `intervals`) and optimization::worthOptimizing() with `gates`.
+  bool eligible(const core::PolySegment& colliding, const optimization::NeedOptimizeOptions& gates,
+                std::vector<collision::CollisionInterval>& intervals);
+
+  /// Regional optimization of an eligible edge (Alg. 2 lines 9-10) with its intervals: the
+  /// optimizer, then the same limit and collision tests as connect() and the edge's end states.
+  bool regionalConnect(const core::PolySegment& colliding, const std::vector<collision::CollisionInterval>& intervals,
+                       Edge& out);
 
   const EdgeCounters& counters() const { return counters_; }
   void resetCounters() { counters_ = {}; }

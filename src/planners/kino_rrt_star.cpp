@@ -55,6 +55,7 @@ KinoRRTstar::KinoRRTstar(const oc::SpaceInformationPtr& si)
   addPlannerProgressProperty("tree size INTEGER", [this] { return std::to_string(tree_size_.load()); });
   addPlannerProgressProperty("ro calls INTEGER", [this] { return std::to_string(ro_calls_.load()); });
   addPlannerProgressProperty("ro successes INTEGER", [this] { return std::to_string(ro_successes_.load()); });
+  addPlannerProgressProperty("ro nodes INTEGER", [this] { return std::to_string(ro_nodes_.load()); });
   clear();
 }
 
@@ -112,7 +113,10 @@ void KinoRRTstar::setup() {
   edge_limits_ = {limits_.v_max * (1 - kLimitMargin), limits_.a_max * (1 - kLimitMargin),
                   limits_.j_max * (1 - kLimitMargin)};
   resolveProblemSettings();
-  const EdgeOptions eo{edge_limits_, rho_, options_.time_enlargement, options_.regional.optimizer};
+  optimization::RegionalOptimizerOptions ro = options_.regional.optimizer;
+  ro.method = optimization::regionalMethodFromString(options_.regional.method);
+  ro.retime_by_time_scaling = options_.artefacts.retime_by_time_scaling;
+  const EdgeOptions eo{edge_limits_, rho_, options_.time_enlargement, ro};
   connector_ = std::make_unique<EdgeConnector>(world_, eo, options_.regional.enabled);
   if (options_.regional.enabled && !connector_->regionalAvailable())
     OMPL_WARN("%s: regional optimization requested but the optimization layer has no RegionalOptimizer",
@@ -161,6 +165,7 @@ void KinoRRTstar::clear() {
   tree_size_ = 0;
   ro_calls_ = 0;
   ro_successes_ = 0;
+  ro_nodes_ = 0;
 }
 
 void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
@@ -189,6 +194,14 @@ void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
   data.properties["steer calls per sample REAL"] = ::ompl::toString(stats_.steerCallsPerSample());
   data.properties["ro time REAL"] = ::ompl::toString(stats_.ro_time_s);
   data.properties["ro skipped by budget INTEGER"] = std::to_string(stats_.ro_skipped_budget);
+  data.properties["ro eligible INTEGER"] = std::to_string(stats_.ro_eligible);
+  data.properties["ro calls INTEGER"] = std::to_string(stats_.ro_calls);
+  data.properties["ro successes INTEGER"] = std::to_string(stats_.ro_successes);
+  data.properties["ro goal calls INTEGER"] = std::to_string(stats_.ro_goal_calls);
+  data.properties["ro goal successes INTEGER"] = std::to_string(stats_.ro_goal_successes);
+  data.properties["ro nodes INTEGER"] = std::to_string(stats_.ro_nodes);
+  data.properties["ro edges INTEGER"] = std::to_string(stats_.ro_edges);
+  data.properties["ro path edges INTEGER"] = std::to_string(stats_.ro_path_edges);
   data.properties["improvements INTEGER"] = std::to_string(stats_.improvements);
 }
 
@@ -213,6 +226,12 @@ bool KinoRRTstar::treeIsConsistent() const {
     if (std::find(c.begin(), c.end(), &n) == c.end()) return false;
   }
   return true;
+}
+
+unsigned long KinoRRTstar::regionalEdgesInTree() const {
+  unsigned long n = 0;
+  for (const TreeNode& node : tree_->nodes()) n += node.parent && node.edge.regional ? 1 : 0;
+  return n;
 }
 
 // --- solutions --------------------------------------------------------------------------------
@@ -279,6 +298,7 @@ ob::PlannerStatus KinoRRTstar::finish() {
   if (g) {
     front_end_ = tree_->trajectoryTo(g);
     stats_.front_end_cost = g->cost;
+    for (const TreeNode* n = g; n->parent; n = n->parent) stats_.ro_path_edges += n->edge.regional ? 1 : 0;
     if (options_.refine) {
       const auto t0 = Clock::now();
       const optimization::ProposedRefiner refiner(world_, limits_, rho_);

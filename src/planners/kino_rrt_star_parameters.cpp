@@ -10,8 +10,15 @@ using Table = ParameterTable<Options>;
 
 template <class T>
 Table::Parameter row(std::string name, std::function<T&(Options&)> field, std::string range, std::string doc,
-                     bool needs_setup = false) {
-  return {std::move(name), Table::Field(std::move(field)), std::move(range), std::move(doc), needs_setup};
+                     bool needs_setup = false, std::function<void(Options&)> after_set = nullptr) {
+  return {std::move(name), Table::Field(std::move(field)), std::move(range), std::move(doc), needs_setup,
+          std::move(after_set)};
+}
+
+std::string wordList(const std::vector<std::string>& words) {
+  std::string s;
+  for (const std::string& w : words) s += (s.empty() ? "" : ",") + w;
+  return s;
 }
 
 Table makeTable() {
@@ -19,6 +26,12 @@ Table makeTable() {
   return Table(
       "KinoRRTstar",
       {
+          row<std::string>(
+              "preset", [](Options& o) -> std::string& { return o.preset; }, wordList(presetNames()),
+              "sets every option it covers at once (applied when set; later settings override it): "
+              "`default`, or `paper` = the authors' benchmark front end (sampler widths, speed prior, fixed "
+              "29.9 m neighbour balls, their NeedOptimize gates; docs/planner.md § Presets)",
+              kSetup, applyPreset),
           row<double>(
               "rho", [](Options& o) -> double& { return o.rho; }, "0.:1.:1000.",
               "ρ of J = ∫(ρ + ½\\|j\\|²)dt (cost units per second); 0 = the problem's TimeJerkObjective's ρ, "
@@ -40,12 +53,40 @@ Table makeTable() {
               "regional optimization of colliding edges in ChooseParent and TryConnectGoal (1: kRRT*-w/, "
               "0: kRRT*-w/o)",
               kSetup),
+          row<std::string>(
+              "ro_method", [](Options& o) -> std::string& { return o.regional.method; }, "paper",
+              "how a colliding edge is repaired: `paper` (equal-time pieces and attracting points, paper "
+              "Alg. 3)",
+              kSetup),
           row<int>(
               "ro_pieces", [](Options& o) -> int& { return o.regional.optimizer.pieces; }, "2:1:4",
               "pieces j a colliding edge is split into by the regional optimizer", kSetup),
           row<int>(
-              "ro_max_attempts", [](Options& o) -> int& { return o.regional.max_attempts; }, "1:1:10",
-              "regional optimizer calls per sample in ChooseParent (candidates in ascending cost)"),
+              "ro_max_iterations", [](Options& o) -> int& { return o.regional.optimizer.loop.max_iterations; },
+              "1:1:100", "QP solves per regional optimization at most (time enlargements included)", kSetup),
+          row<int>(
+              "ro_max_attempts", [](Options& o) -> int& { return o.regional.max_attempts; }, "0:1:100",
+              "regional optimizer calls per sample in ChooseParent: the colliding candidates that pass the "
+              "gates, in ascending cost, until the first success; 0 = no limit"),
+          row<double>(
+              "ro_min_distance", [](Options& o) -> double& { return o.regional.gates.min_distance_m; },
+              "0.:0.5:100.", "ChooseParent RO gate: |Δp| of the colliding edge above this (m)"),
+          row<double>(
+              "ro_max_distance", [](Options& o) -> double& { return o.regional.gates.max_distance_m; },
+              "0.:0.5:1000.", "ChooseParent RO gate: |Δp| of the colliding edge below this (m)"),
+          row<double>(
+              "ro_max_collision_time",
+              [](Options& o) -> double& { return o.regional.gates.max_collision_duration_s; }, "0.:0.1:100.",
+              "ChooseParent RO gate: colliding time of the edge at most this (s)"),
+          row<double>(
+              "ro_min_progress", [](Options& o) -> double& { return o.regional.gates.min_progress_m; },
+              "0.:0.5:100.",
+              "ChooseParent RO gate: the sample at least this much farther from the start than the parent (m); "
+              "0 = off"),
+          row<bool>(
+              "ro_goal_gates", [](Options& o) -> bool& { return o.regional.goal_uses_gates; }, "0,1",
+              "1: the goal edge passes the ChooseParent gates too; 0: only the collision shape (one interval "
+              "that re-emerges), as in the authors' code"),
           row<bool>(
               "ro_junction_nodes", [](Options& o) -> bool& { return o.regional.junction_nodes; }, "0,1",
               "a successful j-piece edge enters the tree as j nodes, one per junction state (paper §III-D), "
@@ -53,14 +94,22 @@ Table makeTable() {
           row<double>(
               "ro_time_fraction", [](Options& o) -> double& { return o.regional.time_fraction; }, "0.:0.05:1.",
               "RO time budget: an optimization is tried only while the time spent in RO is at most this "
-              "share of the elapsed solve time (1 = no budget), scaled down by min(1, (successes + 1) / "
-              "(0.1 calls + 1))"),
+              "share of the elapsed solve time (1 = no budget)"),
+          row<bool>(
+              "ro_budget_adapts", [](Options& o) -> bool& { return o.regional.budget_adapts; }, "0,1",
+              "1: the RO time budget is scaled by min(1, (successes + 1) / (0.1 calls + 1)), so it shrinks "
+              "while RO keeps failing"),
           row<double>(
               "near_cost_bound", [](Options& o) -> double& { return o.near_cost_bound_s; }, "0.5:0.25:5.",
               "near-set cost bound R in seconds of J/ρ: candidates are nodes with J* <= ρR"),
           row<int>(
               "max_near_candidates", [](Options& o) -> int& { return o.max_near_candidates; }, "5:5:200",
               "near-set candidates that get a steer call per query at most (smallest lower bound first)"),
+          row<double>(
+              "near_ball_radius", [](Options& o) -> double& { return o.near_ball_radius_m; }, "0.:1.:100.",
+              "> 0: near sets are fixed Euclidean balls of this radius (m) around the state extrapolated by "
+              "0.25 R backwards (parents) or 0.75 R forwards (rewiring), with no cost filter and no candidate "
+              "cap (the authors' rule); 0: the cost-bounded set"),
           row<bool>(
               "rewire", [](Options& o) -> bool& { return o.rewire; }, "0,1",
               "rewire after each insertion (RRT*); 0 gives a kinodynamic RRT with best-parent choice"),

@@ -16,6 +16,8 @@
 #include "planners/guide_sampler.h"
 #include "planners/kino_tree.h"
 #include "planners/position_index.h"
+#include "planners/regional_attempts.h"
+#include "planners/ro_budget.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -24,6 +26,9 @@ namespace ob = ::ompl::base;
 namespace {
 // Goal states drawn from a sampleable goal region at initialization (a GoalState gives one).
 constexpr unsigned kMaxGoalSamples = 8;
+// The authors' ball centres: the state extrapolated by this share of R backwards (candidate
+// parents) or forwards (rewire targets), docs/reference.md §2.
+constexpr double kBallBackwardShare = 0.25, kBallForwardShare = 0.75;
 }  // namespace
 
 ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -57,6 +62,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
   const EdgeCounters& c = connector_->counters();
   stats_.steer_cost_calls = c.steer_cost_calls;
   stats_.steer_calls = c.steer_calls;
+  stats_.ro_eligible = c.ro_eligible;
   stats_.ro_calls = c.ro_calls;
   stats_.ro_successes = c.ro_successes;
   ro_calls_ = c.ro_calls;
@@ -98,6 +104,9 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
     return false;
   }
   tree_size_ = tree_->size();
+  gates_ = options_.regional.gates;
+  gates_.progress_origin = roots_.front()->x.p;  // the progress test measures from the start
+  goal_gates_ = optimization::collisionShapeGates();
   for (TreeNode* r : roots_) {
     noteClosest(r);
     tryConnectGoal(r);  // the direct shot
@@ -160,49 +169,63 @@ void KinoRRTstar::noteClosest(TreeNode* node) {
   }
 }
 
-// BackwardNear + ChooseParent (Alg. 2). Candidates: nodes within v_max·R whose lower bound is <= ρR;
-// the max_near_candidates with the smallest lower bound get J* (kept if J* <= ρR), then full
-// connects in ascending cost + J* until nothing cheaper can remain; RO on colliding ones if no
-// direct parent was found.
-TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) {
-  const double R = rho_ * options_.near_cost_bound_s;
+// BackwardNear: the candidate parents of x with cost < upper, into candidates_ (bound = cost +
+// J*, steer = J*), in ascending bound. Cost-bounded set: nodes within v_max·R whose lower bound is
+// <= ρR, the max_near_candidates with the smallest lower bound get J*. Ball mode: every node in the
+// authors' fixed ball (no filter, no cap).
+void KinoRRTstar::backwardNear(const dynamics::KinoState& x, double upper) {
   candidates_.clear();
-  index_->forEachNear(x.p, edge_limits_.v_max * options_.near_cost_bound_s, [&](std::uint32_t id) {
-    TreeNode& n = tree_->node(id);
-    const double lb = lowerBound(n.x, x);
-    if (lb <= R && n.cost + lb < upper) candidates_.push_back({&n, lb, lb});
-  });
-  if (candidates_.empty()) return nullptr;
-  const auto by_bound = [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; };
-  // The K nearest in the lower bound (like RRT*'s k-nearest), not the K cheapest in cost + bound:
-  // the bound is loose for long edges, so the latter would keep far, cheap nodes near the root
-  // whose J* then exceeds the bound, and starve the frontier.
-  const auto K = static_cast<std::size_t>(options_.max_near_candidates);
-  if (candidates_.size() > K) {
-    std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),
-                     by_bound);
-    candidates_.resize(K);
+  if (options_.near_ball_radius_m > 0) {
+    const double tau = kBallBackwardShare * options_.near_cost_bound_s;
+    const Eigen::Vector3d centre = x.p - tau * x.v + 0.5 * tau * tau * x.a;
+    const double r2 = options_.near_ball_radius_m * options_.near_ball_radius_m;
+    index_->forEachNear(centre, options_.near_ball_radius_m, [&](std::uint32_t id) {
+      TreeNode& n = tree_->node(id);
+      if ((n.x.p - centre).squaredNorm() <= r2 && n.cost < upper) candidates_.push_back({&n, 0.0, 0.0});
+    });
+  } else {
+    const double R = rho_ * options_.near_cost_bound_s;
+    index_->forEachNear(x.p, edge_limits_.v_max * options_.near_cost_bound_s, [&](std::uint32_t id) {
+      TreeNode& n = tree_->node(id);
+      const double lb = lowerBound(n.x, x);
+      if (lb <= R && n.cost + lb < upper) candidates_.push_back({&n, lb, lb});
+    });
+    // The K nearest in the lower bound (like RRT*'s k-nearest), not the K cheapest in cost + bound:
+    // the bound is loose for long edges, so the latter would keep far, cheap nodes near the root
+    // whose J* then exceeds the bound, and starve the frontier.
+    const auto K = static_cast<std::size_t>(options_.max_near_candidates);
+    if (candidates_.size() > K) {
+      std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),
+                       [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; });
+      candidates_.resize(K);
+    }
   }
   for (Candidate& c : candidates_) {
     c.steer = connector_->steerCost(c.node->x, x);
     c.bound = c.node->cost + c.steer;
   }
-  std::sort(candidates_.begin(), candidates_.end(), by_bound);
+  std::sort(candidates_.begin(), candidates_.end(),
+            [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; });
+}
+
+// ChooseParent (Alg. 2): full connects in ascending cost + J* until no remaining candidate can be
+// cheaper. Without a direct parent, the colliding candidates go to RO in the same order: each is
+// tested in full (collision intervals, NeedOptimize), an eligible one is optimized, the first
+// success wins (the authors' rule), at most max_attempts optimizer calls (0 = no limit).
+TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) {
+  backwardNear(x, upper);
+  if (candidates_.empty()) return nullptr;
+  const double R = rho_ * options_.near_cost_bound_s;
+  const bool ball = options_.near_ball_radius_m > 0;
 
   TreeNode* parent = nullptr;
   Edge best;
   double best_total = upper;
   const bool ro = options_.regional.enabled && connector_->regionalAvailable();
-  struct RoCandidate {
-    TreeNode* node;
-    core::PolySegment segment;
-  };
-  std::vector<RoCandidate> ro_list;
+  ro_list_.clear();
   for (const Candidate& c : candidates_) {
-    if (!(c.bound < best_total) || c.steer > R) {
-      if (!(c.bound < best_total)) break;
-      continue;
-    }
+    if (!(c.bound < best_total)) break;
+    if (!ball && c.steer > R) continue;
     Edge e;
     core::PolySegment seg;
     const ConnectOutcome o = connector_->connect(c.node->x, x, e, ro ? &seg : nullptr);
@@ -213,27 +236,32 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
         parent = c.node;
         best = std::move(e);
       }
-    } else if (o == ConnectOutcome::kCollision && ro &&
-               static_cast<int>(ro_list.size()) < options_.regional.max_attempts && connector_->mayOptimize(seg)) {
-      ro_list.push_back({c.node, seg});
+    } else if (o == ConnectOutcome::kCollision && ro && !parent && connector_->mayOptimize(seg, gates_)) {
+      ro_list_.push_back({c.node, c.bound, seg});
     }
   }
   if (!parent) {
-    // Regional optimization (reference code: only when no direct parent; first success wins, the
-    // candidates being in ascending cost order).
-    for (const RoCandidate& rc : ro_list) {
-      Edge e;
-      if (tryRegional(rc.segment, e) && rc.node->cost + e.cost < best_total) {
-        best_total = rc.node->cost + e.cost;
-        parent = rc.node;
-        best = std::move(e);
-        break;
-      }
+    Edge e;
+    const int k = firstRegionalSuccess(
+        static_cast<int>(ro_list_.size()), options_.regional.max_attempts, [&](int i) {
+          const RoCandidate& rc = ro_list_[static_cast<std::size_t>(i)];
+          if (!(rc.bound < best_total)) return RegionalAttempt::kTooCostly;  // an RO edge costs at least J*
+          const RegionalAttempt a = tryRegional(rc.segment, gates_, e);
+          // A success that is not cheaper counts as a failed attempt.
+          return a == RegionalAttempt::kSuccess && !(rc.node->cost + e.cost < best_total) ? RegionalAttempt::kFailed
+                                                                                           : a;
+        });
+    if (k >= 0) {
+      parent = ro_list_[static_cast<std::size_t>(k)].node;
+      best = std::move(e);
     }
   }
   if (!parent) return nullptr;
+  const bool regional = best.regional;
   parent = insertJunctionNodes(parent, best);
-  return insert(x, parent, std::move(best));
+  TreeNode* n = insert(x, parent, std::move(best));
+  if (regional) noteRegionalEdge(true);
+  return n;
 }
 
 TreeNode* KinoRRTstar::insertJunctionNodes(TreeNode* parent, Edge& edge) {
@@ -246,28 +274,32 @@ TreeNode* KinoRRTstar::insertJunctionNodes(TreeNode* parent, Edge& edge) {
     e.regional = true;
     return e;
   };
-  for (std::size_t k = 0; k + 1 < pieces.size(); ++k)
+  for (std::size_t k = 0; k + 1 < pieces.size(); ++k) {
     parent = insert(dynamics::stateAt(pieces[k], pieces[k].duration), parent, pieceEdge(pieces[k]));
+    noteRegionalEdge(true);
+  }
   edge = pieceEdge(pieces.back());
   return parent;
 }
 
-bool KinoRRTstar::tryRegional(const core::PolySegment& colliding, Edge& out) {
-  if (!connector_->mayOptimize(colliding)) return false;
-  // The budget shrinks with the observed RO success rate below 10 % (walls: ~0.5 %, so RO there
-  // hardly ever pays for its ~1 ms), the +1s keeping the first calls allowed.
+RegionalAttempt KinoRRTstar::tryRegional(const core::PolySegment& colliding,
+                                                       const optimization::NeedOptimizeOptions& gates, Edge& out) {
+  if (!connector_->eligible(colliding, gates, intervals_)) return RegionalAttempt::kIneligible;
   const EdgeCounters& c = connector_->counters();
-  const double rate_scale =
-      std::min(1.0, (static_cast<double>(c.ro_successes) + 1.0) / (0.1 * static_cast<double>(c.ro_calls) + 1.0));
-  if (options_.regional.time_fraction < 1.0 &&
-      stats_.ro_time_s > options_.regional.time_fraction * rate_scale * elapsed()) {
+  if (!roBudgetAllows(options_.regional, {stats_.ro_time_s, elapsed(), c.ro_calls, c.ro_successes})) {
     ++stats_.ro_skipped_budget;
-    return false;
+    return RegionalAttempt::kOverBudget;
   }
   const auto t0 = Clock::now();
-  const bool ok = connector_->regionalConnect(colliding, out);
+  const bool ok = connector_->regionalConnect(colliding, intervals_, out);
   stats_.ro_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
-  return ok;
+  return ok ? RegionalAttempt::kSuccess : RegionalAttempt::kFailed;
+}
+
+void KinoRRTstar::noteRegionalEdge(bool new_node) {
+  ++stats_.ro_edges;
+  if (new_node) ++stats_.ro_nodes;
+  ro_nodes_ = stats_.ro_nodes;
 }
 
 void KinoRRTstar::attachGoal(GoalTarget& g, TreeNode* parent, Edge edge) {
@@ -293,9 +325,15 @@ void KinoRRTstar::tryConnectGoal(TreeNode* node) {
     if (o == ConnectOutcome::kFeasible) {
       if (node->cost + e.cost < current) attachGoal(g, node, std::move(e));
     } else if (o == ConnectOutcome::kCollision && ro) {
-      if (tryRegional(seg, e) && node->cost + e.cost < current) {
+      const optimization::NeedOptimizeOptions& gates = options_.regional.goal_uses_gates ? gates_ : goal_gates_;
+      const RegionalAttempt a = tryRegional(seg, gates, e);
+      if (a == RegionalAttempt::kFailed || a == RegionalAttempt::kSuccess) ++stats_.ro_goal_calls;
+      if (a == RegionalAttempt::kSuccess && node->cost + e.cost < current) {
+        ++stats_.ro_goal_successes;
+        const bool new_goal = !g.node;
         TreeNode* parent = insertJunctionNodes(node, e);
         attachGoal(g, parent, std::move(e));
+        noteRegionalEdge(new_goal);
       }
     }
   }
@@ -305,24 +343,35 @@ void KinoRRTstar::tryConnectGoal(TreeNode* node) {
 // their current cost get node as their new parent; the cost change reaches their subtrees.
 void KinoRRTstar::rewire(TreeNode* node) {
   const double R = rho_ * options_.near_cost_bound_s;
+  const bool ball = options_.near_ball_radius_m > 0;
   candidates_.clear();
-  index_->forEachNear(node->x.p, edge_limits_.v_max * options_.near_cost_bound_s, [&](std::uint32_t id) {
-    TreeNode& n = tree_->node(id);
-    if (&n == node || !n.parent) return;
-    const double lb = lowerBound(node->x, n.x);
-    if (lb <= R && node->cost + lb < n.cost) candidates_.push_back({&n, lb, lb});
-  });
-  const auto by_bound = [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; };
-  const auto K = static_cast<std::size_t>(options_.max_near_candidates);
-  if (candidates_.size() > K) {
-    std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),
-                     by_bound);
-    candidates_.resize(K);
+  if (ball) {
+    const double tau = kBallForwardShare * options_.near_cost_bound_s;
+    const dynamics::KinoState& x = node->x;
+    const Eigen::Vector3d centre = x.p + tau * x.v + 0.5 * tau * tau * x.a;
+    const double r2 = options_.near_ball_radius_m * options_.near_ball_radius_m;
+    index_->forEachNear(centre, options_.near_ball_radius_m, [&](std::uint32_t id) {
+      TreeNode& n = tree_->node(id);
+      if (&n != node && n.parent && (n.x.p - centre).squaredNorm() <= r2) candidates_.push_back({&n, 0.0, 0.0});
+    });
+  } else {
+    index_->forEachNear(node->x.p, edge_limits_.v_max * options_.near_cost_bound_s, [&](std::uint32_t id) {
+      TreeNode& n = tree_->node(id);
+      if (&n == node || !n.parent) return;
+      const double lb = lowerBound(node->x, n.x);
+      if (lb <= R && node->cost + lb < n.cost) candidates_.push_back({&n, lb, lb});
+    });
+    const auto K = static_cast<std::size_t>(options_.max_near_candidates);
+    if (candidates_.size() > K) {
+      std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),
+                       [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; });
+      candidates_.resize(K);
+    }
   }
   for (const Candidate& c : candidates_) {
     TreeNode* n = c.node;
     const double J = connector_->steerCost(node->x, n->x);
-    if (!(J <= R) || !(node->cost + J < n->cost)) continue;
+    if ((!ball && !(J <= R)) || !(node->cost + J < n->cost)) continue;
     Edge e;
     if (connector_->connect(node->x, n->x, e) == ConnectOutcome::kFeasible && node->cost + e.cost < n->cost)
       tree_->reparent(n, node, std::move(e));

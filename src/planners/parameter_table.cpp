@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <algorithm>
 
 namespace ompl_kino_ro::planners::detail {
 
@@ -57,9 +58,27 @@ bool parseValue(const std::string& text, unsigned long& out) {
   return true;
 }
 
+bool parseValue(const std::string& text, std::string& out) {
+  if (text.empty()) return false;
+  out = text;
+  return true;
+}
+
+bool inList(const std::string& range, const std::string& value) {
+  if (range.empty()) return true;
+  std::size_t begin = 0;
+  while (begin <= range.size()) {
+    const std::size_t end = std::min(range.find(',', begin), range.size());
+    if (range.compare(begin, end - begin, value) == 0 && end - begin == value.size()) return true;
+    begin = end + 1;
+  }
+  return false;
+}
+
 std::string formatValue(bool v) { return v ? "1" : "0"; }
 std::string formatValue(int v) { return std::to_string(v); }
 std::string formatValue(unsigned long v) { return std::to_string(v); }
+std::string formatValue(const std::string& v) { return v; }
 std::string formatValue(double v) {
   std::ostringstream os;
   os << v;

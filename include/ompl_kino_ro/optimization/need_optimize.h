@@ -40,6 +40,12 @@ struct NeedOptimizeOptions {
   double max_end_acceleration = std::numeric_limits<double>::infinity();
 };
 
+/// The collision-shape test alone (one interval that re-emerges, not a bounds collision): no
+/// length, colliding-time or progress limit. Both versions of the authors' code gate the goal edge
+/// only by this shape (docs/reference.md §3.6), so a goal 7-12 m behind the last obstacle can still
+/// be reached through RO.
+NeedOptimizeOptions collisionShapeGates();
+
 /// Applies the tests above to `edge` and its collision intervals (edge-local times, as given by
 /// TrajectoryChecker::collisionIntervals(edge)). An edge without collisions is not worth it.
 bool worthOptimizing(const core::PolySegment& edge, const std::vector<collision::CollisionInterval>& collisions,

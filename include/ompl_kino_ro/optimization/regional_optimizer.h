@@ -20,6 +20,7 @@
 // Kinodynamic Planning for Multirotor Flight", §III-C, §III-D, Alg. 3, Fig. 2a.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "ompl_kino_ro/collision/trajectory_checker.h"
@@ -38,7 +39,18 @@ namespace ompl_kino_ro::optimization {
 /// authors' code uses the tie-breaker weight 1.0001 (GridAstarOptions' default).
 GridAstarOptions regionalAstarOptions();
 
+/// How a colliding edge is repaired.
+enum class RegionalMethod {
+  kPaper,  ///< the paper's: j equal-time pieces, attracting points from the local A* (Alg. 3)
+};
+
+/// "paper"; the planner parameter ro_method uses these names.
+const char* toString(RegionalMethod m);
+/// The method called `name`; throws std::invalid_argument for an unknown name.
+RegionalMethod regionalMethodFromString(const std::string& name);
+
 struct RegionalOptimizerOptions {
+  RegionalMethod method = RegionalMethod::kPaper;
   /// j: pieces the edge is split into (the paper: 2). More pieces add freedom and cost.
   int pieces = 2;
   /// QP solves (enlargement re-solves included) and time enlargement.
@@ -54,6 +66,11 @@ struct RegionalOptimizerOptions {
   /// true: an A* failure on any interval fails the call; false (default, the paper's version):
   /// that interval is skipped.
   bool fail_on_astar_failure = false;
+  /// Developer diagnostic only (docs/planner.md § Diagnostic): a collision-free iterate over the
+  /// limits is retimed as the authors' code does, by scaling every duration by 1/0.9 without
+  /// re-solving, so the boundary velocities and accelerations scale too and the result no longer
+  /// starts and ends at the edge's states (docs/reference.md §7.8). Never for planning.
+  bool retime_by_time_scaling = false;
 
   /// Throws std::invalid_argument unless pieces >= 1, the loop is valid, window_s >= 0,
   /// min_push_m >= 0, weights.resemblance > 0 and the other weights >= 0.

@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "ompl_kino_ro/collision/trajectory_checker.h"
 #include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/trajectory_cost.h"
@@ -52,6 +53,7 @@ class KinoTree;
 class PositionIndex;
 struct Edge;
 struct TreeNode;
+enum class RegionalAttempt : int;
 
 class KinoRRTstar : public ::ompl::base::Planner {
  public:
@@ -60,8 +62,17 @@ class KinoRRTstar : public ::ompl::base::Planner {
     unsigned long iterations = 0;        ///< samples drawn
     unsigned long steer_cost_calls = 0;  ///< J*-only steer calls
     unsigned long steer_calls = 0;       ///< full steer calls (coefficients, then limits and collision)
-    unsigned long ro_calls = 0, ro_successes = 0;
-    unsigned long ro_skipped_budget = 0;  ///< RO candidates not tried because the RO time budget was spent
+    // Regional optimization (RO), per solve: ro_path_edges <= ro_edges <= pieces × ro_successes,
+    // ro_nodes <= ro_edges, ro_successes <= ro_calls.
+    unsigned long ro_eligible = 0;        ///< colliding edges that passed the gates (NeedOptimize)
+    unsigned long ro_calls = 0;           ///< optimizer runs (ChooseParent and goal edges)
+    unsigned long ro_successes = 0;       ///< runs that gave an edge passing every test of a direct edge
+    unsigned long ro_goal_calls = 0;      ///< of ro_calls, on goal edges
+    unsigned long ro_goal_successes = 0;  ///< goal edges attached through RO
+    unsigned long ro_nodes = 0;           ///< nodes created with an RO edge (junction nodes included)
+    unsigned long ro_edges = 0;           ///< RO edges attached to the tree (ro_nodes + goal re-attachments)
+    unsigned long ro_path_edges = 0;      ///< RO edges on the returned tree solution (front end)
+    unsigned long ro_skipped_budget = 0;  ///< eligible RO candidates not tried because the RO time budget was spent
     double ro_time_s = 0.0;               ///< wall time inside regionalConnect()
     unsigned long improvements = 0;       ///< published solutions
     double guide_time_s = 0.0;            ///< included in the planning time
@@ -163,6 +174,8 @@ class KinoRRTstar : public ::ompl::base::Planner {
   /// the edge's own ρT + ½∫|j|² (1e-6 relative); every edge starts at the parent's state and ends
   /// at the node's (1e-6); parent/child links agree. For tests.
   bool treeIsConsistent() const;
+  /// Tree edges that came from the regional optimizer (for tests of the RO counters).
+  unsigned long regionalEdgesInTree() const;
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -175,6 +188,11 @@ class KinoRRTstar : public ::ompl::base::Planner {
     double bound;  ///< lower bound or exact total, depending on the phase
     double steer;  ///< J* of the steer (or the lower bound before it is computed)
   };
+  struct RoCandidate {
+    TreeNode* node;
+    double bound;                ///< node cost + J*: a lower bound on the cost through an RO edge
+    core::PolySegment segment;  ///< the colliding optimal edge
+  };
 
   void freeMemory();
   void resolveProblemSettings();
@@ -186,10 +204,15 @@ class KinoRRTstar : public ::ompl::base::Planner {
   /// For an RO edge with junction nodes on: inserts the nodes of all but its last piece under
   /// `parent` and returns the last of them with the last piece in `edge`; else returns `parent`.
   TreeNode* insertJunctionNodes(TreeNode* parent, Edge& edge);
+  void backwardNear(const dynamics::KinoState& x, double upper);
   TreeNode* chooseParent(const dynamics::KinoState& x, double upper);
   void tryConnectGoal(TreeNode* node);
-  /// connector_->regionalConnect() within the RO time budget, timed.
-  bool tryRegional(const core::PolySegment& colliding, Edge& out);
+  /// The full NeedOptimize test with `gates`, then connector_->regionalConnect() within the RO
+  /// time budget, timed.
+  RegionalAttempt tryRegional(const core::PolySegment& colliding, const optimization::NeedOptimizeOptions& gates,
+                              Edge& out);
+  /// Counts an RO edge attached to the tree (and a node, if it made one).
+  void noteRegionalEdge(bool new_node);
   void rewire(TreeNode* node);
   void noteClosest(TreeNode* node);
   TreeNode* bestGoal() const;
@@ -236,11 +259,14 @@ class KinoRRTstar : public ::ompl::base::Planner {
   Clock::time_point solve_start_;
   Statistics stats_;
   std::vector<Candidate> candidates_;  // scratch
+  std::vector<RoCandidate> ro_list_;   // scratch
+  std::vector<collision::CollisionInterval> intervals_;  // scratch
+  optimization::NeedOptimizeOptions gates_, goal_gates_;  // resolved at initialization
   bool initialized_ = false;
 
   // Progress properties (read by Benchmark from another thread).
   std::atomic<double> best_cost_{std::numeric_limits<double>::infinity()};
-  std::atomic<unsigned long> iterations_{0}, tree_size_{0}, ro_calls_{0}, ro_successes_{0};
+  std::atomic<unsigned long> iterations_{0}, tree_size_{0}, ro_calls_{0}, ro_successes_{0}, ro_nodes_{0};
 };
 
 }  // namespace ompl_kino_ro::planners

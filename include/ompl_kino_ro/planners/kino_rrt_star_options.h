@@ -6,6 +6,9 @@
 #include "ompl_kino_ro/optimization/regional_optimizer.h"
 #include "ompl_kino_ro/planners/parameter_table.h"
 
+#include <string>
+#include <vector>
+
 namespace ompl_kino_ro::planners {
 
 /// The geometric guide path (A* on a coarse grid) that biases the sampler.
@@ -33,11 +36,37 @@ struct GuideSamplerOptions {
 
 /// Regional optimization of colliding edges (paper Alg. 2, Alg. 3).
 struct RegionalEdgeOptions {
-  bool enabled = true;                               ///< kRRT*-w/ (true) or kRRT*-w/o (false)
+  bool enabled = true;  ///< kRRT*-w/ (true) or kRRT*-w/o (false)
+  /// The repair method by name (optimization::toString(RegionalMethod)); setup() writes it into
+  /// optimizer.method.
+  std::string method = "paper";
   optimization::RegionalOptimizerOptions optimizer;  ///< pieces j, iterations, weights, local A*
-  int max_attempts = 1;                              ///< optimizer calls per sample in ChooseParent
-  bool junction_nodes = true;                        ///< a successful j-piece edge enters the tree as j nodes
-  double time_fraction = 0.25;  ///< RO time budget: share of the elapsed solve time (1 = no budget)
+  /// Optimizer calls per sample in ChooseParent: the colliding candidates that pass `gates`, in
+  /// ascending cost, until the first success; 0 = no limit (the authors' rule).
+  int max_attempts = 1;
+  bool junction_nodes = true;  ///< a successful j-piece edge enters the tree as j nodes
+  /// RO time budget: a call is made only while the time spent in RO is at most this share of the
+  /// elapsed solve time (1 = no budget).
+  double time_fraction = 0.25;
+  /// The budget also shrinks with the observed success rate: × min(1, (successes + 1) / (0.1 calls + 1)).
+  bool budget_adapts = true;
+  /// NeedOptimize of a ChooseParent candidate (the paper's version: one re-emerging interval,
+  /// 2-5 m, <= 0.5 s colliding; progress > 3 m in the paper preset, measured from the start).
+  optimization::NeedOptimizeOptions gates;
+  /// true: the goal edge passes `gates` too (before issue 10); false: only the collision shape
+  /// (optimization::collisionShapeGates(), as both versions of the authors' code).
+  bool goal_uses_gates = false;
+};
+
+/// Developer switches that imitate artefacts of the authors' code, to measure how much of the
+/// paper's RO gain they explain (docs/planner.md § Diagnostic). Not planner parameters and never a
+/// mode to plan with: an edge repaired this way does not start at its parent's state, so the
+/// returned trajectory fails the independent continuity check.
+struct ReferenceArtefactOptions {
+  /// The regional optimizer retimes a collision-free iterate over the limits by scaling its time
+  /// (durations × 1/0.9), which scales the boundary velocities and accelerations as well, and the
+  /// edge connector accepts the changed end states (docs/reference.md §7.8).
+  bool retime_by_time_scaling = false;
 };
 
 struct KinoRRTstarOptions {
@@ -55,10 +84,28 @@ struct KinoRRTstarOptions {
   GuideOptions guide_path;
   GuideSamplerOptions sampler;
   int max_tree_size = 200000;  ///< node cap (memory bound)
+  /// > 0: near sets are the authors' fixed Euclidean balls of this radius (m) around the state
+  /// extrapolated by 0.25 R backwards (parents) or 0.75 R forwards (rewiring), R = near_cost_bound_s,
+  /// with no cost filter and no candidate cap (docs/reference.md §2); 0: the cost-bounded set.
+  double near_ball_radius_m = 0.0;
+  /// The preset last applied ("default" or "paper"; see applyPreset()).
+  std::string preset = "default";
+  ReferenceArtefactOptions artefacts;  ///< developer diagnostic only
 
   /// Throws std::invalid_argument naming the first option outside its range (the parameter table).
   void validate() const;
 };
+
+/// The presets: "default" (the defaults above) and "paper" (the authors' benchmark front end:
+/// their sampler widths and speed prior, no uniform samples, no frontier window, fixed 29.9 m
+/// neighbour balls at R = 4 without a candidate cap, no time enlargement in the steer, their
+/// NeedOptimize gates with the progress test, every eligible candidate tried, no RO budget, 29 RO
+/// solves; docs/planner.md § Presets).
+const std::vector<std::string>& presetNames();
+/// Sets every option a preset covers to the values of preset `options.preset` and leaves the others
+/// (ρ, limits, seed, refine, regional_optimization, guide, max_tree_size) alone. Throws
+/// std::invalid_argument for an unknown preset name.
+void applyPreset(KinoRRTstarOptions& options);
 
 /// KinoRRTstar's parameter table: OMPL names, ranges and docs of every option above that a user
 /// can set.

@@ -29,10 +29,14 @@ bool parseValue(const std::string& text, bool& out);
 bool parseValue(const std::string& text, int& out);
 bool parseValue(const std::string& text, unsigned long& out);
 bool parseValue(const std::string& text, double& out);
+bool parseValue(const std::string& text, std::string& out);
+/// Whether `value` is one of the comma-separated words of `range` ("" accepts every value).
+bool inList(const std::string& range, const std::string& value);
 std::string formatValue(bool v);
 std::string formatValue(int v);
 std::string formatValue(unsigned long v);
 std::string formatValue(double v);
+std::string formatValue(const std::string& v);
 }  // namespace detail
 
 template <class Options>
@@ -40,14 +44,17 @@ class ParameterTable {
  public:
   /// The options member a parameter sets, as an accessor.
   using Field = std::variant<std::function<bool&(Options&)>, std::function<int&(Options&)>,
-                             std::function<unsigned long&(Options&)>, std::function<double&(Options&)>>;
+                             std::function<unsigned long&(Options&)>, std::function<double&(Options&)>,
+                             std::function<std::string&(Options&)>>;
 
   struct Parameter {
     std::string name;          ///< OMPL parameter name
     Field field;               ///< the options member it sets
-    std::string range;         ///< OMPL range suggestion: "lo:step:hi", "0,1" (flag) or "" (any value)
+    std::string range;         ///< OMPL range suggestion: "lo:step:hi", "0,1" (flag), "a,b" (words) or "" (any)
     std::string doc;           ///< one paragraph: meaning, units, what 0 means
     bool needs_setup = false;  ///< a change invalidates the planner's setup()
+    /// Called after the value was set (a preset rewrites the options it covers).
+    std::function<void(Options&)> after_set = nullptr;
   };
 
   ParameterTable(std::string owner, std::vector<Parameter> parameters)
@@ -88,7 +95,15 @@ class ParameterTable {
     std::visit(
         [&](const auto& field) {
           using Stored = std::remove_reference_t<decltype(field(options))>;
-          if constexpr (std::is_same_v<Stored, bool>) {
+          if constexpr (std::is_same_v<Stored, std::string> || std::is_convertible_v<T, std::string>) {
+            if constexpr (std::is_same_v<Stored, std::string> && std::is_convertible_v<T, std::string>) {
+              const std::string v(value);
+              checkWord(p, v);
+              field(options) = v;
+            } else {
+              throw std::invalid_argument(owner_ + ": parameter " + name + " has another type");
+            }
+          } else if constexpr (std::is_same_v<Stored, bool>) {
             field(options) = static_cast<bool>(value);
           } else {
             check(p, static_cast<double>(value));
@@ -96,6 +111,7 @@ class ParameterTable {
           }
         },
         p.field);
+    if (p.after_set) p.after_set(options);
   }
   /// Sets `name` from text ("1.5", "0", "true"); std::invalid_argument for malformed text or a
   /// value outside the range.
@@ -117,7 +133,11 @@ class ParameterTable {
       std::visit(
           [&](const auto& field) {
             const auto v = field(const_cast<Options&>(options));
-            if constexpr (!std::is_same_v<std::remove_const_t<decltype(v)>, bool>) check(p, static_cast<double>(v));
+            using V = std::remove_const_t<decltype(v)>;
+            if constexpr (std::is_same_v<V, std::string>)
+              checkWord(p, v);
+            else if constexpr (!std::is_same_v<V, bool>)
+              check(p, static_cast<double>(v));
           },
           p.field);
   }
@@ -138,6 +158,11 @@ class ParameterTable {
     if (detail::rangeBounds(p.range, lo, hi) && !(v >= lo && v <= hi))
       throw std::invalid_argument(owner_ + ": " + p.name + " = " + detail::formatValue(v) + " is outside its range " +
                                   detail::formatValue(lo) + " to " + detail::formatValue(hi));
+  }
+
+  void checkWord(const Parameter& p, const std::string& v) const {
+    if (!detail::inList(p.range, v))
+      throw std::invalid_argument(owner_ + ": " + p.name + " = \"" + v + "\" is not one of " + p.range);
   }
 
   std::string owner_;
