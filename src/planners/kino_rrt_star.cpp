@@ -56,6 +56,7 @@ KinoRRTstar::KinoRRTstar(const oc::SpaceInformationPtr& si)
   addPlannerProgressProperty("ro calls INTEGER", [this] { return std::to_string(ro_calls_.load()); });
   addPlannerProgressProperty("ro successes INTEGER", [this] { return std::to_string(ro_successes_.load()); });
   addPlannerProgressProperty("ro nodes INTEGER", [this] { return std::to_string(ro_nodes_.load()); });
+  addPlannerProgressProperty("ro path edges INTEGER", [this] { return std::to_string(ro_path_edges_.load()); });
   clear();
 }
 
@@ -116,6 +117,8 @@ void KinoRRTstar::setup() {
   optimization::RegionalOptimizerOptions ro = options_.regional.optimizer;
   ro.method = optimization::regionalMethodFromString(options_.regional.method);
   ro.retime_by_time_scaling = options_.artefacts.retime_by_time_scaling;
+  // On the work clock nothing in RO may depend on wall time: its local A* keeps its expansion cap only.
+  if (options_.regional.budget_clock == "work") ro.astar.max_time_s = 0.0;
   const EdgeOptions eo{edge_limits_, rho_, options_.time_enlargement, ro};
   connector_ = std::make_unique<EdgeConnector>(world_, eo, options_.regional.enabled);
   if (options_.regional.enabled && !connector_->regionalAvailable())
@@ -137,6 +140,16 @@ void KinoRRTstar::freeMemory() {
   tree_->clear();
 }
 
+void KinoRRTstar::seedRng() {
+  if (options_.seed != 0) {
+    rng_.seed(options_.seed);
+  } else {
+    ::ompl::RNG r;  // seeded from OMPL's global seed sequence
+    rng_.seed(static_cast<std::uint64_t>(r.uniformInt(1, std::numeric_limits<int>::max())));
+  }
+  rng_seeded_ = true;
+}
+
 void KinoRRTstar::clear() {
   ob::Planner::clear();
   freeMemory();
@@ -153,19 +166,14 @@ void KinoRRTstar::clear() {
   stats_ = Statistics{};
   initialized_ = false;
   if (connector_) connector_->resetCounters();
-  if (options_.seed != 0) {
-    rng_.seed(options_.seed);
-  } else {
-    ::ompl::RNG r;  // seeded from OMPL's global seed sequence
-    rng_.seed(static_cast<std::uint64_t>(r.uniformInt(1, std::numeric_limits<int>::max())));
-  }
-  rng_seeded_ = true;
+  seedRng();
   best_cost_ = std::numeric_limits<double>::infinity();
   iterations_ = 0;
   tree_size_ = 0;
   ro_calls_ = 0;
   ro_successes_ = 0;
   ro_nodes_ = 0;
+  ro_path_edges_ = 0;
 }
 
 void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
@@ -228,6 +236,12 @@ bool KinoRRTstar::treeIsConsistent() const {
   return true;
 }
 
+unsigned long KinoRRTstar::regionalEdgesOnPath(const TreeNode* goal) const {
+  unsigned long n = 0;
+  for (const TreeNode* v = goal; v->parent; v = v->parent) n += v->edge.regional ? 1 : 0;
+  return n;
+}
+
 unsigned long KinoRRTstar::regionalEdgesInTree() const {
   unsigned long n = 0;
   for (const TreeNode& node : tree_->nodes()) n += node.parent && node.edge.regional ? 1 : 0;
@@ -266,6 +280,7 @@ void KinoRRTstar::publishIfImproved() {
     stats_.first_solution_cost = g->cost;
   }
   publish(tree_->trajectoryTo(g), g->cost, false, 0.0);
+  ro_path_edges_ = regionalEdgesOnPath(g);
   // OMPL's intermediate-solution report (specs_.canReportIntermediateSolutions): the tree states
   // from the root to the goal, in that order, and the tree cost.
   if (const auto& report = pdef_->getIntermediateSolutionCallback()) {
@@ -298,7 +313,7 @@ ob::PlannerStatus KinoRRTstar::finish() {
   if (g) {
     front_end_ = tree_->trajectoryTo(g);
     stats_.front_end_cost = g->cost;
-    for (const TreeNode* n = g; n->parent; n = n->parent) stats_.ro_path_edges += n->edge.regional ? 1 : 0;
+    stats_.ro_path_edges = regionalEdgesOnPath(g);
     if (options_.refine) {
       const auto t0 = Clock::now();
       const optimization::ProposedRefiner refiner(world_, limits_, rho_);

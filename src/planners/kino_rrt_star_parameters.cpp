@@ -11,7 +11,7 @@ using Table = ParameterTable<Options>;
 template <class T>
 Table::Parameter row(std::string name, std::function<T&(Options&)> field, std::string range, std::string doc,
                      bool needs_setup = false, std::function<void(Options&)> after_set = nullptr) {
-  return {std::move(name), Table::Field(std::move(field)), std::move(range), std::move(doc), needs_setup,
+  return {std::move(name),     Table::Field(std::move(field)), std::move(range), std::move(doc), needs_setup,
           std::move(after_set)};
 }
 
@@ -69,18 +69,16 @@ Table makeTable() {
               "regional optimizer calls per sample in ChooseParent: the colliding candidates that pass the "
               "gates, in ascending cost, until the first success; 0 = no limit"),
           row<double>(
-              "ro_min_distance", [](Options& o) -> double& { return o.regional.gates.min_distance_m; },
-              "0.:0.5:100.", "ChooseParent RO gate: |Δp| of the colliding edge above this (m)"),
+              "ro_min_distance", [](Options& o) -> double& { return o.regional.gates.min_distance_m; }, "0.:0.5:100.",
+              "ChooseParent RO gate: |Δp| of the colliding edge above this (m)"),
           row<double>(
-              "ro_max_distance", [](Options& o) -> double& { return o.regional.gates.max_distance_m; },
-              "0.:0.5:1000.", "ChooseParent RO gate: |Δp| of the colliding edge below this (m)"),
+              "ro_max_distance", [](Options& o) -> double& { return o.regional.gates.max_distance_m; }, "0.:0.5:1000.",
+              "ChooseParent RO gate: |Δp| of the colliding edge below this (m)"),
           row<double>(
-              "ro_max_collision_time",
-              [](Options& o) -> double& { return o.regional.gates.max_collision_duration_s; }, "0.:0.1:100.",
-              "ChooseParent RO gate: colliding time of the edge at most this (s)"),
+              "ro_max_collision_time", [](Options& o) -> double& { return o.regional.gates.max_collision_duration_s; },
+              "0.:0.1:100.", "ChooseParent RO gate: colliding time of the edge at most this (s)"),
           row<double>(
-              "ro_min_progress", [](Options& o) -> double& { return o.regional.gates.min_progress_m; },
-              "0.:0.5:100.",
+              "ro_min_progress", [](Options& o) -> double& { return o.regional.gates.min_progress_m; }, "0.:0.5:100.",
               "ChooseParent RO gate: the sample at least this much farther from the start than the parent (m); "
               "0 = off"),
           row<bool>(
@@ -93,12 +91,21 @@ Table makeTable() {
               "each a near-set candidate; 0: one j-piece edge to the sample"),
           row<double>(
               "ro_time_fraction", [](Options& o) -> double& { return o.regional.time_fraction; }, "0.:0.05:1.",
-              "RO time budget: an optimization is tried only while the time spent in RO is at most this "
-              "share of the elapsed solve time (1 = no budget)"),
+              "RO budget: an optimization is tried only while RO's share of the solve, on `ro_budget_clock`, "
+              "is at most this (1 = no budget)"),
           row<bool>(
               "ro_budget_adapts", [](Options& o) -> bool& { return o.regional.budget_adapts; }, "0,1",
-              "1: the RO time budget is scaled by min(1, (successes + 1) / (0.1 calls + 1)), so it shrinks "
+              "1: the RO budget is scaled by min(1, (successes + 1) / (0.1 calls + 1)), so it shrinks "
               "while RO keeps failing"),
+          row<std::string>(
+              "ro_budget_clock", [](Options& o) -> std::string& { return o.regional.budget_clock; }, "work,wall",
+              "what the RO budget is measured in: `work` (samples drawn, one RO call = `ro_call_cost` samples, "
+              "and no wall-clock limit in RO's local A*: a seeded run with an iteration budget is "
+              "deterministic) or `wall` (wall-clock time in RO against the elapsed solve time)",
+              kSetup),
+          row<double>(
+              "ro_call_cost", [](Options& o) -> double& { return o.regional.call_cost_samples; }, "0.:1.:1000.",
+              "the `work` clock's price of one RO call, in samples"),
           row<double>(
               "near_cost_bound", [](Options& o) -> double& { return o.near_cost_bound_s; }, "0.5:0.25:5.",
               "near-set cost bound R in seconds of J/ρ: candidates are nodes with J* <= ρR"),

@@ -42,8 +42,8 @@ KinoRRTstarOptions paperPreset() {
   o.sampler.frontier_fraction = 0.0;  // no frontier window
   o.near_cost_bound_s = kPaperNearCostBoundS;
   o.near_ball_radius_m = kPaperBallRadiusM;
-  o.time_enlargement = false;  // their steer drops an edge over the limits (docs/reference.md §1.6)
-  o.regional.max_attempts = 0;  // every eligible candidate until the first success
+  o.time_enlargement = false;      // their steer drops an edge over the limits (docs/reference.md §1.6)
+  o.regional.max_attempts = 0;     // every eligible candidate until the first success
   o.regional.time_fraction = 1.0;  // no RO budget
   o.regional.budget_adapts = false;
   o.regional.gates.min_progress_m = kPaperMinProgressM;

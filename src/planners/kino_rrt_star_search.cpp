@@ -72,6 +72,8 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
 
 bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::PlannerStatus& status) {
   if (initialized_) return true;
+  // A seed set after clear() (setSeed() before the first solve) takes effect here.
+  if (!rng_seeded_) seedRng();
   resolveProblemSettings();
   connector_->resetCounters();
   stats_ = Statistics{};
@@ -242,15 +244,13 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
   }
   if (!parent) {
     Edge e;
-    const int k = firstRegionalSuccess(
-        static_cast<int>(ro_list_.size()), options_.regional.max_attempts, [&](int i) {
-          const RoCandidate& rc = ro_list_[static_cast<std::size_t>(i)];
-          if (!(rc.bound < best_total)) return RegionalAttempt::kTooCostly;  // an RO edge costs at least J*
-          const RegionalAttempt a = tryRegional(rc.segment, gates_, e);
-          // A success that is not cheaper counts as a failed attempt.
-          return a == RegionalAttempt::kSuccess && !(rc.node->cost + e.cost < best_total) ? RegionalAttempt::kFailed
-                                                                                           : a;
-        });
+    const int k = firstRegionalSuccess(static_cast<int>(ro_list_.size()), options_.regional.max_attempts, [&](int i) {
+      const RoCandidate& rc = ro_list_[static_cast<std::size_t>(i)];
+      if (!(rc.bound < best_total)) return RegionalAttempt::kTooCostly;  // an RO edge costs at least J*
+      const RegionalAttempt a = tryRegional(rc.segment, gates_, e);
+      // A success that is not cheaper counts as a failed attempt.
+      return a == RegionalAttempt::kSuccess && !(rc.node->cost + e.cost < best_total) ? RegionalAttempt::kFailed : a;
+    });
     if (k >= 0) {
       parent = ro_list_[static_cast<std::size_t>(k)].node;
       best = std::move(e);
@@ -283,10 +283,11 @@ TreeNode* KinoRRTstar::insertJunctionNodes(TreeNode* parent, Edge& edge) {
 }
 
 RegionalAttempt KinoRRTstar::tryRegional(const core::PolySegment& colliding,
-                                                       const optimization::NeedOptimizeOptions& gates, Edge& out) {
+                                         const optimization::NeedOptimizeOptions& gates, Edge& out) {
   if (!connector_->eligible(colliding, gates, intervals_)) return RegionalAttempt::kIneligible;
   const EdgeCounters& c = connector_->counters();
-  if (!roBudgetAllows(options_.regional, {stats_.ro_time_s, elapsed(), c.ro_calls, c.ro_successes})) {
+  if (!roBudgetAllows(options_.regional,
+                      {stats_.ro_time_s, elapsed(), c.ro_calls, c.ro_successes, stats_.iterations})) {
     ++stats_.ro_skipped_budget;
     return RegionalAttempt::kOverBudget;
   }

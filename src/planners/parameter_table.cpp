@@ -1,10 +1,10 @@
 // Range parsing and value formatting of planners::ParameterTable.
 #include "ompl_kino_ro/planners/parameter_table.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <algorithm>
 
 namespace ompl_kino_ro::planners::detail {
 

@@ -13,6 +13,7 @@
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/scenes/scene_generators.h"
 #include "planners/regional_attempts.h"
+#include "planners/ro_budget.h"
 
 namespace ob = ompl::base;
 using namespace ompl_kino_ro;
@@ -203,4 +204,55 @@ TEST(RegionalIntegration, PaperPresetSolvesAWindowProblem) {
   EXPECT_TRUE(v.validate(ss->trajectoryPath()->trajectory(), ss->startState(), ss->goalState()).valid);
   EXPECT_TRUE(p->treeIsConsistent());
   EXPECT_GT(p->statistics().steerCallsPerSample(), 0.0);
+}
+
+// The work clock prices an RO call at ro_call_cost samples: with a quarter share and a price of
+// 10, the first call is free, a second after 30 samples is over the budget (20 > 0.25 · 50), a
+// second after 60 samples is within it (20 <= 0.25 · 80); the wall clock reads the times instead.
+TEST(RegionalIntegration, WorkClockBudgetPricesCallsInSamples) {
+  planners::RegionalEdgeOptions o;
+  o.time_fraction = 0.25;
+  o.budget_adapts = false;
+  o.call_cost_samples = 10;
+  ASSERT_EQ(o.budget_clock, "work");
+  EXPECT_TRUE(planners::roBudgetAllows(o, {1e9, 0.0, 0, 0, 0}));
+  EXPECT_TRUE(planners::roBudgetAllows(o, {1e9, 0.0, 1, 0, 30}));
+  EXPECT_FALSE(planners::roBudgetAllows(o, {0.0, 1e9, 2, 0, 30}));
+  EXPECT_TRUE(planners::roBudgetAllows(o, {1e9, 0.0, 2, 0, 60}));
+  o.budget_adapts = true;  // 2 calls, 0 successes: scale 1 / 1.2
+  EXPECT_FALSE(planners::roBudgetAllows(o, {0.0, 0.0, 2, 0, 60}));
+  EXPECT_TRUE(planners::roBudgetAllows(o, {0.0, 0.0, 2, 2, 60}));
+  o.budget_clock = "wall";
+  o.budget_adapts = false;
+  EXPECT_TRUE(planners::roBudgetAllows(o, {0.25, 1.0, 1000, 0, 0}));
+  EXPECT_FALSE(planners::roBudgetAllows(o, {0.26, 1.0, 0, 0, 1000000}));
+  o.time_fraction = 1.0;  // no budget
+  EXPECT_TRUE(planners::roBudgetAllows(o, {1e9, 1.0, 1000, 0, 0}));
+}
+
+// On the work clock a seeded run with an iteration budget is deterministic, RO budget included:
+// two runs agree on every counter and on the cost (the budget is small enough to skip calls).
+TEST(RegionalIntegration, WorkClockRunsAreDeterministic) {
+  constexpr unsigned long kSamples = 1500;
+  struct Outcome {
+    planners::KinoRRTstar::Statistics st;
+    double cost;
+  };
+  const auto run = [] {
+    auto ss = adapters::makeSetup(scenes::makeScene("forest", 3));
+    auto p = plannerFor(*ss, 3);
+    p->setParameter("ro_time_fraction", "0.05");
+    ss->solve(ob::PlannerTerminationCondition([&p] { return p->statistics().iterations >= kSamples; }));
+    return Outcome{p->statistics(), p->statistics().front_end_cost};
+  };
+  const Outcome a = run(), b = run();
+  ASSERT_EQ(a.st.iterations, kSamples);
+  EXPECT_GT(a.st.ro_calls, 0u);
+  EXPECT_GT(a.st.ro_skipped_budget, 0u) << "the budget was not exercised";
+  EXPECT_EQ(a.st.ro_calls, b.st.ro_calls);
+  EXPECT_EQ(a.st.ro_successes, b.st.ro_successes);
+  EXPECT_EQ(a.st.ro_skipped_budget, b.st.ro_skipped_budget);
+  EXPECT_EQ(a.st.ro_nodes, b.st.ro_nodes);
+  EXPECT_EQ(a.st.steer_calls, b.st.steer_calls);
+  EXPECT_EQ(a.cost, b.cost);
 }

@@ -190,11 +190,13 @@ class KinoRRTstar : public ::ompl::base::Planner {
   };
   struct RoCandidate {
     TreeNode* node;
-    double bound;                ///< node cost + J*: a lower bound on the cost through an RO edge
+    double bound;               ///< node cost + J*: a lower bound on the cost through an RO edge
     core::PolySegment segment;  ///< the colliding optimal edge
   };
 
   void freeMemory();
+  /// rng_ from options_.seed (0: from OMPL's RNG).
+  void seedRng();
   void resolveProblemSettings();
   bool initialize(const ::ompl::base::PlannerTerminationCondition& ptc, ::ompl::base::PlannerStatus& status);
   double lowerBound(const dynamics::KinoState& a, const dynamics::KinoState& b) const;
@@ -211,6 +213,8 @@ class KinoRRTstar : public ::ompl::base::Planner {
   /// time budget, timed.
   RegionalAttempt tryRegional(const core::PolySegment& colliding, const optimization::NeedOptimizeOptions& gates,
                               Edge& out);
+  /// RO edges on the tree path from the root to `goal`.
+  unsigned long regionalEdgesOnPath(const TreeNode* goal) const;
   /// Counts an RO edge attached to the tree (and a node, if it made one).
   void noteRegionalEdge(bool new_node);
   void rewire(TreeNode* node);
@@ -258,15 +262,16 @@ class KinoRRTstar : public ::ompl::base::Planner {
   core::PiecewiseTrajectory front_end_, solution_;
   Clock::time_point solve_start_;
   Statistics stats_;
-  std::vector<Candidate> candidates_;  // scratch
-  std::vector<RoCandidate> ro_list_;   // scratch
-  std::vector<collision::CollisionInterval> intervals_;  // scratch
+  std::vector<Candidate> candidates_;                     // scratch
+  std::vector<RoCandidate> ro_list_;                      // scratch
+  std::vector<collision::CollisionInterval> intervals_;   // scratch
   optimization::NeedOptimizeOptions gates_, goal_gates_;  // resolved at initialization
   bool initialized_ = false;
 
   // Progress properties (read by Benchmark from another thread).
   std::atomic<double> best_cost_{std::numeric_limits<double>::infinity()};
-  std::atomic<unsigned long> iterations_{0}, tree_size_{0}, ro_calls_{0}, ro_successes_{0}, ro_nodes_{0};
+  std::atomic<unsigned long> iterations_{0}, tree_size_{0}, ro_calls_{0}, ro_successes_{0}, ro_nodes_{0},
+      ro_path_edges_{0};
 };
 
 }  // namespace ompl_kino_ro::planners

@@ -45,11 +45,19 @@ struct RegionalEdgeOptions {
   /// ascending cost, until the first success; 0 = no limit (the authors' rule).
   int max_attempts = 1;
   bool junction_nodes = true;  ///< a successful j-piece edge enters the tree as j nodes
-  /// RO time budget: a call is made only while the time spent in RO is at most this share of the
-  /// elapsed solve time (1 = no budget).
+  /// RO budget: a call is made only while the RO share of the solve is at most this (1 = no
+  /// budget), measured on `budget_clock`.
   double time_fraction = 0.25;
   /// The budget also shrinks with the observed success rate: × min(1, (successes + 1) / (0.1 calls + 1)).
   bool budget_adapts = true;
+  /// What the budget's share is measured in: "work" (deterministic: samples drawn, an RO call
+  /// counting as `call_cost_samples` samples; the local A* of RO then has no wall-clock limit
+  /// either, only its expansion cap) or "wall" (wall-clock time inside RO against the elapsed
+  /// solve time, machine- and load-dependent).
+  std::string budget_clock = "work";
+  /// The work clock's price of one RO call, in samples (docs/planner.md § RO budget: measured
+  /// ~13-15 on forest, corridor and walls).
+  double call_cost_samples = 14.0;
   /// NeedOptimize of a ChooseParent candidate (the paper's version: one re-emerging interval,
   /// 2-5 m, <= 0.5 s colliding; progress > 3 m in the paper preset, measured from the start).
   optimization::NeedOptimizeOptions gates;
