@@ -3,19 +3,24 @@
 // median / mean first-solution time, median cost/ρ (first and final), steer calls per sample, RO
 // calls, successes and time, and validation failures (every exact solution is re-checked here with
 // evaluation::TrajectoryValidator); optionally writes every trial to JSON. Planner parameters can be
-// overridden with --set (e.g. --set ro_time_fraction=1), scene parameters with --scene-set. Also a
-// convergence table: trials solved and median best tree cost/ρ at checkpoints (from OMPL's
-// intermediate-solution callback). A program, not a unit test.
+// overridden with --set (e.g. --set preset=paper, --set ro_time_fraction=1), scene parameters with
+// --scene-set. Success rates come with 95 % Wilson intervals, medians with 95 % distribution-free
+// (order-statistic) intervals; a second table gives the RO counters per run. Also a convergence
+// table: trials solved and median best tree cost/ρ at checkpoints (from OMPL's intermediate-solution
+// callback). --cpu-time budgets and times every trial in the planning thread's CPU time instead of
+// wall time, so that a loaded machine changes the numbers less. A program, not a unit test.
 //
 //   eval_planners_ro_study [--trials 50] [--time 1.0] [--scenes forest,corridor,walls]
 //                          [--refine] [--json FILE] [--first-seed 1] [--set name=value]...
 //                          [--scene-set key=value]...   (scene parameter overrides, e.g. gap_width=0.7)
+//                          [--cpu-time]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <fstream>
 #include <map>
@@ -47,6 +52,7 @@ struct Trial {
   double first_time_s = -1, first_cost = 0, final_cost = 0, solve_time_s = 0, guide_time_s = 0;
   double steer_per_sample = 0;
   unsigned long iterations = 0, ro_calls = 0, ro_successes = 0, ro_skipped = 0;
+  unsigned long ro_eligible = 0, ro_goal_calls = 0, ro_goal_successes = 0, ro_nodes = 0, ro_path_edges = 0;
   double ro_time_s = 0;
   std::string message;
   std::vector<std::pair<double, double>> improvements;  // (s since solve() began, tree cost/ρ)
@@ -62,6 +68,35 @@ double costAt(const Trial& tr, double t) {
   for (const auto& [when, cost] : tr.improvements)
     if (when <= t) c = cost;
   return c;
+}
+
+// The planning thread's CPU time (s).
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+constexpr double kZ95 = 1.959964;  // two-sided 95 % normal quantile
+
+// 95 % Wilson score interval of the success rate k / n, in percent.
+std::pair<double, double> wilson(int k, int n) {
+  if (n == 0) return {NAN, NAN};
+  const double p = static_cast<double>(k) / n, z2 = kZ95 * kZ95, d = 1 + z2 / n;
+  const double centre = (p + z2 / (2.0 * n)) / d, half = kZ95 * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / d;
+  return {100.0 * std::max(0.0, centre - half), 100.0 * std::min(1.0, centre + half)};
+}
+
+// Distribution-free 95 % interval of the median: the order statistics at ranks n/2 ∓ z√n/2
+// (normal approximation of the binomial); NaN bounds when n is too small.
+std::pair<double, double> medianInterval(std::vector<double> v) {
+  const double n = static_cast<double>(v.size());
+  if (v.size() < 6) return {NAN, NAN};
+  std::sort(v.begin(), v.end());
+  const auto lo = static_cast<long>(std::floor(n / 2 - kZ95 * std::sqrt(n) / 2));
+  const auto hi = static_cast<long>(std::ceil(n / 2 + kZ95 * std::sqrt(n) / 2));
+  const auto at = [&](long r) { return v[static_cast<std::size_t>(std::clamp(r, 1L, static_cast<long>(n)) - 1)]; };
+  return {at(lo), at(hi)};
 }
 
 double median(std::vector<double> v) {
@@ -82,7 +117,8 @@ std::vector<std::string> split(const std::string& s) {
 }
 
 Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::World>& world, bool ro, unsigned long seed,
-               double time_s, bool refine, const std::vector<std::pair<std::string, std::string>>& params) {
+               double time_s, bool refine, bool cpu_time,
+               const std::vector<std::pair<std::string, std::string>>& params) {
   Trial t;
   t.scene = scene.name;
   t.seed = seed;
@@ -100,16 +136,24 @@ Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::Worl
     }
   ss->setPlanner(p);
   const auto t0 = std::chrono::steady_clock::now();
+  ss->setup();  // outside the CPU-time budget, as solve(seconds) does outside the wall-time one
+  const double c0 = threadCpuSeconds();
+  const auto since_start = [&] {
+    return cpu_time ? threadCpuSeconds() - c0
+                    : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   const double rho = ss->rho();
   ss->getProblemDefinition()->setIntermediateSolutionCallback(
       [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
-        t.improvements.emplace_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                                    cost.value() / rho);
+        t.improvements.emplace_back(since_start(), cost.value() / rho);
       });
-  const ob::PlannerStatus st = ss->solve(time_s);
+  const ob::PlannerStatus st = cpu_time
+                                   ? ss->solve(ob::PlannerTerminationCondition([&] { return since_start() >= time_s; }))
+                                   : ss->solve(time_s);
   const auto& s = p->statistics();
   t.exact = st == ob::PlannerStatus::EXACT_SOLUTION;
-  t.first_time_s = s.first_solution_time_s;
+  // On the CPU clock the first solution's time is the first improvement's.
+  t.first_time_s = cpu_time ? (t.improvements.empty() ? -1.0 : t.improvements.front().first) : s.first_solution_time_s;
   t.first_cost = s.first_solution_cost / ss->rho();
   t.solve_time_s = s.solve_time_s;
   t.guide_time_s = s.guide_time_s;
@@ -119,6 +163,11 @@ Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::Worl
   t.ro_successes = s.ro_successes;
   t.ro_skipped = s.ro_skipped_budget;
   t.ro_time_s = s.ro_time_s;
+  t.ro_eligible = s.ro_eligible;
+  t.ro_goal_calls = s.ro_goal_calls;
+  t.ro_goal_successes = s.ro_goal_successes;
+  t.ro_nodes = s.ro_nodes;
+  t.ro_path_edges = s.ro_path_edges;
   t.tree_solution = s.first_solution_time_s >= 0;
   if (!t.exact && t.tree_solution) t.message = "planner's independent check failed: " + s.validation_message;
   if (t.exact) {
@@ -139,7 +188,7 @@ int main(int argc, char** argv) try {
   int trials = 50;
   double time_s = 1.0;
   unsigned long first_seed = 1;
-  bool refine = false;
+  bool refine = false, cpu_time = false;
   std::string json_path, scenes_arg = "forest,corridor,walls";
   std::vector<std::pair<std::string, std::string>> params;
   std::map<std::string, double> scene_overrides;
@@ -162,6 +211,8 @@ int main(int argc, char** argv) try {
       json_path = next();
     else if (a == "--refine")
       refine = true;
+    else if (a == "--cpu-time")
+      cpu_time = true;
     else if (a == "--set") {
       const std::string kv = next();
       const auto eq = kv.find('=');
@@ -190,40 +241,51 @@ int main(int argc, char** argv) try {
     else {
       std::fprintf(stderr,
                    "usage: %s [--trials N] [--time S] [--scenes a,b] [--refine] [--json FILE] [--first-seed K] [--set "
-                   "name=value]... [--scene-set key=value]...\n",
+                   "name=value]... [--scene-set key=value]... [--cpu-time]\n",
                    argv[0]);
       return 2;
     }
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   std::vector<Trial> all;
-  std::printf("kRRT* RO on/off study: %d trials per scene, %.2f s each%s", trials, time_s, refine ? ", refine" : "");
+  std::printf("kRRT* RO on/off study: %d trials per scene, %.2f s %s each%s", trials, time_s,
+              cpu_time ? "of planning-thread CPU time" : "wall", refine ? ", refine" : "");
   for (const auto& [k, v] : params) std::printf(", %s=%s", k.c_str(), v.c_str());
   for (const auto& [k, v] : scene_overrides) std::printf(", scene %s=%g", k.c_str(), v);
   std::printf(
       "\nsuccess: exact and passing the independent check (planner's and again here); val fail: a tree\n"
       "solution or exact result that failed either check; times and costs over successful trials\n");
-  std::printf("%-9s %-4s %8s %8s %10s %10s %9s %9s %8s %9s %9s %9s %7s\n", "scene", "RO", "success", "val fail",
-              "t1 med ms", "t1 mean ms", "c1/rho md", "c/rho md", "steer/s", "RO calls", "RO succ", "RO ms", "iters");
+  std::printf("%-9s %-4s %8s %15s %8s %10s %17s %10s %9s %9s %17s %8s %7s\n", "scene", "RO", "success", "95% CI",
+              "val fail", "t1 med ms", "95% CI", "t1 mean ms", "c1/rho md", "c/rho md", "95% CI", "steer/s", "iters");
   int total_fail = 0;
+  std::string counters, paired;
+  char line[512];
   for (const std::string& type : split(scenes_arg)) {
     std::vector<Trial> rows;
     for (int k = 0; k < trials; ++k) {
       const unsigned long seed = first_seed + static_cast<unsigned long>(k);
       const scenes::Scene scene = scenes::makeScene(type, seed, scene_overrides);
       const auto world = scenes::buildWorld(scene);
-      for (const bool ro : {true, false}) rows.push_back(runTrial(scene, world, ro, seed, time_s, refine, params));
+      for (const bool ro : {true, false})
+        rows.push_back(runTrial(scene, world, ro, seed, time_s, refine, cpu_time, params));
     }
     for (const bool ro : {true, false}) {
-      std::vector<double> t1, c1, cf, sps, calls, succ, ro_ms, iters;
+      std::vector<double> t1, c1, cf, sps, iters;
+      std::vector<double> eligible, calls, succ, goal_calls, goal_succ, nodes, path_edges, skipped, ro_ms;
       int ok = 0, fail = 0;
       for (const Trial& t : rows) {
         if (t.ro != ro) continue;
         sps.push_back(t.steer_per_sample);
+        iters.push_back(static_cast<double>(t.iterations));
+        eligible.push_back(static_cast<double>(t.ro_eligible));
         calls.push_back(static_cast<double>(t.ro_calls));
         succ.push_back(static_cast<double>(t.ro_successes));
+        goal_calls.push_back(static_cast<double>(t.ro_goal_calls));
+        goal_succ.push_back(static_cast<double>(t.ro_goal_successes));
+        nodes.push_back(static_cast<double>(t.ro_nodes));
+        path_edges.push_back(static_cast<double>(t.ro_path_edges));
+        skipped.push_back(static_cast<double>(t.ro_skipped));
         ro_ms.push_back(1e3 * t.ro_time_s);
-        iters.push_back(static_cast<double>(t.iterations));
         if ((t.tree_solution && !t.exact) || (t.exact && !t.validated)) {
           ++fail;
           std::fprintf(stderr, "validation failure: %s seed %lu RO %s: %s\n", t.scene.c_str(), t.seed,
@@ -236,13 +298,44 @@ int main(int argc, char** argv) try {
         cf.push_back(t.final_cost);
       }
       total_fail += fail;
-      std::printf("%-9s %-4s %7.1f%% %8d %10.1f %10.1f %9.2f %9.2f %8.1f %9.1f %9.1f %9.1f %7.0f\n", type.c_str(),
-                  ro ? "on" : "off", 100.0 * ok / trials, fail, median(t1), mean(t1), median(c1), median(cf), mean(sps),
-                  mean(calls), mean(succ), mean(ro_ms), mean(iters));
+      const auto [s_lo, s_hi] = wilson(ok, trials);
+      const auto [t_lo, t_hi] = medianInterval(t1);
+      const auto [c_lo, c_hi] = medianInterval(cf);
+      std::printf(
+          "%-9s %-4s %7.1f%% [%5.1f, %5.1f]%% %8d %10.1f [%6.1f, %7.1f] %10.1f %9.2f %9.2f [%6.2f, %6.2f] %8.1f "
+          "%7.0f\n",
+          type.c_str(), ro ? "on" : "off", 100.0 * ok / trials, s_lo, s_hi, fail, median(t1), t_lo, t_hi, mean(t1),
+          median(c1), median(cf), c_lo, c_hi, mean(sps), mean(iters));
       std::fflush(stdout);
+      std::snprintf(line, sizeof line, "%-9s %-4s %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %9.2f %9.1f %9.1f\n",
+                    type.c_str(), ro ? "on" : "off", mean(eligible), mean(calls), mean(succ), mean(goal_calls),
+                    mean(goal_succ), mean(nodes), mean(path_edges), mean(skipped), mean(ro_ms));
+      counters += line;
     }
+    // Paired: the seeds both solved, RO on against off on the same world and seed.
+    std::vector<double> cost_ratio, time_ratio;
+    for (std::size_t k = 0; k + 1 < rows.size(); k += 2) {
+      const Trial &on = rows[k], &off = rows[k + 1];
+      if (!(on.exact && on.validated && off.exact && off.validated)) continue;
+      cost_ratio.push_back(on.final_cost / off.final_cost);
+      time_ratio.push_back(on.first_time_s / off.first_time_s);
+    }
+    const auto [r_lo, r_hi] = medianInterval(cost_ratio);
+    const auto [q_lo, q_hi] = medianInterval(time_ratio);
+    std::snprintf(line, sizeof line, "%-9s %5zu %9.3f [%6.3f, %6.3f] %9.3f [%6.3f, %6.3f]\n", type.c_str(),
+                  cost_ratio.size(), median(cost_ratio), r_lo, r_hi, median(time_ratio), q_lo, q_hi);
+    paired += line;
     all.insert(all.end(), rows.begin(), rows.end());
   }
+  std::printf(
+      "\nRO counters, means per run (eligible: passed NeedOptimize; nodes: made by RO; path: RO edges on the\n"
+      "returned tree solution; skipped: eligible but over the RO budget)\n");
+  std::printf("%-9s %-4s %9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "scene", "RO", "eligible", "calls", "succ",
+              "goal call", "goal succ", "nodes", "path", "skipped", "RO ms");
+  std::printf("%s", counters.c_str());
+  std::printf("\npaired (seeds both solved): median RO on / off of the final cost and of the first-solution time\n");
+  std::printf("%-9s %5s %9s %17s %9s %17s\n", "scene", "n", "cost", "95% CI", "t1", "95% CI");
+  std::printf("%s", paired.c_str());
   std::printf("validation failures in total: %d\n", total_fail);
   // Convergence: per checkpoint within the time limit, trials with a tree solution by then and the
   // median best cost/ρ over all trials (unsolved ones count as +inf, so "inf" = fewer than half).
@@ -287,6 +380,11 @@ int main(int argc, char** argv) try {
                    {"ro_successes", t.ro_successes},
                    {"ro_skipped_budget", t.ro_skipped},
                    {"ro_time_s", t.ro_time_s},
+                   {"ro_eligible", t.ro_eligible},
+                   {"ro_goal_calls", t.ro_goal_calls},
+                   {"ro_goal_successes", t.ro_goal_successes},
+                   {"ro_nodes", t.ro_nodes},
+                   {"ro_path_edges", t.ro_path_edges},
                    {"tree_solution", t.tree_solution},
                    {"message", t.message},
                    {"improvements", t.improvements}});

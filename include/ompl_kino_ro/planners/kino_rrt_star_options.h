@@ -42,8 +42,9 @@ struct RegionalEdgeOptions {
   std::string method = "paper";
   optimization::RegionalOptimizerOptions optimizer;  ///< pieces j, iterations, weights, local A*
   /// Optimizer calls per sample in ChooseParent: the colliding candidates that pass `gates`, in
-  /// ascending cost, until the first success; 0 = no limit (the authors' rule).
-  int max_attempts = 1;
+  /// ascending cost, until the first success; 0 = no limit (the authors' rule; the RO budget
+  /// bounds the work).
+  int max_attempts = 0;
   bool junction_nodes = true;  ///< a successful j-piece edge enters the tree as j nodes
   /// RO budget: a call is made only while the RO share of the solve is at most this (1 = no
   /// budget), measured on `budget_clock`.
