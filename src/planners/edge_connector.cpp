@@ -87,11 +87,8 @@ bool EdgeConnector::regionalConnect(const core::PolySegment& colliding,
   const optimization::RegionalResult res = optimizer_->optimize(colliding, intervals);
   if (!res.success || res.trajectory.empty()) return false;
   // The optimizer's own checks are not trusted blindly: same ends, then the tests of a direct edge.
-  // (The retiming diagnostic changes the end velocities and accelerations by design: there only the
-  // end positions are required.)
-  const bool positions_only = options_.regional.retime_by_time_scaling;
-  const auto same = [positions_only](const dynamics::KinoState& x, const dynamics::KinoState& y) {
-    return positions_only ? (x.p - y.p).norm() <= kEndStateTolerance : dynamics::statesClose(x, y, kEndStateTolerance);
+  const auto same = [](const dynamics::KinoState& x, const dynamics::KinoState& y) {
+    return dynamics::statesClose(x, y, kEndStateTolerance);
   };
   const auto& first = res.trajectory.segments().front();
   const auto& last = res.trajectory.segments().back();

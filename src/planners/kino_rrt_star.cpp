@@ -116,7 +116,6 @@ void KinoRRTstar::setup() {
   resolveProblemSettings();
   optimization::RegionalOptimizerOptions ro = options_.regional.optimizer;
   ro.method = optimization::regionalMethodFromString(options_.regional.method);
-  ro.retime_by_time_scaling = options_.artefacts.retime_by_time_scaling;
   // On the work clock nothing in RO may depend on wall time: its local A* keeps its expansion cap only.
   if (options_.regional.budget_clock == "work") ro.astar.max_time_s = 0.0;
   const EdgeOptions eo{edge_limits_, rho_, options_.time_enlargement, ro};

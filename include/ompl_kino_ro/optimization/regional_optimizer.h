@@ -66,11 +66,6 @@ struct RegionalOptimizerOptions {
   /// true: an A* failure on any interval fails the call; false (default, the paper's version):
   /// that interval is skipped.
   bool fail_on_astar_failure = false;
-  /// Developer diagnostic only (docs/planner.md § Diagnostic): a collision-free iterate over the
-  /// limits is retimed as the authors' code does, by scaling every duration by 1/0.9 without
-  /// re-solving, so the boundary velocities and accelerations scale too and the result no longer
-  /// starts and ends at the edge's states (docs/reference.md §7.8). Never for planning.
-  bool retime_by_time_scaling = false;
 
   /// Throws std::invalid_argument unless pieces >= 1, the loop is valid, window_s >= 0,
   /// min_push_m >= 0, weights.resemblance > 0 and the other weights >= 0.

@@ -67,17 +67,6 @@ struct RegionalEdgeOptions {
   bool goal_uses_gates = false;
 };
 
-/// Developer switches that imitate artefacts of the authors' code, to measure how much of the
-/// paper's RO gain they explain (docs/planner.md § Diagnostic). Not planner parameters and never a
-/// mode to plan with: an edge repaired this way does not start at its parent's state, so the
-/// returned trajectory fails the independent continuity check.
-struct ReferenceArtefactOptions {
-  /// The regional optimizer retimes a collision-free iterate over the limits by scaling its time
-  /// (durations × 1/0.9), which scales the boundary velocities and accelerations as well, and the
-  /// edge connector accepts the changed end states (docs/reference.md §7.8).
-  bool retime_by_time_scaling = false;
-};
-
 struct KinoRRTstarOptions {
   double rho = 0.0;  ///< ρ of J = ∫(ρ + ½|j|²)dt; 0 = the problem's TimeJerkObjective's
   /// Dynamic limits (m/s, m/s², m/s³); 0 = the WorldValidityChecker's.
@@ -99,7 +88,6 @@ struct KinoRRTstarOptions {
   double near_ball_radius_m = 0.0;
   /// The preset last applied ("default" or "paper"; see applyPreset()).
   std::string preset = "default";
-  ReferenceArtefactOptions artefacts;  ///< developer diagnostic only
 
   /// Throws std::invalid_argument naming the first option outside its range (the parameter table).
   void validate() const;
