@@ -77,3 +77,24 @@ TEST(ParameterTable, UnknownNamesListTheValidOnes) {
   EXPECT_EQ(table.find("ro_piece"), nullptr);
   ASSERT_NE(table.find("sample_frontier_stall"), nullptr);
 }
+
+// A word-valued parameter accepts exactly the words of its range, whole words only, and keeps its
+// value when a bad word is given.
+TEST(ParameterTable, WordParametersAcceptOnlyTheirWords) {
+  using planners::detail::inList;
+  EXPECT_TRUE(inList("work,wall", "work"));
+  EXPECT_TRUE(inList("work,wall", "wall"));
+  EXPECT_FALSE(inList("work,wall", "wor"));
+  EXPECT_FALSE(inList("work,wall", "work,wall"));
+  EXPECT_FALSE(inList("work,wall", ""));
+  EXPECT_TRUE(inList("", "anything"));
+  std::shared_ptr<adapters::KinoSetup> ss;
+  const auto p = makePlanner(ss);
+  EXPECT_EQ(p->params()["ro_budget_clock"].getValue(), "work");
+  p->setParameter("ro_budget_clock", "wall");
+  EXPECT_EQ(p->options().regional.budget_clock, "wall");
+  EXPECT_THROW(p->setParameter("ro_budget_clock", "cpu"), std::invalid_argument);
+  EXPECT_FALSE(p->params().setParam("ro_method", "better"));
+  EXPECT_EQ(p->options().regional.budget_clock, "wall");
+  EXPECT_EQ(p->options().regional.method, "paper");
+}
