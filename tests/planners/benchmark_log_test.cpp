@@ -36,6 +36,7 @@ TEST(Benchmark, KinoRRTstarNextToNativePlannersAndTheLogLoads) {
   adapters::KinoBenchmark b(*ss, "kino_ctest");
   const auto& si = ss->getSpaceInformation();
   auto k = std::make_shared<planners::KinoRRTstar>(si);
+  k->setRegionalOptimization(true);
   b.addPlanner(k);
   auto k_off = std::make_shared<planners::KinoRRTstar>(si);
   k_off->setName("kRRTstar_noRO");

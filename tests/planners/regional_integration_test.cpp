@@ -38,6 +38,7 @@ std::shared_ptr<adapters::KinoSetup> clippedPillarSetup() {
 
 std::shared_ptr<planners::KinoRRTstar> plannerFor(adapters::KinoSetup& ss, unsigned long seed) {
   auto p = std::make_shared<planners::KinoRRTstar>(ss.getSpaceInformation());
+  p->setRegionalOptimization(true);
   p->setSeed(seed);
   ss.setPlanner(p);
   return p;

@@ -36,7 +36,10 @@ struct GuideSamplerOptions {
 
 /// Regional optimization of colliding edges (paper Alg. 2, Alg. 3).
 struct RegionalEdgeOptions {
-  bool enabled = true;  ///< kRRT*-w/ (true) or kRRT*-w/o (false)
+  /// kRRT*-w/ (true) or kRRT*-w/o (false). Off by default: in the issue 10 study RO raised
+  /// neither success nor the cost at 1 s in any scene or preset and slowed the first solution
+  /// 1.2-2.3× (docs/planner.md § Measured).
+  bool enabled = false;
   /// The repair method by name (optimization::toString(RegionalMethod)); setup() writes it into
   /// optimizer.method.
   std::string method = "paper";
