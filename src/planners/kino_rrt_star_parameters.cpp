@@ -70,10 +70,10 @@ Table makeTable() {
               "gates, in ascending cost, until the first success; 0 = no limit"),
           row<double>(
               "ro_min_distance", [](Options& o) -> double& { return o.regional.gates.min_distance_m; }, "0.:0.5:100.",
-              "ChooseParent RO gate: |Δp| of the colliding edge above this (m)"),
+              "ChooseParent RO gate: \\|Δp\\| of the colliding edge above this (m)"),
           row<double>(
               "ro_max_distance", [](Options& o) -> double& { return o.regional.gates.max_distance_m; }, "0.:0.5:1000.",
-              "ChooseParent RO gate: |Δp| of the colliding edge below this (m)"),
+              "ChooseParent RO gate: \\|Δp\\| of the colliding edge below this (m)"),
           row<double>(
               "ro_max_collision_time", [](Options& o) -> double& { return o.regional.gates.max_collision_duration_s; },
               "0.:0.1:100.", "ChooseParent RO gate: colliding time of the edge at most this (s)"),
