@@ -31,14 +31,8 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 
 double KinoRRTstar::elapsed() const { return secondsSince(solve_start_); }
 
-double KinoRRTstar::roWorkSpent() const {
-  return options_.budget.deterministic ? static_cast<double>(connector_->counters().ro_qp_solves) : stats_.ro_time_s;
-}
-
-double KinoRRTstar::totalWork() const {
-  if (!options_.budget.deterministic) return elapsed();
-  return static_cast<double>(stats_.iterations) * options_.regional.qp_solves_per_sample +
-         static_cast<double>(connector_->counters().ro_qp_solves);
+bool KinoRRTstar::roBudgetOnWorkClock() const {
+  return options_.budget.deterministic || options_.regional.budget_clock != "wall";
 }
 
 bool KinoRRTstar::searchBudgetLeft(const ob::PlannerTerminationCondition& ptc) {
@@ -108,6 +102,7 @@ void KinoRRTstar::publishIfImproved() {
   best_cost_ = g->cost;
   ++stats_.improvements;
   if (stats_.first_exact_solution_time_s < 0) stats_.first_exact_solution_time_s = elapsed();
+  ro_path_edges_ = regionalEdgesOnPath(g);
   publish(checked_, g->cost, false, 0.0);
   reportIntermediate(g);
 }
@@ -145,6 +140,7 @@ ob::PlannerStatus KinoRRTstar::finish() {
     // Already checked and published when the tree found it.
     front_end_ = checked_;
     stats_.front_end_cost = checked_cost_;
+    stats_.ro_path_edges = ro_path_edges_;
     solution_ = checked_;
     stats_.validated = true;
     if (options_.refine) refineFrontEnd();
