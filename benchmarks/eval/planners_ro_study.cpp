@@ -37,6 +37,7 @@ using namespace ompl_kino_ro;
 namespace ob = ompl::base;
 
 namespace {
+long g_iterations = 0;
 
 struct Trial {
   std::string scene;
@@ -103,10 +104,14 @@ Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::Worl
   const double rho = ss->rho();
   ss->getProblemDefinition()->setIntermediateSolutionCallback(
       [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
-        t.improvements.emplace_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+        t.improvements.emplace_back(g_iterations > 0 ? static_cast<double>(p->statistics().iterations) / g_iterations * time_s : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                                     cost.value() / rho);
       });
-  const ob::PlannerStatus st = ss->solve(time_s);
+  const ob::PlannerStatus st =
+      g_iterations > 0 ? ss->solve(ob::PlannerTerminationCondition([&] {
+        return p->statistics().iterations >= static_cast<unsigned long>(g_iterations);
+      }))
+                       : ss->solve(time_s);
   const auto& s = p->statistics();
   t.exact = st == ob::PlannerStatus::EXACT_SOLUTION;
   t.first_time_s = s.first_solution_time_s;
@@ -154,6 +159,8 @@ int main(int argc, char** argv) try {
     };
     if (a == "--trials")
       trials = std::stoi(next());
+    else if (a == "--iterations")
+      g_iterations = std::stol(next());
     else if (a == "--time")
       time_s = std::stod(next());
     else if (a == "--scenes")

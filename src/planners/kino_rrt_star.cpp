@@ -23,6 +23,7 @@
 #include "planners/guide_sampler.h"
 #include "planners/kino_tree.h"
 #include "planners/position_index.h"
+#include "planners/solution_sampler.h"
 
 #include "ompl_kino_ro/optimization/proposed_refiner.h"
 

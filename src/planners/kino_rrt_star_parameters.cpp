@@ -61,6 +61,10 @@ Table makeTable() {
           row<int>(
               "max_near_candidates", [](Options& o) -> int& { return o.max_near_candidates; }, "5:5:200",
               "near-set candidates that get a steer call per query at most (smallest lower bound first)"),
+          row<double>(
+              "near_log_factor", [](Options& o) -> double& { return o.near_log_factor; }, "0.:0.5:50.",
+              "near sets grow with the tree as RRT* requires: K(n) = max(max_near_candidates, "
+              "⌈near_log_factor·ln n⌉) candidates for n nodes (0 = a fixed K)"),
           row<bool>(
               "rewire", [](Options& o) -> bool& { return o.rewire; }, "0,1",
               "rewire after each insertion (RRT*); 0 gives a kinodynamic RRT with best-parent choice"),
@@ -112,6 +116,26 @@ Table makeTable() {
               "0:100:10000",
               "after this many guided samples without progress along the guide the window is dropped (whole "
               "guide sampled) until the progress advances; 0 = never"),
+          row<double>(
+              "informed_fraction", [](Options& o) -> double& { return o.solution_sampler.fraction; }, "0.:0.05:1.",
+              "once a solution exists, this share of samples are full states (p, v, a) near the best trajectory "
+              "(the rest: guide and uniform samples, which keep the search complete)"),
+          row<double>(
+              "informed_position_sigma", [](Options& o) -> double& { return o.solution_sampler.position_sigma_m; },
+              "0.:0.1:10.", "informed samples: position noise per axis, standard deviation before the scale (m)"),
+          row<double>(
+              "informed_velocity_sigma", [](Options& o) -> double& { return o.solution_sampler.velocity_sigma; },
+              "0.:0.1:10.", "informed samples: velocity noise per axis, standard deviation before the scale (m/s)"),
+          row<double>(
+              "informed_acceleration_sigma",
+              [](Options& o) -> double& { return o.solution_sampler.acceleration_sigma; }, "0.:0.1:10.",
+              "informed samples: acceleration noise per axis, standard deviation before the scale (m/s²)"),
+          row<double>(
+              "informed_min_scale", [](Options& o) -> double& { return o.solution_sampler.min_scale; }, "0.01:0.05:10.",
+              "informed samples: the noise scale k is log-uniform in [informed_min_scale, informed_max_scale]"),
+          row<double>(
+              "informed_max_scale", [](Options& o) -> double& { return o.solution_sampler.max_scale; }, "0.01:0.05:10.",
+              "informed samples: upper end of the noise scale k"),
           row<int>(
               "max_tree_size", [](Options& o) -> int& { return o.max_tree_size; }, "1000:1000:1000000",
               "stop growing the tree at this many nodes (memory bound)"),

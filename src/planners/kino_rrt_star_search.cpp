@@ -16,6 +16,7 @@
 #include "planners/guide_sampler.h"
 #include "planners/kino_tree.h"
 #include "planners/position_index.h"
+#include "planners/solution_sampler.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -36,7 +37,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
     ++stats_.iterations;
     iterations_ = stats_.iterations;
     dynamics::KinoState x;
-    if (!sampler_->sample(rng_, x)) continue;
+    if (!sampleState(x)) continue;
     // Informed rejection: a sample that cannot lie on a better solution.
     double upper = std::numeric_limits<double>::infinity();
     if (const TreeNode* g = bestGoal()) {
@@ -49,7 +50,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
     tryConnectGoal(node);
     if (options_.rewire) rewire(node);
     publishIfImproved();
-    if (bestGoal()) sampler_->setSolved(true);
+    followBestSolution();
     const EdgeCounters& c = connector_->counters();
     ro_calls_ = c.ro_calls;
     ro_successes_ = c.ro_successes;
@@ -116,8 +117,33 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
   }
   sampler_ = std::make_unique<GuideSampler>(world_, edge_limits_, guide_path_, options_.sampler);
   for (const TreeNode& n : tree_->nodes()) sampler_->setProgress(sampler_->progressOf(n.x.p));
+  solution_sampler_ = std::make_unique<SolutionSampler>(world_, edge_limits_, options_.solution_sampler);
+  sampled_solution_cost_ = std::numeric_limits<double>::infinity();
+  followBestSolution();
   initialized_ = true;
   return true;
+}
+
+bool KinoRRTstar::sampleState(dynamics::KinoState& x) {
+  if (solution_sampler_->hasSolution()) {
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    if (u01(rng_) < options_.solution_sampler.fraction) return solution_sampler_->sample(rng_, x);
+  }
+  return sampler_->sample(rng_, x);
+}
+
+void KinoRRTstar::followBestSolution() {
+  const TreeNode* g = bestGoal();
+  if (!g || !(g->cost < sampled_solution_cost_)) return;
+  sampled_solution_cost_ = g->cost;
+  sampler_->setSolved(true);
+  solution_sampler_->setSolution(tree_->trajectoryTo(g));
+}
+
+std::size_t KinoRRTstar::nearCandidates() const {
+  const double n = static_cast<double>(std::max<std::size_t>(tree_->size(), 2));
+  const auto grown = static_cast<std::size_t>(std::ceil(options_.near_log_factor * std::log(n)));
+  return std::max(static_cast<std::size_t>(options_.max_near_candidates), grown);
 }
 
 double KinoRRTstar::lowerBound(const dynamics::KinoState& a, const dynamics::KinoState& b) const {
@@ -177,7 +203,7 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
   // The K nearest in the lower bound (like RRT*'s k-nearest), not the K cheapest in cost + bound:
   // the bound is loose for long edges, so the latter would keep far, cheap nodes near the root
   // whose J* then exceeds the bound, and starve the frontier.
-  const auto K = static_cast<std::size_t>(options_.max_near_candidates);
+  const std::size_t K = nearCandidates();
   if (candidates_.size() > K) {
     std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),
                      by_bound);
@@ -313,7 +339,7 @@ void KinoRRTstar::rewire(TreeNode* node) {
     if (lb <= R && node->cost + lb < n.cost) candidates_.push_back({&n, lb, lb});
   });
   const auto by_bound = [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; };
-  const auto K = static_cast<std::size_t>(options_.max_near_candidates);
+  const std::size_t K = nearCandidates();
   if (candidates_.size() > K) {
     std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),
                      by_bound);

@@ -50,6 +50,7 @@ class EdgeConnector;
 class GuideSampler;
 class KinoTree;
 class PositionIndex;
+class SolutionSampler;
 struct Edge;
 struct TreeNode;
 
@@ -186,6 +187,13 @@ class KinoRRTstar : public ::ompl::base::Planner {
   /// For an RO edge with junction nodes on: inserts the nodes of all but its last piece under
   /// `parent` and returns the last of them with the last piece in `edge`; else returns `parent`.
   TreeNode* insertJunctionNodes(TreeNode* parent, Edge& edge);
+  /// The next sample: near the best solution (share solution_sampler.fraction once one exists), else
+  /// from the guide sampler (guided or uniform).
+  bool sampleState(dynamics::KinoState& x);
+  /// After an improvement: the solution sampler follows the new best trajectory.
+  void followBestSolution();
+  /// K(n) of the near sets for the current tree size.
+  std::size_t nearCandidates() const;
   TreeNode* chooseParent(const dynamics::KinoState& x, double upper);
   void tryConnectGoal(TreeNode* node);
   /// connector_->regionalConnect() within the RO time budget, timed.
@@ -225,6 +233,8 @@ class KinoRRTstar : public ::ompl::base::Planner {
   std::unique_ptr<EdgeConnector> connector_;
   std::unique_ptr<PositionIndex> index_;
   std::unique_ptr<GuideSampler> sampler_;
+  std::unique_ptr<SolutionSampler> solution_sampler_;
+  double sampled_solution_cost_ = std::numeric_limits<double>::infinity();  // the solution solution_sampler_ holds
   std::unique_ptr<KinoTree> tree_;
   std::vector<TreeNode*> roots_;
   std::vector<GoalTarget> goals_;

@@ -31,6 +31,17 @@ struct GuideSamplerOptions {
   int max_tries = 50;
 };
 
+/// Informed sampling once a solution exists: full states (p, v, a) near the best trajectory.
+struct SolutionSamplerOptions {
+  double fraction = 0.5;            ///< share of samples drawn near the best solution once one exists, in [0, 1]
+  double position_sigma_m = 1.0;    ///< σ_p per axis (m), before the scale k
+  double velocity_sigma = 1.0;      ///< σ_v per axis (m/s), before k
+  double acceleration_sigma = 1.0;  ///< σ_a per axis (m/s²), before k
+  double min_scale = 0.25;          ///< k is log-uniform in [min_scale, max_scale]
+  double max_scale = 2.0;
+  int max_tries = 20;
+};
+
 /// Regional optimization of colliding edges (paper Alg. 2, Alg. 3).
 struct RegionalEdgeOptions {
   bool enabled = true;                               ///< kRRT*-w/ (true) or kRRT*-w/o (false)
@@ -46,7 +57,9 @@ struct KinoRRTstarOptions {
   double v_max = 0.0, a_max = 0.0, j_max = 0.0;
   RegionalEdgeOptions regional;
   double near_cost_bound_s = 3.0;  ///< near-set bound R in seconds of J/ρ
-  int max_near_candidates = 30;    ///< steer calls per near-set query at most
+  int max_near_candidates = 30;    ///< steer calls per near-set query at most (the floor of K(n))
+  /// K(n) = max(max_near_candidates, ⌈near_log_factor·ln n⌉) for a tree of n nodes (RRT*'s k_n ∝ log n)
+  double near_log_factor = 6.0;
   bool rewire = true;
   bool time_enlargement = true;
   bool refine = false;     ///< back-end refiner (ProposedRefiner) after the search
@@ -54,6 +67,7 @@ struct KinoRRTstarOptions {
   bool guide = true;       ///< compute a guide path to bias the sampler
   GuideOptions guide_path;
   GuideSamplerOptions sampler;
+  SolutionSamplerOptions solution_sampler;
   int max_tree_size = 200000;  ///< node cap (memory bound)
 
   /// Throws std::invalid_argument naming the first option outside its range (the parameter table).
