@@ -148,6 +148,7 @@ int main(int argc, char** argv) try {
   std::string json_path, scenes_arg = "forest,corridor,walls";
   std::vector<std::pair<std::string, std::string>> params;
   std::map<std::string, double> scene_overrides;
+  std::vector<bool> ro_modes = {true, false};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&]() -> std::string {
@@ -163,7 +164,19 @@ int main(int argc, char** argv) try {
       g_iterations = std::stol(next());
     else if (a == "--time")
       time_s = std::stod(next());
-    else if (a == "--scenes")
+    else if (a == "--ro") {
+      const std::string m = next();
+      if (m == "on")
+        ro_modes = {true};
+      else if (m == "off")
+        ro_modes = {false};
+      else if (m == "both")
+        ro_modes = {true, false};
+      else {
+        std::fprintf(stderr, "--ro expects on, off or both\n");
+        return 2;
+      }
+    } else if (a == "--scenes")
       scenes_arg = next();
     else if (a == "--json")
       json_path = next();
@@ -219,9 +232,9 @@ int main(int argc, char** argv) try {
       const unsigned long seed = first_seed + static_cast<unsigned long>(k);
       const scenes::Scene scene = scenes::makeScene(type, seed, scene_overrides);
       const auto world = scenes::buildWorld(scene);
-      for (const bool ro : {true, false}) rows.push_back(runTrial(scene, world, ro, seed, time_s, refine, params));
+      for (const bool ro : ro_modes) rows.push_back(runTrial(scene, world, ro, seed, time_s, refine, params));
     }
-    for (const bool ro : {true, false}) {
+    for (const bool ro : ro_modes) {
       std::vector<double> t1, c1, cf, sps, calls, succ, ro_ms, iters;
       int ok = 0, fail = 0;
       for (const Trial& t : rows) {
@@ -260,7 +273,7 @@ int main(int argc, char** argv) try {
   for (const double c : checks) std::printf(" %13.2fs", c);
   std::printf("\n");
   for (const std::string& type : split(scenes_arg))
-    for (const bool ro : {true, false}) {
+    for (const bool ro : ro_modes) {
       std::printf("%-9s %-4s", type.c_str(), ro ? "on" : "off");
       for (const double c : checks) {
         std::vector<double> costs;

@@ -16,6 +16,9 @@ GuideSampler::GuideSampler(std::shared_ptr<const collision::World> world, const 
   if (!(options.speed_mean > 0 && options.speed_sigma >= 0 && options.lateral_sigma >= 0 &&
         options.vertical_sigma >= 0 && options.heading_sigma >= 0))
     throw std::invalid_argument("GuideSampler: speed_mean must be > 0 and every sigma >= 0");
+  if (!(options.fast_speed_fraction >= 0 && options.fast_speed_fraction <= 1 && options.fast_share >= 0 &&
+        options.fast_share <= 1))
+    throw std::invalid_argument("GuideSampler: fast_speed_fraction and fast_share must be in [0, 1]");
   if (!(options.frontier_fraction >= 0 && options.frontier_fraction <= 1 && options.frontier_window_m > 0 &&
         options.frontier_stall_samples >= 0))
     throw std::invalid_argument(
@@ -83,9 +86,12 @@ bool GuideSampler::sampleGuided(std::mt19937_64& rng, dynamics::KinoState& x) {
   x.p = pm + side * (options_.lateral_sigma * n01(rng));
   x.p.z() = pm.z() + options_.vertical_sigma * n01(rng);
   if (!world_->bounds().contains(x.p)) return false;
-  // Speed: N(μ, σ) folded at μ so that 0 < s <= μ.
-  double s = options_.speed_mean + options_.speed_sigma * n01(rng);
-  if (s > options_.speed_mean) s = 2.0 * options_.speed_mean - s;
+  // Speed: N(μ, σ) folded at μ so that 0 < s <= μ (μ_fast for a share, or all once solved).
+  const double fast_mean = options_.fast_speed_fraction * limits_.v_max;
+  const bool fast = fast_mean > options_.speed_mean && (solved_ || u01(rng) < options_.fast_share);
+  const double mean = fast ? fast_mean : options_.speed_mean;
+  double s = mean + options_.speed_sigma * n01(rng);
+  if (s > mean) s = 2.0 * mean - s;
   if (!(s > 0)) return false;
   s = std::min(s, limits_.v_max);
   const double psi = options_.heading_sigma * n01(rng), c = std::cos(psi), sn = std::sin(psi);
@@ -104,6 +110,10 @@ void GuideSampler::sampleUniform(std::mt19937_64& rng, dynamics::KinoState& x) c
     for (int k = 0; k < 3; ++k) x.v[k] = limits_.v_max * (2.0 * u01(rng) - 1.0);
   } while (x.v.squaredNorm() > limits_.v_max * limits_.v_max);
   x.a.setZero();
+  if (!solved_) return;
+  do {
+    for (int k = 0; k < 3; ++k) x.a[k] = limits_.a_max * (2.0 * u01(rng) - 1.0);
+  } while (x.a.squaredNorm() > limits_.a_max * limits_.a_max);
 }
 
 }  // namespace ompl_kino_ro::planners

@@ -8,6 +8,13 @@
 // position uniform in the bounds, velocity uniform in the ball |v| <= v_max. Acceleration is always
 // 0 (fully constrained steer). A sample whose position is not free is redrawn (up to max_tries).
 //
+// Speed prior adapted to the limits: a share fast_share of the guided samples (all of them once a
+// solution exists) use μ_fast = fast_speed_fraction·v_max instead of μ (if larger). Slow samples
+// find a first solution through clutter; fast ones are what a short trajectory is made of, and a
+// tree grown from slow nodes only cannot be rewired into a fast one (the speed is a state coordinate).
+// Once solved, uniform samples also draw a uniformly in |a| <= a_max, so every full state (p, v, a)
+// has positive density (asymptotic optimality, docs/planner.md § Convergence).
+//
 // Where along the guide: the reference code goes round-robin over the tracks. Here the
 // arc length s is drawn uniformly, and, until the planner reports a solution, with probability
 // frontier_fraction only from a window of ±frontier_window_m around the tree's progress along the

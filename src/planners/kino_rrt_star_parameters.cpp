@@ -117,6 +117,15 @@ Table makeTable() {
               "after this many guided samples without progress along the guide the window is dropped (whole "
               "guide sampled) until the progress advances; 0 = never"),
           row<double>(
+              "sample_fast_speed_fraction", [](Options& o) -> double& { return o.sampler.fast_speed_fraction; },
+              "0.:0.05:1.",
+              "guided samples: the fast speed prior's mean μ_fast = this·v_max (used where larger than "
+              "sample_speed_mean; 0 = no fast prior)"),
+          row<double>(
+              "sample_fast_share", [](Options& o) -> double& { return o.sampler.fast_share; }, "0.:0.05:1.",
+              "share of guided samples drawn with μ_fast before the first solution (slow ones pass clutter, "
+              "fast ones make short trajectories); once a solution exists all guided samples use μ_fast"),
+          row<double>(
               "informed_fraction", [](Options& o) -> double& { return o.solution_sampler.fraction; }, "0.:0.05:1.",
               "once a solution exists, this share of samples are full states (p, v, a) near the best trajectory "
               "(the rest: guide and uniform samples, which keep the search complete)"),
@@ -136,6 +145,11 @@ Table makeTable() {
           row<double>(
               "informed_max_scale", [](Options& o) -> double& { return o.solution_sampler.max_scale; }, "0.01:0.05:10.",
               "informed samples: upper end of the noise scale k"),
+          row<double>(
+              "informed_max_speedup", [](Options& o) -> double& { return o.solution_sampler.max_speedup; },
+              "1.:0.1:4.",
+              "informed samples: the best trajectory's state at t is sped up by λ, log-uniform in [1, this] "
+              "(v·λ, a·λ², then clamped to the limits), before the noise"),
           row<int>(
               "max_tree_size", [](Options& o) -> int& { return o.max_tree_size; }, "1000:1000:1000000",
               "stop growing the tree at this many nodes (memory bound)"),

@@ -27,14 +27,20 @@ bool SolutionSampler::sample(std::mt19937_64& rng, dynamics::KinoState& x) const
   std::normal_distribution<double> n01(0.0, 1.0);
   const double T = best_.duration();
   const double log_lo = std::log(options_.min_scale), log_hi = std::log(options_.max_scale);
-  const auto noise = [&](double sigma) { return Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * sigma; };
+  const auto noise = [&](double sigma) {
+    Eigen::Vector3d d;
+    for (int k = 0; k < 3; ++k) d[k] = sigma * n01(rng);  // in axis order (reproducible)
+    return d;
+  };
   for (int attempt = 0; attempt < options_.max_tries; ++attempt) {
     const double t = T * u01(rng);
     const double k = std::exp(log_lo + (log_hi - log_lo) * u01(rng));
     x.p = best_.position(t) + noise(k * options_.position_sigma_m);
     if (!world_->bounds().contains(x.p) || !world_->isFree(x.p)) continue;
-    x.v = clampNorm(best_.velocity(t) + noise(k * options_.velocity_sigma), limits_.v_max);
-    x.a = clampNorm(best_.acceleration(t) + noise(k * options_.acceleration_sigma), limits_.a_max);
+    // The same path flown faster by λ: v scales with λ, a with λ².
+    const double lambda = std::exp(std::log(options_.max_speedup) * u01(rng));
+    x.v = clampNorm(lambda * best_.velocity(t) + noise(k * options_.velocity_sigma), limits_.v_max);
+    x.a = clampNorm(lambda * lambda * best_.acceleration(t) + noise(k * options_.acceleration_sigma), limits_.a_max);
     return true;
   }
   return false;

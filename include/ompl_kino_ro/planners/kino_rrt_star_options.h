@@ -28,6 +28,8 @@ struct GuideSamplerOptions {
   double frontier_fraction = 0.7;    ///< share of guided samples near the tree's progress, in [0, 1]
   double frontier_window_m = 7.0;    ///< half-width of that window along the guide (m)
   int frontier_stall_samples = 300;  ///< guided samples without progress before the window is dropped (0 = never)
+  double fast_speed_fraction = 1.0;  ///< μ_fast = this·v_max (used if larger than μ; 0 = never)
+  double fast_share = 0.5;           ///< share of guided samples with μ_fast before the first solution (all after)
   int max_tries = 50;
 };
 
@@ -39,6 +41,7 @@ struct SolutionSamplerOptions {
   double acceleration_sigma = 1.0;  ///< σ_a per axis (m/s²), before k
   double min_scale = 0.25;          ///< k is log-uniform in [min_scale, max_scale]
   double max_scale = 2.0;
+  double max_speedup = 1.5;  ///< the best path's (v, a) are sped up by λ, log-uniform in [1, max_speedup]
   int max_tries = 20;
 };
 
