@@ -48,7 +48,7 @@ okr_add_layer(NAME sim          DEPENDS core)
 okr_add_layer(NAME collision    DEPENDS core LIBS fcl)
 okr_add_layer(NAME scenes       DEPENDS core collision LIBS nlohmann_json::nlohmann_json)
 okr_add_layer(NAME optimization DEPENDS core dynamics collision)
-okr_add_layer(NAME evaluation   DEPENDS core dynamics collision)
+okr_add_layer(NAME evaluation   DEPENDS core dynamics collision LIBS nlohmann_json::nlohmann_json)
 okr_add_layer(NAME adapters     DEPENDS core dynamics collision scenes optimization evaluation LIBS ompl::ompl Boost::serialization Threads::Threads)
 okr_add_layer(NAME planners     DEPENDS core dynamics collision scenes optimization evaluation adapters)
 

@@ -25,6 +25,32 @@ Eigen::Vector3d positionArg(const Args& a, const std::string& key, const Eigen::
   return {t[0], t[1], t[2]};
 }
 
+/// `--param name=value` (repeatable): any parameter of the planner's table, applied in order after
+/// the other options (so it wins over --no-ro / --refine / --seed). A UsageError (exit 2) for a
+/// malformed pair, an unknown name or a bad value, listing every valid name with its range.
+json applyPlannerParams(const Args& a, planners::KinoRRTstar& planner) {
+  const auto& table = planners::kinoRRTstarParameters();
+  json applied = json::object();
+  for (const std::string& kv : a.getAll("param")) {
+    const std::size_t eq = kv.find('=');
+    const std::string name = eq == std::string::npos ? kv : kv.substr(0, eq);
+    std::string problem;
+    if (eq == std::string::npos || eq == 0)
+      problem = "--param expects name=value, got '" + kv + "'";
+    else if (!table.find(name))
+      problem = "--param: unknown planner parameter '" + name + "'";
+    else
+      try {
+        planner.setParameter(name, kv.substr(eq + 1));
+        applied[name] = table.value(planner.options(), name);
+      } catch (const std::invalid_argument& e) {
+        problem = std::string("--param ") + kv + ": " + e.what();
+      }
+    if (!problem.empty()) throw UsageError(problem + "; valid parameters: " + table.summary());
+  }
+  return applied;
+}
+
 }  // namespace
 
 double marginArg(const Args& a) {
@@ -40,7 +66,8 @@ double marginArg(const Args& a) {
 namespace {
 
 int runPlan(const Args& a) {
-  a.rejectUnknown({"scene", "seed", "planner", "no-ro", "refine", "start", "goal", "time", "margin", "out", "verbose"});
+  a.rejectUnknown(
+      {"scene", "seed", "planner", "no-ro", "refine", "start", "goal", "time", "margin", "out", "verbose", "param"});
   const std::string out = a.require("out");
   const long seed = a.getInt("seed", 1);
   if (seed < 0) throw UsageError("--seed must be >= 0");
@@ -91,6 +118,10 @@ int runPlan(const Args& a) {
   planner->setRegionalOptimization(ro);
   planner->setRefine(refine);
   planner->setSeed(static_cast<unsigned long>(seed) + 1);  // 0 would mean "from OMPL's RNG"
+  const json planner_params = applyPlannerParams(a, *planner);
+  if (!planner_params.empty()) result["planner_parameters"] = planner_params;
+  result["regional_optimization"] = planner->getRegionalOptimization();  // --param may have changed them
+  result["refine"] = planner->getRefine();
   ss->setPlanner(planner);
   const ob::PlannerStatus status = ss->solve(time_s);
   const auto& st = planner->statistics();
@@ -120,7 +151,7 @@ int runPlan(const Args& a) {
                   {"steer_calls_per_sample", st.steerCallsPerSample()},
                   {"guide_time_s", st.guide_time_s},
                   {"validated", st.validated}};
-  if (refine) {
+  if (planner->getRefine()) {
     metrics["refine_time_s"] = st.refine_time_s;
     metrics["refined"] = st.refined;
   }

@@ -18,6 +18,7 @@ Args::Args(int argc, char** argv, const std::vector<std::string>& boolean_flags)
       const auto eq = key.find('=');
       if (eq != std::string::npos) {
         values_[key.substr(0, eq)] = key.substr(eq + 1);
+        all_values_[key.substr(0, eq)].push_back(key.substr(eq + 1));
         continue;
       }
       bool isBool = false;
@@ -27,6 +28,7 @@ Args::Args(int argc, char** argv, const std::vector<std::string>& boolean_flags)
       } else {
         if (i + 1 >= argc) throw UsageError("--" + key + " needs a value");
         values_[key] = argv[++i];
+        all_values_[key].push_back(values_[key]);
       }
     } else {
       positionals_.push_back(a);
@@ -43,6 +45,11 @@ std::string Args::require(const std::string& key) const {
   const auto it = values_.find(key);
   if (it == values_.end()) throw UsageError("missing --" + key);
   return it->second;
+}
+
+std::vector<std::string> Args::getAll(const std::string& key) const {
+  const auto it = all_values_.find(key);
+  return it == all_values_.end() ? std::vector<std::string>{} : it->second;
 }
 
 double Args::getDouble(const std::string& key, double fallback) const {

@@ -23,6 +23,8 @@ class Args {
   bool has(const std::string& key) const { return values_.count(key) > 0; }
   std::string get(const std::string& key, const std::string& fallback) const;
   std::string require(const std::string& key) const;
+  /// Every value given for a repeatable `--key value`, in command-line order (get() gives the last).
+  std::vector<std::string> getAll(const std::string& key) const;
   double getDouble(const std::string& key, double fallback) const;
   long getInt(const std::string& key, long fallback) const;
   /// "x,y,z" -> three finite numbers.
@@ -33,6 +35,7 @@ class Args {
 
  private:
   std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string>> all_values_;
   std::vector<std::string> positionals_;
 };
 

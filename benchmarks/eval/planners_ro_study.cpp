@@ -5,22 +5,30 @@
 // evaluation::TrajectoryValidator); optionally writes every trial to JSON. Planner parameters can be
 // overridden with --set (e.g. --set ro_time_fraction=1), scene parameters with --scene-set. Also a
 // convergence table: trials solved and median best tree cost/ρ at checkpoints (from OMPL's
-// intermediate-solution callback). A program, not a unit test.
+// intermediate-solution callback). With --best-known FILE (evaluation::BestKnownCosts) also the
+// cost at 0.1 / 1 / 3 s and at the end as a ratio to each problem's best known cost (median and
+// 95 % interval over the trials, unsolved = inf), first-solution time and success with 95 %
+// intervals; --record-best-known FILE adds every validated final cost to FILE (long runs fill it).
+// --cpu-clock measures budgets and times in this thread's CPU time (for a loaded machine).
+// A program, not a unit test.
 //
 //   eval_planners_ro_study [--trials 50] [--time 1.0] [--scenes forest,corridor,walls]
 //                          [--refine] [--json FILE] [--first-seed 1] [--set name=value]...
 //                          [--scene-set key=value]...   (scene parameter overrides, e.g. gap_width=0.7)
+//                          [--ro on|off|both] [--cpu-clock] [--best-known FILE] [--record-best-known FILE]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -29,15 +37,25 @@
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/evaluation/best_known_costs.h"
 #include "ompl_kino_ro/evaluation/trajectory_validator.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/scenes/scene_generators.h"
+#include "study_statistics.h"
 
 using namespace ompl_kino_ro;
 namespace ob = ompl::base;
 
 namespace {
-long g_iterations = 0;
+// --cpu-clock: budgets and timestamps in this thread's CPU time instead of wall time, so runs on a
+// loaded machine measure the planner's work, not the other processes' (the planner runs in this thread).
+bool g_cpu_clock = false;
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 struct Trial {
   std::string scene;
@@ -49,6 +67,7 @@ struct Trial {
   double steer_per_sample = 0;
   unsigned long iterations = 0, ro_calls = 0, ro_successes = 0, ro_skipped = 0;
   double ro_time_s = 0;
+  double rho = 0;
   std::string message;
   std::vector<std::pair<double, double>> improvements;  // (s since solve() began, tree cost/ρ)
 };
@@ -65,12 +84,7 @@ double costAt(const Trial& tr, double t) {
   return c;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using okr_eval::median;
 double mean(const std::vector<double>& v) {
   return v.empty() ? NAN : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
@@ -101,25 +115,29 @@ Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::Worl
     }
   ss->setPlanner(p);
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuSeconds();
+  const auto now = [&] {
+    return g_cpu_clock ? threadCpuSeconds() - cpu0
+                       : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   const double rho = ss->rho();
+  t.rho = rho;
   ss->getProblemDefinition()->setIntermediateSolutionCallback(
       [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
-        t.improvements.emplace_back(g_iterations > 0 ? static_cast<double>(p->statistics().iterations) / g_iterations * time_s : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                                    cost.value() / rho);
+        t.improvements.emplace_back(now(), cost.value() / rho);
       });
   const ob::PlannerStatus st =
-      g_iterations > 0 ? ss->solve(ob::PlannerTerminationCondition([&] {
-        return p->statistics().iterations >= static_cast<unsigned long>(g_iterations);
-      }))
-                       : ss->solve(time_s);
+      g_cpu_clock ? ss->solve(ob::PlannerTerminationCondition([&] { return now() >= time_s; })) : ss->solve(time_s);
   const auto& s = p->statistics();
   t.exact = st == ob::PlannerStatus::EXACT_SOLUTION;
   t.first_time_s = s.first_solution_time_s;
+  if (g_cpu_clock && !t.improvements.empty()) t.first_time_s = t.improvements.front().first;
   t.first_cost = s.first_solution_cost / ss->rho();
   t.solve_time_s = s.solve_time_s;
   t.guide_time_s = s.guide_time_s;
   t.steer_per_sample = s.steerCallsPerSample();
   t.iterations = s.iterations;
+
   t.ro_calls = s.ro_calls;
   t.ro_successes = s.ro_successes;
   t.ro_skipped = s.ro_skipped_budget;
@@ -138,6 +156,60 @@ Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::Worl
   return t;
 }
 
+// Cost at the checkpoints and at the end as a ratio to each problem's best known cost, first-
+// solution time and success, each with a 95 % interval. Trials whose problem has no best known
+// cost are left out of the ratios (and counted).
+void printBestKnownRatios(const std::vector<Trial>& all, const std::vector<std::string>& scene_types,
+                          const std::vector<bool>& ro_modes, const std::string& variant, double time_s,
+                          const evaluation::BestKnownCosts& best) {
+  std::vector<double> checks;
+  for (const double c : {0.1, 1.0, 3.0})
+    if (c <= time_s + 1e-9) checks.push_back(c);
+  std::printf("\ncost / best known (median [95%% interval]; unsolved = inf), first solution, success [95%%]\n%-9s %-4s",
+              "scene", "RO");
+  for (const double c : checks) std::printf(" %21s", ("at " + std::to_string(c).substr(0, 4) + " s").c_str());
+  std::printf(" %21s %24s %18s %8s\n", "at the end", "t1 ms med [95%]", "success [95%]", "no best");
+  const auto cell = [](const std::vector<double>& v) {
+    const auto [lo, hi] = okr_eval::medianInterval(v);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f [%.3f, %.3f]", median(v), lo, hi);
+    return std::string(buf);
+  };
+  for (const std::string& type : scene_types)
+    for (const bool ro : ro_modes) {
+      std::vector<std::vector<double>> at(checks.size());
+      std::vector<double> end, t1;
+      int n = 0, ok = 0, missing = 0;
+      for (const Trial& t : all) {
+        if (t.scene != type || t.ro != ro) continue;
+        ++n;
+        if (t.exact && t.validated) {
+          ++ok;
+          t1.push_back(1e3 * t.first_time_s);
+        }
+        const std::optional<double> b = best.best(type, variant, t.seed);
+        if (!b) {
+          ++missing;
+          continue;
+        }
+        for (std::size_t i = 0; i < checks.size(); ++i) {
+          const double c = costAt(t, checks[i]);
+          at[i].push_back(std::isnan(c) ? INFINITY : c / *b);
+        }
+        end.push_back(t.exact && t.validated ? t.final_cost / *b : INFINITY);
+      }
+      std::printf("%-9s %-4s", type.c_str(), ro ? "on" : "off");
+      for (const auto& v : at) std::printf(" %21s", cell(v).c_str());
+      const auto [slo, shi] = okr_eval::wilsonInterval(ok, n);
+      char succ[64];
+      std::snprintf(succ, sizeof succ, "%.1f%% [%.0f, %.0f]", n ? 100.0 * ok / n : NAN, 100 * slo, 100 * shi);
+      const auto [tlo, thi] = okr_eval::medianInterval(t1);
+      char t1s[64];
+      std::snprintf(t1s, sizeof t1s, "%.1f [%.1f, %.1f]", median(t1), tlo, thi);
+      std::printf(" %21s %24s %18s %8d\n", cell(end).c_str(), t1s, succ, missing);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
@@ -145,7 +217,7 @@ int main(int argc, char** argv) try {
   double time_s = 1.0;
   unsigned long first_seed = 1;
   bool refine = false;
-  std::string json_path, scenes_arg = "forest,corridor,walls";
+  std::string json_path, scenes_arg = "forest,corridor,walls", best_known_path, record_path;
   std::vector<std::pair<std::string, std::string>> params;
   std::map<std::string, double> scene_overrides;
   std::vector<bool> ro_modes = {true, false};
@@ -160,8 +232,12 @@ int main(int argc, char** argv) try {
     };
     if (a == "--trials")
       trials = std::stoi(next());
-    else if (a == "--iterations")
-      g_iterations = std::stol(next());
+    else if (a == "--best-known")
+      best_known_path = next();
+    else if (a == "--record-best-known")
+      record_path = next();
+    else if (a == "--cpu-clock")
+      g_cpu_clock = true;
     else if (a == "--time")
       time_s = std::stod(next());
     else if (a == "--ro") {
@@ -210,14 +286,16 @@ int main(int argc, char** argv) try {
     else {
       std::fprintf(stderr,
                    "usage: %s [--trials N] [--time S] [--scenes a,b] [--refine] [--json FILE] [--first-seed K] [--set "
-                   "name=value]... [--scene-set key=value]...\n",
+                   "name=value]... [--scene-set key=value]... [--ro on|off|both] [--cpu-clock] [--best-known FILE] "
+                   "[--record-best-known FILE]\n",
                    argv[0]);
       return 2;
     }
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   std::vector<Trial> all;
-  std::printf("kRRT* RO on/off study: %d trials per scene, %.2f s each%s", trials, time_s, refine ? ", refine" : "");
+  std::printf("kRRT* RO on/off study: %d trials per scene, %.2f s each%s%s", trials, time_s, refine ? ", refine" : "",
+              g_cpu_clock ? " (thread CPU time)" : "");
   for (const auto& [k, v] : params) std::printf(", %s=%s", k.c_str(), v.c_str());
   for (const auto& [k, v] : scene_overrides) std::printf(", scene %s=%g", k.c_str(), v);
   std::printf(
@@ -288,6 +366,26 @@ int main(int argc, char** argv) try {
       }
       std::printf("\n");
     }
+  const std::string variant = evaluation::variantText(
+      std::vector<std::pair<std::string, double>>(scene_overrides.begin(), scene_overrides.end()));
+  if (!best_known_path.empty())
+    printBestKnownRatios(all, split(scenes_arg), ro_modes, variant, time_s,
+                         evaluation::BestKnownCosts::load(best_known_path));
+  if (!record_path.empty()) {
+    evaluation::BestKnownCosts table = evaluation::BestKnownCosts::loadOrEmpty(record_path, dynamics::kDefaultRho);
+    std::string source = "KinoRRTstar (eval_planners_ro_study";
+    for (const auto& [k, v] : params) source += " " + k + "=" + v;
+    source += ")";
+    int added = 0, improved = 0;
+    for (const Trial& t : all)
+      if (t.exact && t.validated) {
+        ++added;
+        const std::string src = source + (t.ro ? " RO on" : " RO off") + (g_cpu_clock ? " CPU s" : "");
+        improved += table.add(t.scene, variant, t.seed, {t.final_cost, src, time_s}, t.rho) ? 1 : 0;
+      }
+    table.save(record_path);
+    std::printf("%s: %d validated costs added, %d new best\n", record_path.c_str(), added, improved);
+  }
   if (!json_path.empty()) {
     nlohmann::json j = nlohmann::json::array();
     for (const Trial& t : all)

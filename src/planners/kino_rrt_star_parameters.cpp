@@ -69,6 +69,10 @@ Table makeTable() {
               "rewire", [](Options& o) -> bool& { return o.rewire; }, "0,1",
               "rewire after each insertion (RRT*); 0 gives a kinodynamic RRT with best-parent choice"),
           row<bool>(
+              "rewire_goal", [](Options& o) -> bool& { return o.rewire_goal; }, "0,1",
+              "a node that a rewire made cheaper tries the goal edge again (the goal is in no near set, so "
+              "otherwise only new nodes reach it)"),
+          row<bool>(
               "time_enlargement", [](Options& o) -> bool& { return o.time_enlargement; }, "0,1",
               "re-solve an edge at longer durations when the optimal one violates a limit (paper §III-A)", kSetup),
           row<bool>(
@@ -146,8 +150,7 @@ Table makeTable() {
               "informed_max_scale", [](Options& o) -> double& { return o.solution_sampler.max_scale; }, "0.01:0.05:10.",
               "informed samples: upper end of the noise scale k"),
           row<double>(
-              "informed_max_speedup", [](Options& o) -> double& { return o.solution_sampler.max_speedup; },
-              "1.:0.1:4.",
+              "informed_max_speedup", [](Options& o) -> double& { return o.solution_sampler.max_speedup; }, "1.:0.1:4.",
               "informed samples: the best trajectory's state at t is sped up by λ, log-uniform in [1, this] "
               "(v·λ, a·λ², then clamped to the limits), before the noise"),
           row<int>(

@@ -42,11 +42,17 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
     double upper = std::numeric_limits<double>::infinity();
     if (const TreeNode* g = bestGoal()) {
       const double h = costToGoBound(x);
-      if (costFromStartBound(x) + h >= g->cost) continue;
+      if (costFromStartBound(x) + h >= g->cost) {
+        ++stats_.samples_rejected_informed;
+        continue;
+      }
       upper = g->cost - h;
     }
     TreeNode* node = chooseParent(x, upper);
-    if (!node) continue;
+    if (!node) {
+      ++stats_.samples_without_parent;
+      continue;
+    }
     tryConnectGoal(node);
     if (options_.rewire) rewire(node);
     publishIfImproved();
@@ -350,8 +356,11 @@ void KinoRRTstar::rewire(TreeNode* node) {
     const double J = connector_->steerCost(node->x, n->x);
     if (!(J <= R) || !(node->cost + J < n->cost)) continue;
     Edge e;
-    if (connector_->connect(node->x, n->x, e) == ConnectOutcome::kFeasible && node->cost + e.cost < n->cost)
+    if (connector_->connect(node->x, n->x, e) == ConnectOutcome::kFeasible && node->cost + e.cost < n->cost) {
       tree_->reparent(n, node, std::move(e));
+      // The goal edge is not in the near sets: a node made cheaper may now be the goal's best parent.
+      if (options_.rewire_goal) tryConnectGoal(n);
+    }
   }
 }
 

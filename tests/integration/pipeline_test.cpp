@@ -228,6 +228,34 @@ TEST(Pipeline, InvalidProblemsGetAClearErrorAndStatus) {
   }
 }
 
+// --param NAME=VALUE sets any planner parameter (recorded in result.json); a malformed pair, an
+// unknown name or a bad value is a usage error listing the valid names with their ranges.
+TEST(Pipeline, PlanParamSetsPlannerParametersAndRejectsBadOnes) {
+  const fs::path d = tempDir("plan_param");
+  const fs::path scenePath = writeSmallScene(d);
+  const std::string plan = "plan --scene " + scenePath.string() + " --seed 2 --time 0.3 ";
+  CliRun r = run(plan + "--param max_near_candidates=45 --param=regional_optimization=0 --param rewire=1 --out " +
+                 (d / "ok").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json result = readJson(d / "ok" / "result.json");
+  ASSERT_TRUE(result.contains("planner_parameters")) << result.dump();
+  EXPECT_EQ(result["planner_parameters"]["max_near_candidates"], "45");
+  EXPECT_EQ(result["planner_parameters"]["regional_optimization"], "0");
+  EXPECT_EQ(result["regional_optimization"], false);  // --param wins over the default (RO on)
+  EXPECT_EQ(result["metrics"]["ro_calls"], 0);
+
+  for (const char* bad :
+       {"--param no_such_parameter=1", "--param max_near_candidates=1000000", "--param max_near_candidates=abc",
+        "--param rewire=2", "--param informed_fraction", "--param =3"}) {
+    r = run(plan + bad + " --out " + (d / "bad").string());
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one-line message: " << r.output;
+    // The list of valid names with ranges, e.g. "max_near_candidates [5:5:200]".
+    EXPECT_NE(r.output.find("max_near_candidates [5:5:200]"), std::string::npos) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("near_log_factor ["), std::string::npos) << bad << ": " << r.output;
+  }
+}
+
 // --margin M: the planner keeps the robot sphere inflated by M clear, so the returned trajectory's
 // clearance for the true radius (re-checked here every 1 ms against the scene's primitives) is >= M.
 TEST(Pipeline, PlanWithSafetyMarginKeepsTheMarginInTheForest) {

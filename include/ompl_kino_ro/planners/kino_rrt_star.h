@@ -58,9 +58,11 @@ class KinoRRTstar : public ::ompl::base::Planner {
  public:
   /// What the last solve() did (read after it returns).
   struct Statistics {
-    unsigned long iterations = 0;        ///< samples drawn
-    unsigned long steer_cost_calls = 0;  ///< J*-only steer calls
-    unsigned long steer_calls = 0;       ///< full steer calls (coefficients, then limits and collision)
+    unsigned long iterations = 0;                 ///< samples drawn
+    unsigned long samples_rejected_informed = 0;  ///< samples that cannot improve the best solution
+    unsigned long samples_without_parent = 0;     ///< samples no near node reaches (feasibly, cheaply enough)
+    unsigned long steer_cost_calls = 0;           ///< J*-only steer calls
+    unsigned long steer_calls = 0;                ///< full steer calls (coefficients, then limits and collision)
     unsigned long ro_calls = 0, ro_successes = 0;
     unsigned long ro_skipped_budget = 0;  ///< RO candidates not tried because the RO time budget was spent
     double ro_time_s = 0.0;               ///< wall time inside regionalConnect()

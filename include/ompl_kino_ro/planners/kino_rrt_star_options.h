@@ -29,7 +29,7 @@ struct GuideSamplerOptions {
   double frontier_window_m = 7.0;    ///< half-width of that window along the guide (m)
   int frontier_stall_samples = 300;  ///< guided samples without progress before the window is dropped (0 = never)
   double fast_speed_fraction = 1.0;  ///< μ_fast = this·v_max (used if larger than μ; 0 = never)
-  double fast_share = 0.5;           ///< share of guided samples with μ_fast before the first solution (all after)
+  double fast_share = 0.25;          ///< share of guided samples with μ_fast before the first solution (all after)
   int max_tries = 50;
 };
 
@@ -38,10 +38,10 @@ struct SolutionSamplerOptions {
   double fraction = 0.5;            ///< share of samples drawn near the best solution once one exists, in [0, 1]
   double position_sigma_m = 1.0;    ///< σ_p per axis (m), before the scale k
   double velocity_sigma = 1.0;      ///< σ_v per axis (m/s), before k
-  double acceleration_sigma = 1.0;  ///< σ_a per axis (m/s²), before k
-  double min_scale = 0.25;          ///< k is log-uniform in [min_scale, max_scale]
-  double max_scale = 2.0;
-  double max_speedup = 1.5;  ///< the best path's (v, a) are sped up by λ, log-uniform in [1, max_speedup]
+  double acceleration_sigma = 0.5;  ///< σ_a per axis (m/s²), before k
+  double min_scale = 0.1;           ///< k is log-uniform in [min_scale, max_scale]
+  double max_scale = 1.0;
+  double max_speedup = 1.3;  ///< the best path's (v, a) are sped up by λ, log-uniform in [1, max_speedup]
   int max_tries = 20;
 };
 
@@ -62,8 +62,9 @@ struct KinoRRTstarOptions {
   double near_cost_bound_s = 3.0;  ///< near-set bound R in seconds of J/ρ
   int max_near_candidates = 30;    ///< steer calls per near-set query at most (the floor of K(n))
   /// K(n) = max(max_near_candidates, ⌈near_log_factor·ln n⌉) for a tree of n nodes (RRT*'s k_n ∝ log n)
-  double near_log_factor = 6.0;
+  double near_log_factor = 3.5;
   bool rewire = true;
+  bool rewire_goal = true;  ///< a node made cheaper by a rewire tries the goal again
   bool time_enlargement = true;
   bool refine = false;     ///< back-end refiner (ProposedRefiner) after the search
   unsigned long seed = 0;  ///< 0 = drawn from OMPL's RNG
