@@ -9,8 +9,9 @@
 // cost at 0.1 / 1 / 3 s and at the end as a ratio to each problem's best known cost (median and
 // 95 % interval over the trials, unsolved = inf), first-solution time and success with 95 %
 // intervals; --record-best-known FILE adds every validated final cost to FILE (long runs fill it).
-// --cpu-clock measures budgets and times in this thread's CPU time (for a loaded machine).
-// A program, not a unit test.
+// --load-json FILE summarises the trials of an earlier --json FILE instead of running (the same
+// tables; --time sets the checkpoints). --cpu-clock measures budgets and times in this thread's CPU time (for a loaded
+// machine). A program, not a unit test.
 //
 //   eval_planners_ro_study [--trials 50] [--time 1.0] [--scenes forest,corridor,walls]
 //                          [--refine] [--json FILE] [--first-seed 1] [--set name=value]...
@@ -156,6 +157,40 @@ Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::Worl
   return t;
 }
 
+// The trials of an earlier --json file (--load-json).
+std::vector<Trial> loadTrials(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  nlohmann::json j;
+  in >> j;
+  std::vector<Trial> out;
+  for (const auto& r : j) {
+    Trial t;
+    t.scene = r.at("scene").get<std::string>();
+    t.seed = r.at("seed").get<unsigned long>();
+    t.ro = r.at("ro").get<bool>();
+    t.exact = r.at("exact").get<bool>();
+    t.validated = r.at("validated").get<bool>();
+    t.first_time_s = r.at("first_solution_time_s").get<double>();
+    t.first_cost = r.at("first_cost_over_rho").get<double>();
+    t.final_cost = r.at("cost_over_rho").get<double>();
+    t.solve_time_s = r.value("solve_time_s", 0.0);
+    t.guide_time_s = r.value("guide_time_s", 0.0);
+    t.steer_per_sample = r.value("steer_calls_per_sample", 0.0);
+    t.iterations = r.value("iterations", 0UL);
+    t.ro_calls = r.value("ro_calls", 0UL);
+    t.ro_successes = r.value("ro_successes", 0UL);
+    t.ro_skipped = r.value("ro_skipped_budget", 0UL);
+    t.ro_time_s = r.value("ro_time_s", 0.0);
+    t.tree_solution = r.value("tree_solution", false);
+    t.message = r.value("message", std::string());
+    t.rho = r.value("rho", dynamics::kDefaultRho);
+    t.improvements = r.at("improvements").get<std::vector<std::pair<double, double>>>();
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
 // Cost at the checkpoints and at the end as a ratio to each problem's best known cost, first-
 // solution time and success, each with a 95 % interval. Trials whose problem has no best known
 // cost are left out of the ratios (and counted).
@@ -217,7 +252,7 @@ int main(int argc, char** argv) try {
   double time_s = 1.0;
   unsigned long first_seed = 1;
   bool refine = false;
-  std::string json_path, scenes_arg = "forest,corridor,walls", best_known_path, record_path;
+  std::string json_path, scenes_arg = "forest,corridor,walls", best_known_path, record_path, load_path;
   std::vector<std::pair<std::string, std::string>> params;
   std::map<std::string, double> scene_overrides;
   std::vector<bool> ro_modes = {true, false};
@@ -234,6 +269,8 @@ int main(int argc, char** argv) try {
       trials = std::stoi(next());
     else if (a == "--best-known")
       best_known_path = next();
+    else if (a == "--load-json")
+      load_path = next();
     else if (a == "--record-best-known")
       record_path = next();
     else if (a == "--cpu-clock")
@@ -287,13 +324,14 @@ int main(int argc, char** argv) try {
       std::fprintf(stderr,
                    "usage: %s [--trials N] [--time S] [--scenes a,b] [--refine] [--json FILE] [--first-seed K] [--set "
                    "name=value]... [--scene-set key=value]... [--ro on|off|both] [--cpu-clock] [--best-known FILE] "
-                   "[--record-best-known FILE]\n",
+                   "[--record-best-known FILE] [--load-json FILE]\n",
                    argv[0]);
       return 2;
     }
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  std::vector<Trial> all;
+  std::vector<Trial> all, loaded;
+  if (!load_path.empty()) loaded = loadTrials(load_path);
   std::printf("kRRT* RO on/off study: %d trials per scene, %.2f s each%s%s", trials, time_s, refine ? ", refine" : "",
               g_cpu_clock ? " (thread CPU time)" : "");
   for (const auto& [k, v] : params) std::printf(", %s=%s", k.c_str(), v.c_str());
@@ -306,7 +344,10 @@ int main(int argc, char** argv) try {
   int total_fail = 0;
   for (const std::string& type : split(scenes_arg)) {
     std::vector<Trial> rows;
-    for (int k = 0; k < trials; ++k) {
+    if (!load_path.empty())
+      for (const Trial& t : loaded)
+        if (t.scene == type && std::find(ro_modes.begin(), ro_modes.end(), t.ro) != ro_modes.end()) rows.push_back(t);
+    for (int k = 0; load_path.empty() && k < trials; ++k) {
       const unsigned long seed = first_seed + static_cast<unsigned long>(k);
       const scenes::Scene scene = scenes::makeScene(type, seed, scene_overrides);
       const auto world = scenes::buildWorld(scene);
@@ -407,6 +448,7 @@ int main(int argc, char** argv) try {
                    {"ro_time_s", t.ro_time_s},
                    {"tree_solution", t.tree_solution},
                    {"message", t.message},
+                   {"rho", t.rho},
                    {"improvements", t.improvements}});
     std::ofstream(json_path) << j.dump(1) << "\n";
   }
