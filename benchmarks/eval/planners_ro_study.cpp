@@ -150,8 +150,9 @@ Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::Worl
     auto path = ss->trajectoryPath();
     const evaluation::TrajectoryValidator v(world, ss->limits());
     const auto report = v.validate(path->trajectory(), ss->startState(), ss->goalState());
-    t.validated = report.valid && path->check();
-    t.message = report.message;
+    const bool path_ok = path->check();
+    t.validated = report.valid && path_ok;
+    t.message = report.valid && !path_ok ? "PathControl::check() failed (re-propagated states)" : report.message;
     t.final_cost = dynamics::trajectoryCost(path->trajectory(), ss->rho()) / ss->rho();
   }
   return t;
