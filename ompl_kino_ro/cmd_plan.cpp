@@ -163,9 +163,11 @@ int runPlan(const Args& a) {
   planner->setSeed(static_cast<unsigned long>(seed) + 1);  // 0 would mean "from OMPL's RNG"
   applyAssignments(assignments, "set",
                    [&](const std::string& n, const std::string& v) { planner->setParameter(n, v); });
-  result["parameters"] = parametersToJson(planners::kinoRRTstarParameters(), planner->options());
   configurePlanner(*planner, budget, params);
+  result["parameters"] = parametersToJson(planners::kinoRRTstarParameters(), planner->options());
   result["deterministic"] = planner->getDeterministic();
+  result["regional_optimization"] = planner->getRegionalOptimization();  // --set / --param may change them
+  result["refine"] = planner->getRefine();
   ss->setPlanner(planner);
   const ob::PlannerStatus status = ss->solve(terminationCondition(budget));
   const auto& st = planner->statistics();
@@ -191,7 +193,7 @@ int runPlan(const Args& a) {
                   {"steer_calls_per_sample", st.steerCallsPerSample()},
                   {"guide_time_s", st.guide_time_s},
                   {"validated", st.validated}};
-  if (refine) {
+  if (planner->getRefine()) {
     metrics["refine_time_s"] = st.refine_time_s;
     metrics["refined"] = st.refined;
     metrics["refine_status"] = st.refine_status;

@@ -7,13 +7,19 @@
 // --scene-set. Success rates come with 95 % Wilson intervals, medians with 95 % distribution-free
 // (order-statistic) intervals; a second table gives the RO counters per run. Also a convergence
 // table: trials solved and median best tree cost/ρ at checkpoints (from OMPL's intermediate-solution
-// callback). --cpu-time budgets and times every trial in the planning thread's CPU time instead of
-// wall time, so that a loaded machine changes the numbers less. A program, not a unit test.
+// callback). --cpu-time (alias --cpu-clock) budgets and times every trial in the planning thread's
+// CPU time instead of wall time, so that a loaded machine changes the numbers less. With
+// --best-known FILE (evaluation::BestKnownCosts) also the cost at 0.1 / 1 / 3 s and at the end as a
+// ratio to each problem's best known cost (median and 95 % interval over the trials, unsolved = inf);
+// --record-best-known FILE adds every validated final cost to FILE (long runs fill it). --load-json
+// FILE summarises the trials of an earlier --json FILE instead of running (the same tables; --time
+// sets the checkpoints). --ro on|off|both picks the modes. A program, not a unit test.
 //
 //   eval_planners_ro_study [--trials 50] [--time 1.0] [--scenes forest,corridor,walls]
 //                          [--refine] [--json FILE] [--first-seed 1] [--set name=value]...
 //                          [--scene-set key=value]...   (scene parameter overrides, e.g. gap_width=0.7)
-//                          [--cpu-time]
+//                          [--cpu-time] [--ro on|off|both] [--best-known FILE] [--record-best-known FILE]
+//                          [--load-json FILE]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,6 +32,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -34,9 +41,11 @@
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/evaluation/best_known_costs.h"
 #include "ompl_kino_ro/evaluation/trajectory_validator.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/scenes/scene_generators.h"
+#include "study_statistics.h"
 
 using namespace ompl_kino_ro;
 namespace ob = ompl::base;
@@ -54,6 +63,7 @@ struct Trial {
   unsigned long iterations = 0, ro_calls = 0, ro_successes = 0, ro_skipped = 0;
   unsigned long ro_eligible = 0, ro_goal_calls = 0, ro_goal_successes = 0, ro_nodes = 0, ro_path_edges = 0;
   double ro_time_s = 0;
+  double rho = 0;
   std::string message;
   std::vector<std::pair<double, double>> improvements;  // (s since solve() began, tree cost/ρ)
 };
@@ -143,6 +153,7 @@ Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::Worl
                     : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   const double rho = ss->rho();
+  t.rho = rho;
   ss->getProblemDefinition()->setIntermediateSolutionCallback(
       [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
         t.improvements.emplace_back(since_start(), cost.value() / rho);
@@ -159,6 +170,7 @@ Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::Worl
   t.guide_time_s = s.guide_time_s;
   t.steer_per_sample = s.steerCallsPerSample();
   t.iterations = s.iterations;
+
   t.ro_calls = s.ro_calls;
   t.ro_successes = s.ro_successes;
   t.ro_skipped = s.ro_skipped_budget;
@@ -175,11 +187,105 @@ Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::Worl
     auto path = ss->trajectoryPath();
     const evaluation::TrajectoryValidator v(world, ss->limits());
     const auto report = v.validate(path->trajectory(), ss->startState(), ss->goalState());
-    t.validated = report.valid && path->check();
-    t.message = report.message;
+    const bool path_ok = path->check();
+    t.validated = report.valid && path_ok;
+    t.message = report.valid && !path_ok ? "PathControl::check() failed (re-propagated states)" : report.message;
     t.final_cost = dynamics::trajectoryCost(path->trajectory(), ss->rho()) / ss->rho();
   }
   return t;
+}
+
+// The trials of an earlier --json file (--load-json).
+std::vector<Trial> loadTrials(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  nlohmann::json j;
+  in >> j;
+  std::vector<Trial> out;
+  for (const auto& r : j) {
+    Trial t;
+    t.scene = r.at("scene").get<std::string>();
+    t.seed = r.at("seed").get<unsigned long>();
+    t.ro = r.at("ro").get<bool>();
+    t.exact = r.at("exact").get<bool>();
+    t.validated = r.at("validated").get<bool>();
+    t.first_time_s = r.at("first_solution_time_s").get<double>();
+    t.first_cost = r.at("first_cost_over_rho").get<double>();
+    t.final_cost = r.at("cost_over_rho").get<double>();
+    t.solve_time_s = r.value("solve_time_s", 0.0);
+    t.guide_time_s = r.value("guide_time_s", 0.0);
+    t.steer_per_sample = r.value("steer_calls_per_sample", 0.0);
+    t.iterations = r.value("iterations", 0UL);
+    t.ro_calls = r.value("ro_calls", 0UL);
+    t.ro_successes = r.value("ro_successes", 0UL);
+    t.ro_skipped = r.value("ro_skipped_budget", 0UL);
+    t.ro_time_s = r.value("ro_time_s", 0.0);
+    t.ro_eligible = r.value("ro_eligible", 0UL);
+    t.ro_goal_calls = r.value("ro_goal_calls", 0UL);
+    t.ro_goal_successes = r.value("ro_goal_successes", 0UL);
+    t.ro_nodes = r.value("ro_nodes", 0UL);
+    t.ro_path_edges = r.value("ro_path_edges", 0UL);
+    t.tree_solution = r.value("tree_solution", false);
+    t.message = r.value("message", std::string());
+    t.rho = r.value("rho", dynamics::kDefaultRho);
+    t.improvements = r.at("improvements").get<std::vector<std::pair<double, double>>>();
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+// Cost at the checkpoints and at the end as a ratio to each problem's best known cost, first-
+// solution time and success, each with a 95 % interval. Trials whose problem has no best known
+// cost are left out of the ratios (and counted).
+void printBestKnownRatios(const std::vector<Trial>& all, const std::vector<std::string>& scene_types,
+                          const std::vector<bool>& ro_modes, const std::string& variant, double time_s,
+                          const evaluation::BestKnownCosts& best) {
+  std::vector<double> checks;
+  for (const double c : {0.1, 1.0, 3.0})
+    if (c <= time_s + 1e-9) checks.push_back(c);
+  std::printf("\ncost / best known (median [95%% interval]; unsolved = inf), first solution, success [95%%]\n%-9s %-4s",
+              "scene", "RO");
+  for (const double c : checks) std::printf(" %21s", ("at " + std::to_string(c).substr(0, 4) + " s").c_str());
+  std::printf(" %21s %24s %18s %8s\n", "at the end", "t1 ms med [95%]", "success [95%]", "no best");
+  const auto cell = [](const std::vector<double>& v) {
+    const auto [lo, hi] = okr_eval::medianInterval(v);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f [%.3f, %.3f]", median(v), lo, hi);
+    return std::string(buf);
+  };
+  for (const std::string& type : scene_types)
+    for (const bool ro : ro_modes) {
+      std::vector<std::vector<double>> at(checks.size());
+      std::vector<double> end, t1;
+      int n = 0, ok = 0, missing = 0;
+      for (const Trial& t : all) {
+        if (t.scene != type || t.ro != ro) continue;
+        ++n;
+        if (t.exact && t.validated) {
+          ++ok;
+          t1.push_back(1e3 * t.first_time_s);
+        }
+        const std::optional<double> b = best.best(type, variant, t.seed);
+        if (!b) {
+          ++missing;
+          continue;
+        }
+        for (std::size_t i = 0; i < checks.size(); ++i) {
+          const double c = costAt(t, checks[i]);
+          at[i].push_back(std::isnan(c) ? INFINITY : c / *b);
+        }
+        end.push_back(t.exact && t.validated ? t.final_cost / *b : INFINITY);
+      }
+      std::printf("%-9s %-4s", type.c_str(), ro ? "on" : "off");
+      for (const auto& v : at) std::printf(" %21s", cell(v).c_str());
+      const auto [slo, shi] = okr_eval::wilsonInterval(ok, n);
+      char succ[64];
+      std::snprintf(succ, sizeof succ, "%.1f%% [%.0f, %.0f]", n ? 100.0 * ok / n : NAN, 100 * slo, 100 * shi);
+      const auto [tlo, thi] = okr_eval::medianInterval(t1);
+      char t1s[64];
+      std::snprintf(t1s, sizeof t1s, "%.1f [%.1f, %.1f]", median(t1), tlo, thi);
+      std::printf(" %21s %24s %18s %8d\n", cell(end).c_str(), t1s, succ, missing);
+    }
 }
 
 }  // namespace
@@ -189,9 +295,10 @@ int main(int argc, char** argv) try {
   double time_s = 1.0;
   unsigned long first_seed = 1;
   bool refine = false, cpu_time = false;
-  std::string json_path, scenes_arg = "forest,corridor,walls";
+  std::string json_path, scenes_arg = "forest,corridor,walls", best_known_path, record_path, load_path;
   std::vector<std::pair<std::string, std::string>> params;
   std::map<std::string, double> scene_overrides;
+  std::vector<bool> ro_modes = {true, false};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&]() -> std::string {
@@ -203,9 +310,29 @@ int main(int argc, char** argv) try {
     };
     if (a == "--trials")
       trials = std::stoi(next());
+    else if (a == "--best-known")
+      best_known_path = next();
+    else if (a == "--load-json")
+      load_path = next();
+    else if (a == "--record-best-known")
+      record_path = next();
+    else if (a == "--cpu-clock")
+      cpu_time = true;
     else if (a == "--time")
       time_s = std::stod(next());
-    else if (a == "--scenes")
+    else if (a == "--ro") {
+      const std::string m = next();
+      if (m == "on")
+        ro_modes = {true};
+      else if (m == "off")
+        ro_modes = {false};
+      else if (m == "both")
+        ro_modes = {true, false};
+      else {
+        std::fprintf(stderr, "--ro expects on, off or both\n");
+        return 2;
+      }
+    } else if (a == "--scenes")
       scenes_arg = next();
     else if (a == "--json")
       json_path = next();
@@ -241,13 +368,15 @@ int main(int argc, char** argv) try {
     else {
       std::fprintf(stderr,
                    "usage: %s [--trials N] [--time S] [--scenes a,b] [--refine] [--json FILE] [--first-seed K] [--set "
-                   "name=value]... [--scene-set key=value]... [--cpu-time]\n",
+                   "name=value]... [--scene-set key=value]... [--cpu-time] [--ro on|off|both] [--best-known FILE] "
+                   "[--record-best-known FILE] [--load-json FILE]\n",
                    argv[0]);
       return 2;
     }
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  std::vector<Trial> all;
+  std::vector<Trial> all, loaded;
+  if (!load_path.empty()) loaded = loadTrials(load_path);
   std::printf("kRRT* RO on/off study: %d trials per scene, %.2f s %s each%s", trials, time_s,
               cpu_time ? "of planning-thread CPU time" : "wall", refine ? ", refine" : "");
   for (const auto& [k, v] : params) std::printf(", %s=%s", k.c_str(), v.c_str());
@@ -262,14 +391,17 @@ int main(int argc, char** argv) try {
   char line[512];
   for (const std::string& type : split(scenes_arg)) {
     std::vector<Trial> rows;
-    for (int k = 0; k < trials; ++k) {
+    if (!load_path.empty())
+      for (const Trial& t : loaded)
+        if (t.scene == type && std::find(ro_modes.begin(), ro_modes.end(), t.ro) != ro_modes.end()) rows.push_back(t);
+    for (int k = 0; load_path.empty() && k < trials; ++k) {
       const unsigned long seed = first_seed + static_cast<unsigned long>(k);
       const scenes::Scene scene = scenes::makeScene(type, seed, scene_overrides);
       const auto world = scenes::buildWorld(scene);
-      for (const bool ro : {true, false})
+      for (const bool ro : ro_modes)
         rows.push_back(runTrial(scene, world, ro, seed, time_s, refine, cpu_time, params));
     }
-    for (const bool ro : {true, false}) {
+    for (const bool ro : ro_modes) {
       std::vector<double> t1, c1, cf, sps, iters;
       std::vector<double> eligible, calls, succ, goal_calls, goal_succ, nodes, path_edges, skipped, ro_ms;
       int ok = 0, fail = 0;
@@ -346,7 +478,7 @@ int main(int argc, char** argv) try {
   for (const double c : checks) std::printf(" %13.2fs", c);
   std::printf("\n");
   for (const std::string& type : split(scenes_arg))
-    for (const bool ro : {true, false}) {
+    for (const bool ro : ro_modes) {
       std::printf("%-9s %-4s", type.c_str(), ro ? "on" : "off");
       for (const double c : checks) {
         std::vector<double> costs;
@@ -361,6 +493,26 @@ int main(int argc, char** argv) try {
       }
       std::printf("\n");
     }
+  const std::string variant = evaluation::variantText(
+      std::vector<std::pair<std::string, double>>(scene_overrides.begin(), scene_overrides.end()));
+  if (!best_known_path.empty())
+    printBestKnownRatios(all, split(scenes_arg), ro_modes, variant, time_s,
+                         evaluation::BestKnownCosts::load(best_known_path));
+  if (!record_path.empty()) {
+    evaluation::BestKnownCosts table = evaluation::BestKnownCosts::loadOrEmpty(record_path, dynamics::kDefaultRho);
+    std::string source = "KinoRRTstar (eval_planners_ro_study";
+    for (const auto& [k, v] : params) source += " " + k + "=" + v;
+    source += ")";
+    int added = 0, improved = 0;
+    for (const Trial& t : all)
+      if (t.exact && t.validated) {
+        ++added;
+        const std::string src = source + (t.ro ? " RO on" : " RO off") + (cpu_time ? " CPU s" : "");
+        improved += table.add(t.scene, variant, t.seed, {t.final_cost, src, time_s}, t.rho) ? 1 : 0;
+      }
+    table.save(record_path);
+    std::printf("%s: %d validated costs added, %d new best\n", record_path.c_str(), added, improved);
+  }
   if (!json_path.empty()) {
     nlohmann::json j = nlohmann::json::array();
     for (const Trial& t : all)
@@ -387,6 +539,7 @@ int main(int argc, char** argv) try {
                    {"ro_path_edges", t.ro_path_edges},
                    {"tree_solution", t.tree_solution},
                    {"message", t.message},
+                   {"rho", t.rho},
                    {"improvements", t.improvements}});
     std::ofstream(json_path) << j.dump(1) << "\n";
   }

@@ -22,6 +22,7 @@
 #include "planners/kino_tree.h"
 #include "planners/planner_support.h"
 #include "planners/position_index.h"
+#include "planners/solution_sampler.h"
 
 namespace ompl_kino_ro::planners {
 

@@ -117,9 +117,17 @@ Table makeTable() {
               "> 0: near sets are fixed Euclidean balls of this radius (m) around the state extrapolated by "
               "0.25 R backwards (parents) or 0.75 R forwards (rewiring), with no cost filter and no candidate "
               "cap (the authors' rule); 0: the cost-bounded set"),
+          row<double>(
+              "near_log_factor", [](Options& o) -> double& { return o.near_log_factor; }, "0.:0.5:50.",
+              "near sets grow with the tree as RRT* requires: K(n) = max(max_near_candidates, "
+              "⌈near_log_factor·ln n⌉) candidates for n nodes (0 = a fixed K)"),
           row<bool>(
               "rewire", [](Options& o) -> bool& { return o.rewire; }, "0,1",
               "rewire after each insertion (RRT*); 0 gives a kinodynamic RRT with best-parent choice"),
+          row<bool>(
+              "rewire_goal", [](Options& o) -> bool& { return o.rewire_goal; }, "0,1",
+              "a node that a rewire made cheaper tries the goal edge again (the goal is in no near set, so "
+              "otherwise only new nodes reach it)"),
           row<bool>(
               "time_enlargement", [](Options& o) -> bool& { return o.time_enlargement; }, "0,1",
               "re-solve an edge at longer durations when the optimal one violates a limit (paper §III-A)", kSetup),
@@ -177,7 +185,7 @@ Table makeTable() {
               "guide sampled) until the progress advances; 0 = never"),
           row<bool>(
               "deterministic", [](Options& o) -> bool& { return o.budget.deterministic; }, "0,1",
-              "count-based budgets only (RO budget in QP solves, local A* and guide by expansion caps, refiner by "
+              "count-based budgets only (RO budget on the work clock, local A* and guide by expansion caps, refiner by "
               "its QP solve cap): with a seed and max_iterations the trajectory is bit-identical across runs and "
               "processes; 0 = the wall-clock budgets",
               kSetup),
@@ -188,6 +196,39 @@ Table makeTable() {
               "refine_time_budget", [](Options& o) -> double& { return o.budget.refine_time_s; }, "0.:0.001:10.",
               "wall time (s) the refiner may use after the termination condition; it stops between QP solves and "
               "the checked front-end is returned (not in deterministic mode: there only its QP solve cap)"),
+          row<double>(
+              "sample_fast_speed_fraction", [](Options& o) -> double& { return o.sampler.fast_speed_fraction; },
+              "0.:0.05:1.",
+              "guided samples: the fast speed prior's mean μ_fast = this·v_max (used where larger than "
+              "sample_speed_mean; 0 = no fast prior)"),
+          row<double>(
+              "sample_fast_share", [](Options& o) -> double& { return o.sampler.fast_share; }, "0.:0.05:1.",
+              "share of guided samples drawn with μ_fast before the first solution (slow ones pass clutter, "
+              "fast ones make short trajectories); once a solution exists all guided samples use μ_fast"),
+          row<double>(
+              "informed_fraction", [](Options& o) -> double& { return o.solution_sampler.fraction; }, "0.:0.05:1.",
+              "once a solution exists, this share of samples are full states (p, v, a) near the best trajectory "
+              "(the rest: guide and uniform samples, which keep the search complete)"),
+          row<double>(
+              "informed_position_sigma", [](Options& o) -> double& { return o.solution_sampler.position_sigma_m; },
+              "0.:0.1:10.", "informed samples: position noise per axis, standard deviation before the scale (m)"),
+          row<double>(
+              "informed_velocity_sigma", [](Options& o) -> double& { return o.solution_sampler.velocity_sigma; },
+              "0.:0.1:10.", "informed samples: velocity noise per axis, standard deviation before the scale (m/s)"),
+          row<double>(
+              "informed_acceleration_sigma",
+              [](Options& o) -> double& { return o.solution_sampler.acceleration_sigma; }, "0.:0.1:10.",
+              "informed samples: acceleration noise per axis, standard deviation before the scale (m/s²)"),
+          row<double>(
+              "informed_min_scale", [](Options& o) -> double& { return o.solution_sampler.min_scale; }, "0.01:0.05:10.",
+              "informed samples: the noise scale k is log-uniform in [informed_min_scale, informed_max_scale]"),
+          row<double>(
+              "informed_max_scale", [](Options& o) -> double& { return o.solution_sampler.max_scale; }, "0.01:0.05:10.",
+              "informed samples: upper end of the noise scale k"),
+          row<double>(
+              "informed_max_speedup", [](Options& o) -> double& { return o.solution_sampler.max_speedup; }, "1.:0.1:4.",
+              "informed samples: the best trajectory's state at t is sped up by λ, log-uniform in [1, this] "
+              "(v·λ, a·λ², then clamped to the limits), before the noise"),
           row<int>(
               "max_tree_size", [](Options& o) -> int& { return o.max_tree_size; }, "1000:1000:1000000",
               "stop growing the tree at this many nodes (memory bound)"),

@@ -24,6 +24,9 @@ void copyCovered(const KinoRRTstarOptions& from, KinoRRTstarOptions& to) {
   to.near_cost_bound_s = from.near_cost_bound_s;
   to.max_near_candidates = from.max_near_candidates;
   to.near_ball_radius_m = from.near_ball_radius_m;
+  to.near_log_factor = from.near_log_factor;
+  to.rewire_goal = from.rewire_goal;
+  to.solution_sampler = from.solution_sampler;
   to.time_enlargement = from.time_enlargement;
   to.rewire = from.rewire;
   const bool enabled = to.regional.enabled;
@@ -40,6 +43,12 @@ KinoRRTstarOptions paperPreset() {
   o.sampler.vertical_sigma = kPaperVerticalSigmaM;
   o.sampler.heading_sigma = 0.3;
   o.sampler.frontier_fraction = 0.0;  // no frontier window
+  // None of the convergence additions (docs/planner.md § Convergence): their speed prior only, no
+  // informed full-state samples, no log-growing near sets (balls instead), no goal retry on rewire.
+  o.sampler.fast_speed_fraction = 0.0;
+  o.solution_sampler.fraction = 0.0;
+  o.near_log_factor = 0.0;
+  o.rewire_goal = false;
   o.near_cost_bound_s = kPaperNearCostBoundS;
   o.near_ball_radius_m = kPaperBallRadiusM;
   o.time_enlargement = false;      // their steer drops an edge over the limits (docs/reference.md §1.6)

@@ -19,6 +19,7 @@
 #include "planners/position_index.h"
 #include "planners/regional_attempts.h"
 #include "planners/ro_budget.h"
+#include "planners/solution_sampler.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -46,20 +47,26 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
     ++stats_.iterations;
     iterations_ = stats_.iterations;
     dynamics::KinoState x;
-    if (!sampler_->sample(rng_, x)) continue;
+    if (!sampleState(x)) continue;
     // Informed rejection: a sample that cannot lie on a better solution.
     double upper = std::numeric_limits<double>::infinity();
     if (const TreeNode* g = bestGoal()) {
       const double h = costToGoBound(x);
-      if (costFromStartBound(x) + h >= g->cost) continue;
+      if (costFromStartBound(x) + h >= g->cost) {
+        ++stats_.samples_rejected_informed;
+        continue;
+      }
       upper = g->cost - h;
     }
     TreeNode* node = chooseParent(x, upper);
-    if (!node) continue;
+    if (!node) {
+      ++stats_.samples_without_parent;
+      continue;
+    }
     tryConnectGoal(node);
     if (options_.rewire) rewire(node);
     publishIfImproved();
-    if (bestGoal()) sampler_->setSolved(true);
+    followBestSolution();
     const EdgeCounters& c = connector_->counters();
     ro_calls_ = c.ro_calls;
     ro_successes_ = c.ro_successes;
@@ -138,8 +145,33 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
   }
   sampler_ = std::make_unique<GuideSampler>(world_, edge_limits_, guide_path_, options_.sampler);
   for (const TreeNode& n : tree_->nodes()) sampler_->setProgress(sampler_->progressOf(n.x.p));
+  solution_sampler_ = std::make_unique<SolutionSampler>(world_, edge_limits_, options_.solution_sampler);
+  sampled_solution_cost_ = std::numeric_limits<double>::infinity();
+  followBestSolution();
   initialized_ = true;
   return true;
+}
+
+bool KinoRRTstar::sampleState(dynamics::KinoState& x) {
+  if (solution_sampler_->hasSolution()) {
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    if (u01(rng_) < options_.solution_sampler.fraction) return solution_sampler_->sample(rng_, x);
+  }
+  return sampler_->sample(rng_, x);
+}
+
+void KinoRRTstar::followBestSolution() {
+  const TreeNode* g = bestGoal();
+  if (!g || !(g->cost < sampled_solution_cost_)) return;
+  sampled_solution_cost_ = g->cost;
+  sampler_->setSolved(true);
+  solution_sampler_->setSolution(tree_->trajectoryTo(g));
+}
+
+std::size_t KinoRRTstar::nearCandidates() const {
+  const double n = static_cast<double>(std::max<std::size_t>(tree_->size(), 2));
+  const auto grown = static_cast<std::size_t>(std::ceil(options_.near_log_factor * std::log(n)));
+  return std::max(static_cast<std::size_t>(options_.max_near_candidates), grown);
 }
 
 double KinoRRTstar::lowerBound(const dynamics::KinoState& a, const dynamics::KinoState& b) const {
@@ -206,7 +238,7 @@ void KinoRRTstar::backwardNear(const dynamics::KinoState& x, double upper) {
     // The K nearest in the lower bound (like RRT*'s k-nearest), not the K cheapest in cost + bound:
     // the bound is loose for long edges, so the latter would keep far, cheap nodes near the root
     // whose J* then exceeds the bound, and starve the frontier.
-    const auto K = static_cast<std::size_t>(options_.max_near_candidates);
+    const std::size_t K = nearCandidates();
     if (candidates_.size() > K) {
       std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),
                        [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; });
@@ -373,7 +405,7 @@ void KinoRRTstar::rewire(TreeNode* node) {
       const double lb = lowerBound(node->x, n.x);
       if (lb <= R && node->cost + lb < n.cost) candidates_.push_back({&n, lb, lb});
     });
-    const auto K = static_cast<std::size_t>(options_.max_near_candidates);
+    const std::size_t K = nearCandidates();
     if (candidates_.size() > K) {
       std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(K), candidates_.end(),
                        [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; });
@@ -385,8 +417,11 @@ void KinoRRTstar::rewire(TreeNode* node) {
     const double J = connector_->steerCost(node->x, n->x);
     if ((!ball && !(J <= R)) || !(node->cost + J < n->cost)) continue;
     Edge e;
-    if (connector_->connect(node->x, n->x, e) == ConnectOutcome::kFeasible && node->cost + e.cost < n->cost)
+    if (connector_->connect(node->x, n->x, e) == ConnectOutcome::kFeasible && node->cost + e.cost < n->cost) {
       tree_->reparent(n, node, std::move(e));
+      // The goal edge is not in the near sets: a node made cheaper may now be the goal's best parent.
+      if (options_.rewire_goal) tryConnectGoal(n);
+    }
   }
 }
 

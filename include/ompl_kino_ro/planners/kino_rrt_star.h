@@ -57,6 +57,7 @@ class EdgeConnector;
 class GuideSampler;
 class KinoTree;
 class PositionIndex;
+class SolutionSampler;
 struct Edge;
 struct TreeNode;
 enum class RegionalAttempt : int;
@@ -65,7 +66,9 @@ class KinoRRTstar : public ::ompl::base::Planner {
  public:
   /// What the last solve() did (read after it returns).
   struct Statistics {
-    unsigned long iterations = 0;        ///< samples drawn
+    unsigned long iterations = 0;                 ///< samples drawn
+    unsigned long samples_rejected_informed = 0;  ///< samples that cannot improve the best solution
+    unsigned long samples_without_parent = 0;     ///< samples no near node reaches (feasibly, cheaply enough)
     unsigned long steer_cost_calls = 0;  ///< J*-only steer calls
     unsigned long steer_calls = 0;       ///< full steer calls (coefficients, then limits and collision)
     // Regional optimization (RO), per solve: ro_path_edges <= ro_edges <= pieces × ro_successes,
@@ -242,6 +245,13 @@ class KinoRRTstar : public ::ompl::base::Planner {
   /// `parent` and returns the last of them with the last piece in `edge`; else returns `parent`.
   TreeNode* insertJunctionNodes(TreeNode* parent, Edge& edge);
   void backwardNear(const dynamics::KinoState& x, double upper);
+  /// The next sample: near the best solution (share solution_sampler.fraction once one exists), else
+  /// from the guide sampler (guided or uniform).
+  bool sampleState(dynamics::KinoState& x);
+  /// After an improvement: the solution sampler follows the new best trajectory.
+  void followBestSolution();
+  /// K(n) of the near sets for the current tree size.
+  std::size_t nearCandidates() const;
   TreeNode* chooseParent(const dynamics::KinoState& x, double upper);
   void tryConnectGoal(TreeNode* node);
   /// The full NeedOptimize test with `gates`, then connector_->regionalConnect() within the RO
@@ -299,6 +309,8 @@ class KinoRRTstar : public ::ompl::base::Planner {
   std::unique_ptr<EdgeConnector> connector_;
   std::unique_ptr<PositionIndex> index_;
   std::unique_ptr<GuideSampler> sampler_;
+  std::unique_ptr<SolutionSampler> solution_sampler_;
+  double sampled_solution_cost_ = std::numeric_limits<double>::infinity();  // the solution solution_sampler_ holds
   std::unique_ptr<KinoTree> tree_;
   std::vector<TreeNode*> roots_;
   std::vector<GoalTarget> goals_;

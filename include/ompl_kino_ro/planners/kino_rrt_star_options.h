@@ -36,7 +36,21 @@ struct GuideSamplerOptions {
   double frontier_fraction = 0.7;    ///< share of guided samples near the tree's progress, in [0, 1]
   double frontier_window_m = 7.0;    ///< half-width of that window along the guide (m)
   int frontier_stall_samples = 300;  ///< guided samples without progress before the window is dropped (0 = never)
+  double fast_speed_fraction = 1.0;  ///< μ_fast = this·v_max (used if larger than μ; 0 = never)
+  double fast_share = 0.25;          ///< share of guided samples with μ_fast before the first solution (all after)
   int max_tries = 50;
+};
+
+/// Informed sampling once a solution exists: full states (p, v, a) near the best trajectory.
+struct SolutionSamplerOptions {
+  double fraction = 0.5;            ///< share of samples drawn near the best solution once one exists, in [0, 1]
+  double position_sigma_m = 1.0;    ///< σ_p per axis (m), before the scale k
+  double velocity_sigma = 1.0;      ///< σ_v per axis (m/s), before k
+  double acceleration_sigma = 0.5;  ///< σ_a per axis (m/s²), before k
+  double min_scale = 0.1;           ///< k is log-uniform in [min_scale, max_scale]
+  double max_scale = 1.0;
+  double max_speedup = 1.3;  ///< the best path's (v, a) are sped up by λ, log-uniform in [1, max_speedup]
+  int max_tries = 20;
 };
 
 /// Regional optimization of colliding edges (paper Alg. 2, Alg. 3).
@@ -94,8 +108,11 @@ struct KinoRRTstarOptions {
   double v_max = 0.0, a_max = 0.0, j_max = 0.0;
   RegionalEdgeOptions regional;
   double near_cost_bound_s = 3.0;  ///< near-set bound R in seconds of J/ρ
-  int max_near_candidates = 30;    ///< steer calls per near-set query at most
+  int max_near_candidates = 30;    ///< steer calls per near-set query at most (the floor of K(n))
+  /// K(n) = max(max_near_candidates, ⌈near_log_factor·ln n⌉) for a tree of n nodes (RRT*'s k_n ∝ log n)
+  double near_log_factor = 3.5;
   bool rewire = true;
+  bool rewire_goal = true;  ///< a node made cheaper by a rewire tries the goal again
   bool time_enlargement = true;
   bool refine = false;                              ///< back-end refiner (ProposedRefiner) after the search
   optimization::ClearanceOptions refine_clearance;  ///< the refiner's clearance step (off by default)
@@ -103,6 +120,7 @@ struct KinoRRTstarOptions {
   bool guide = true;                                ///< compute a guide path to bias the sampler
   GuideOptions guide_path;
   GuideSamplerOptions sampler;
+  SolutionSamplerOptions solution_sampler;
   int max_tree_size = 200000;  ///< node cap (memory bound)
   BudgetOptions budget;
   /// > 0: near sets are the authors' fixed Euclidean balls of this radius (m) around the state
