@@ -36,7 +36,9 @@ std::vector<std::pair<std::string, std::string>> paramArgs(const Args& a) {
   std::vector<std::pair<std::string, std::string>> out;
   for (const std::string& p : a.all("param")) {
     const std::size_t eq = p.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError("--param expects NAME=VALUE, got '" + p + "'");
+    if (eq == std::string::npos || eq == 0)
+      throw UsageError("--param expects NAME=VALUE, got '" + p +
+                       "'; valid parameters: " + planners::kinoRRTstarParameters().summary());
     out.emplace_back(p.substr(0, eq), p.substr(eq + 1));
   }
   return out;
@@ -52,8 +54,11 @@ void configurePlanner(planners::KinoRRTstar& planner, const PlanBudget& budget,
     try {
       planner.setParameter(name, value);
     } catch (const std::invalid_argument& e) {
-      // An unknown name's message lists the valid names, a bad value's names the range.
-      throw UsageError(std::string("--param: ") + e.what());
+      // Every message lists the valid names with their ranges (an unknown name's already does).
+      const std::string what = e.what();
+      const bool listed = what.find("; valid: ") != std::string::npos;
+      throw UsageError("--param: " + what +
+                       (listed ? "" : "; valid parameters: " + planners::kinoRRTstarParameters().summary()));
     }
   }
 }

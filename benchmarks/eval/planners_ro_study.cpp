@@ -398,8 +398,7 @@ int main(int argc, char** argv) try {
       const unsigned long seed = first_seed + static_cast<unsigned long>(k);
       const scenes::Scene scene = scenes::makeScene(type, seed, scene_overrides);
       const auto world = scenes::buildWorld(scene);
-      for (const bool ro : ro_modes)
-        rows.push_back(runTrial(scene, world, ro, seed, time_s, refine, cpu_time, params));
+      for (const bool ro : ro_modes) rows.push_back(runTrial(scene, world, ro, seed, time_s, refine, cpu_time, params));
     }
     for (const bool ro : ro_modes) {
       std::vector<double> t1, c1, cf, sps, iters;

@@ -267,9 +267,9 @@ TEST(Pipeline, PlanParamSetsPlannerParametersAndRejectsBadOnes) {
                  (d / "ok").string());
   ASSERT_EQ(r.status, 0) << r.output;
   const json result = readJson(d / "ok" / "result.json");
-  ASSERT_TRUE(result.contains("planner_parameters")) << result.dump();
-  EXPECT_EQ(result["planner_parameters"]["max_near_candidates"], "45");
-  EXPECT_EQ(result["planner_parameters"]["regional_optimization"], "0");
+  ASSERT_TRUE(result.contains("parameters")) << result.dump();
+  EXPECT_EQ(result["parameters"]["max_near_candidates"], "45");
+  EXPECT_EQ(result["parameters"]["regional_optimization"], "0");
   EXPECT_EQ(result["regional_optimization"], false);  // --param wins over the default (RO on)
   EXPECT_EQ(result["metrics"]["ro_calls"], 0);
 
