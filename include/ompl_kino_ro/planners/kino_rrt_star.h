@@ -69,8 +69,8 @@ class KinoRRTstar : public ::ompl::base::Planner {
     unsigned long iterations = 0;                 ///< samples drawn
     unsigned long samples_rejected_informed = 0;  ///< samples that cannot improve the best solution
     unsigned long samples_without_parent = 0;     ///< samples no near node reaches (feasibly, cheaply enough)
-    unsigned long steer_cost_calls = 0;  ///< J*-only steer calls
-    unsigned long steer_calls = 0;       ///< full steer calls (coefficients, then limits and collision)
+    unsigned long steer_cost_calls = 0;           ///< J*-only steer calls
+    unsigned long steer_calls = 0;                ///< full steer calls (coefficients, then limits and collision)
     // Regional optimization (RO), per solve: ro_path_edges <= ro_edges <= pieces × ro_successes,
     // ro_nodes <= ro_edges, ro_successes <= ro_calls.
     unsigned long ro_eligible = 0;        ///< colliding edges that passed the gates (NeedOptimize)
