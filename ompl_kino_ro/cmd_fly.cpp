@@ -7,15 +7,19 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "command.h"
 #include "fly_trajectory_io.h"
 #include "ompl_kino_ro/scenes/scene_io.h"
 #include "ompl_kino_ro/sim/simulator.h"
+#include "plan_budget_schedule.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
@@ -28,6 +32,12 @@ Eigen::Vector3d triple(const Args& a, const std::string& key) {
   const auto t = a.getTriple(key);
   return {t[0], t[1], t[2]};
 }
+
+// Planning when no --trajectory is given: the first budget and the cap on all attempts together (s).
+// 1 s is the paper's budget; 8 s (attempts of 1, 2 and 5 s) covers the hardest of the 80 seeded
+// default scenes measured (docs/simulator.md) many times over.
+constexpr double kDefaultPlanTimeS = 1.0;
+constexpr double kDefaultMaxPlanTimeS = 8.0;
 
 json toJson(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
@@ -103,6 +113,65 @@ sim::SimOptions simOptions(const Args& a) {
   return o;
 }
 
+/// Formats a number so that the receiving command parses the same double back.
+std::string exactNumber(double v) {
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+
+struct PlanOutcome {
+  int exit_status = 0;            ///< non-zero: stop (the plan's own status, or 1: no exact plan)
+  json attempts = json::array();  ///< [{"time_budget_s", "status"}] in order
+};
+
+/// Runs `plan --refine` into `plan_dir` with the budgets of planTimeBudgets(--time, --max-plan-time)
+/// until one is exact: a flight of an approximate plan (which ends short of the goal, often against
+/// an obstacle) is no answer to "fly from start to goal". No exact plan within the cap: a message and
+/// exit status 1; the last attempt's result.json stays for inspection.
+PlanOutcome planUntilExact(const Args& a, std::uint64_t seed, const fs::path& plan_dir) {
+  const double first_s = a.getDouble("time", kDefaultPlanTimeS);
+  const double cap_s = a.getDouble("max-plan-time", kDefaultMaxPlanTimeS);
+  if (!std::isfinite(first_s) || !(first_s > 0.0)) throw UsageError("--time must be a finite number > 0 s");
+  if (!std::isfinite(cap_s) || !(cap_s >= first_s))
+    throw UsageError("--max-plan-time must be a finite number >= --time (s)");
+  PlanOutcome outcome;
+  const std::vector<double> budgets = planTimeBudgets(first_s, cap_s);
+  for (std::size_t k = 0; k < budgets.size(); ++k) {
+    std::vector<std::string> words = {"--scene",
+                                      a.get("scene", ""),
+                                      "--seed",
+                                      std::to_string(seed),
+                                      "--refine",
+                                      "--time",
+                                      exactNumber(budgets[k]),
+                                      "--out",
+                                      plan_dir.string(),
+                                      "--margin",
+                                      a.get("margin", "auto")};
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    const Command& plan = registry().at("plan");
+    outcome.exit_status = plan.run(Args(static_cast<int>(argv.size()), argv.data(), plan.options));
+    if (outcome.exit_status != 0) return outcome;
+    std::ifstream in(plan_dir / "result.json");
+    const std::string status = json::parse(in).value("status", "");
+    outcome.attempts.push_back({{"time_budget_s", budgets[k]}, {"status", status}});
+    if (status == "exact") return outcome;
+    if (k + 1 < budgets.size())
+      std::printf("fly: the plan with %.3g s is %s, not exact; planning again with %.3g s\n", budgets[k],
+                  status.c_str(), budgets[k + 1]);
+  }
+  double total_s = 0.0;
+  for (double b : budgets) total_s += b;
+  std::fprintf(stderr,
+               "ompl_kino_ro fly: no exact plan in %zu attempts (%.3g s in all, --max-plan-time %.3g s); not flying. "
+               "The last plan is %s (fly it with --trajectory, or allow more time)\n",
+               budgets.size(), total_s, cap_s, (plan_dir / "result.json").string().c_str());
+  outcome.exit_status = 1;
+  return outcome;
+}
+
 int runFly(const Args& a) {
   const fs::path out = a.require("out");
   sim::SimOptions options = simOptions(a);
@@ -113,26 +182,13 @@ int runFly(const Args& a) {
   // Without --trajectory, plan first exactly as `ompl_kino_ro plan --scene S --seed N --refine
   // --margin M --out DIR/plan` does (same command; M defaults to auto), then fly its result.
   std::string traj_path = a.get("trajectory", "");
+  json plan_attempts = json::array();
   if (traj_path.empty()) {
     if (!a.has("scene")) throw UsageError("give --scene (to plan first) or --trajectory RESULT.json");
-    const fs::path plan_dir = out / "plan";
-    std::vector<std::string> words = {"--scene",
-                                      a.get("scene", ""),
-                                      "--seed",
-                                      std::to_string(options.seed),
-                                      "--refine",
-                                      "--time",
-                                      a.get("time", "1"),
-                                      "--out",
-                                      plan_dir.string(),
-                                      "--margin",
-                                      a.get("margin", "auto")};
-    std::vector<char*> argv;
-    for (auto& w : words) argv.push_back(w.data());
-    const Command& plan = registry().at("plan");
-    const int rc = plan.run(Args(static_cast<int>(argv.size()), argv.data(), plan.options));
-    if (rc != 0) return rc;
-    traj_path = (plan_dir / "result.json").string();
+    const PlanOutcome planned = planUntilExact(a, options.seed, out / "plan");
+    if (planned.exit_status != 0) return planned.exit_status;
+    plan_attempts = planned.attempts;
+    traj_path = (out / "plan" / "result.json").string();
   }
   const TrajectoryWithYaw ref = readTrajectoryAndYaw(traj_path);
   options.yaw = yawOptions(a, ref.yaw);
@@ -183,6 +239,7 @@ int runFly(const Args& a) {
   summary["scene"] = a.get("scene", "");
   summary["seed"] = options.seed;
   if (a.get("trajectory", "").empty()) {
+    summary["plan_attempts"] = plan_attempts;
     summary["safety_margin_m"] = margin.hard_m;
     summary["clearance_target_m"] = margin.soft_target_m;
   }
@@ -234,6 +291,9 @@ const Registrar kRegistrar{
       {"seed", "N", "seed of a built-in scene, of the plan and of the sensor noise (default 1)"},
       {"trajectory", "RESULT.json", "fly this result's trajectory (default: plan first, as plan --refine does)"},
       {"time", "S", "planning time budget when planning first, s (default 1)"},
+      {"max-plan-time", "S",
+       "when planning first: plan again with doubled budgets until a plan is exact, within S s in all "
+       "(default 8); no exact plan: exit status 1, nothing flown"},
       marginOption("planning safety margin when planning first"),
       {"controller", "full|no-feedforward|authors",
        "full: flatness feed-forward, motor-lag compensation, disturbance observer; no-feedforward: the same "
@@ -253,7 +313,8 @@ const Registrar kRegistrar{
       {"out", "DIR", "output folder; writes DIR/summary.json and DIR/flight_log.csv (required)"}},
      runFly,
      "Without --trajectory, plans first exactly as `plan --scene S --seed N --refine --time S [--margin M] --out "
-     "DIR/plan` does, then flies that result. docs/simulator.md describes the model and the controller."}};
+     "DIR/plan` does (again with doubled budgets, up to --max-plan-time, while the plan is not exact), then flies "
+     "that result. docs/simulator.md describes the model and the controller."}};
 
 }  // namespace
 }  // namespace ompl_kino_ro::cli

@@ -7,11 +7,12 @@
 // limits instead of planned trajectories). Prints per scene and variant: flights,
 // min and median flown clearance, contacts (flown min clearance <= 0), median and worst RMS and max
 // tracking error, median time within 5 cm of an obstacle; and the planned trajectories' min clearance
-// and maxima of |v|, |a|, |j|. A program, not a unit test; ctest runs a one-trial version with
-// --check (exit status 1 if the default flights miss RMS <= 0.02 m or max <= 0.05 m or touch an
-// obstacle, or the flights without feed-forward do not track at least twice as badly).
+// and maxima of |v|, |a|, |j|, and how many needed more than one planning attempt. A program, not a
+// unit test; ctest runs a one-trial version with --check (exit status 1 if a trial has no exact plan,
+// the default flights miss RMS <= 0.02 m or max <= 0.05 m or touch an obstacle, or the flights
+// without feed-forward do not track at least twice as badly).
 //
-//   eval_sim_flight_study [--trials 20] [--first-seed 1] [--time 1.0]
+//   eval_sim_flight_study [--trials 20] [--first-seed 1] [--time 1.0] [--max-plan-time 8]
 //                         [--scenes forest,cave,corridor,walls] [--margin auto|0] [--json FILE] [--check]
 //                         [--ablation] [--slalom]
 #include <ompl/util/Console.h>
@@ -29,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "../../ompl_kino_ro/plan_budget_schedule.h"
 #include "../../tests/sim/reference_trajectories.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
@@ -123,6 +125,8 @@ struct Plan {
   std::string scene;
   unsigned long seed = 0;
   bool exact = false;
+  int attempts = 0;          ///< planning attempts (fly's schedule)
+  double plan_time_s = 0.0;  ///< their budgets together (s)
   double min_clearance_m = 0, max_speed = 0, max_acc = 0, max_jerk = 0, duration_s = 0, cost_over_rho = 0;
   bool refined = false;
   optimization::ClearanceReport clearance;  ///< the refiner's clearance step
@@ -144,24 +148,32 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-/// Plans as `ompl_kino_ro plan --scene S --seed N --refine --time T --margin auto|0` does (scene
-/// seed N, planner seed N + 1, no hard margin, the refiner's clearance step at `clearance_target_m`),
-/// then flies every variant on the returned trajectory.
-Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, double clearance_target_m,
-              const std::vector<Variant>& variants, std::vector<Flight>& flights) {
+/// Plans as `ompl_kino_ro fly --scene S --seed N --time T --margin auto|0` does (scene seed N,
+/// planner seed N + 1, no hard margin, the refiner's clearance step at `clearance_target_m`; while a
+/// plan is not exact, again with the budgets of planTimeBudgets(T, max_plan_time_s)), then flies
+/// every variant on the returned trajectory.
+Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, double max_plan_time_s,
+              double clearance_target_m, const std::vector<Variant>& variants, std::vector<Flight>& flights) {
   const scenes::Scene scene = scenes::loadOrGenerateScene(scene_name, seed);
-  auto ss = adapters::makeSetup(scene, dynamics::KinoState::atRest(scene.start),
-                                dynamics::KinoState::atRest(scene.goal), adapters::SetupOptions{});
-  auto planner = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
-  planner->setRegionalOptimization(true);
-  planner->setRefine(true);
-  planner->setRefineClearance(clearance_target_m);
-  planner->setSeed(seed + 1);
-  ss->setPlanner(planner);
   Plan plan;
   plan.scene = scene_name;
   plan.seed = seed;
-  plan.exact = ss->solve(time_s) == ob::PlannerStatus::EXACT_SOLUTION;
+  std::shared_ptr<adapters::KinoSetup> ss;
+  std::shared_ptr<planners::KinoRRTstar> planner;
+  for (double budget_s : cli::planTimeBudgets(time_s, max_plan_time_s)) {
+    ss = adapters::makeSetup(scene, dynamics::KinoState::atRest(scene.start), dynamics::KinoState::atRest(scene.goal),
+                             adapters::SetupOptions{});
+    planner = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
+    planner->setRegionalOptimization(true);
+    planner->setRefine(true);
+    planner->setRefineClearance(clearance_target_m);
+    planner->setSeed(seed + 1);
+    ss->setPlanner(planner);
+    ++plan.attempts;
+    plan.plan_time_s += budget_s;
+    plan.exact = ss->solve(budget_s) == ob::PlannerStatus::EXACT_SOLUTION;
+    if (plan.exact) break;
+  }
   const auto path = ss->trajectoryPath();
   if (!plan.exact || !path) return plan;
   const core::PiecewiseTrajectory& traj = path->trajectory();
@@ -207,7 +219,7 @@ void flySlalom(const std::vector<Variant>& variants) {
 
 int main(int argc, char** argv) try {
   int trials = 20;
-  double time_s = 1.0;
+  double time_s = 1.0, max_plan_time_s = 8.0;  // fly's defaults (--time, --max-plan-time)
   unsigned long first_seed = 1;
   bool check = false, ablation = false, slalom = false;
   std::string json_path, scenes_arg = "forest,cave,corridor,walls", margin = "auto";
@@ -221,6 +233,8 @@ int main(int argc, char** argv) try {
       trials = std::stoi(next());
     else if (a == "--time")
       time_s = std::stod(next());
+    else if (a == "--max-plan-time")
+      max_plan_time_s = std::stod(next());
     else if (a == "--first-seed")
       first_seed = std::stoul(next());
     else if (a == "--scenes")
@@ -238,12 +252,13 @@ int main(int argc, char** argv) try {
     else
       throw std::invalid_argument(
           "usage: " + std::string(argv[0]) +
-          " [--trials N] [--first-seed K] [--time S] [--scenes a,b] [--margin auto|0] [--json FILE] [--check] "
-          "[--ablation] [--slalom]");
+          " [--trials N] [--first-seed K] [--time S] [--max-plan-time S] [--scenes a,b] [--margin auto|0] "
+          "[--json FILE] [--check] [--ablation] [--slalom]");
   }
   if (margin != "auto" && margin != "0") throw std::invalid_argument("--margin must be auto or 0");
   const double clearance_target_m = margin == "auto" ? optimization::ClearanceOptions::kAutoMarginCapM : 0.0;
-  if (trials < 1 || !(time_s > 0.0)) throw std::invalid_argument("--trials must be >= 1 and --time > 0");
+  if (trials < 1 || !(time_s > 0.0) || !(max_plan_time_s >= time_s))
+    throw std::invalid_argument("--trials must be >= 1, --time > 0 and --max-plan-time >= --time");
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
   std::vector<Variant> variants = mainVariants();
@@ -257,20 +272,24 @@ int main(int argc, char** argv) try {
   const std::vector<std::string> scenes = split(scenes_arg);
   for (const std::string& scene : scenes)
     for (int k = 0; k < trials; ++k)
-      plans.push_back(runTrial(scene, first_seed + k, time_s, clearance_target_m, variants, flights));
+      plans.push_back(runTrial(scene, first_seed + k, time_s, max_plan_time_s, clearance_target_m, variants, flights));
 
   std::printf(
-      "flight study: %d trials per scene (seeds %lu..%lu), plan --refine --time %.2f --margin %s, fly defaults\n\n",
-      trials, first_seed, first_seed + trials - 1, time_s, margin.c_str());
-  std::printf("%-9s %6s %10s %10s %7s %7s %7s %8s\n", "scene", "exact", "plan_clr", "plan_clr", "max_v", "max_a",
-              "max_j", "J/rho");
-  std::printf("%-9s %6s %10s %10s %7s %7s %7s %8s\n", "", "", "min (m)", "median", "(m/s)", "(m/s2)", "(m/s3)",
+      "flight study: %d trials per scene (seeds %lu..%lu), fly --time %.2f --max-plan-time %.2f --margin %s, fly "
+      "defaults\n\n",
+      trials, first_seed, first_seed + trials - 1, time_s, max_plan_time_s, margin.c_str());
+  std::printf("%-9s %6s %7s %10s %10s %7s %7s %7s %8s\n", "scene", "exact", "retried", "plan_clr", "plan_clr", "max_v",
+              "max_a", "max_j", "J/rho");
+  std::printf("%-9s %6s %7s %10s %10s %7s %7s %7s %8s\n", "", "", "", "min (m)", "median", "(m/s)", "(m/s2)", "(m/s3)",
               "median");
+  bool ok = true;
   for (const std::string& scene : scenes) {
     std::vector<double> clr, v, acc, j, cost;
-    int exact = 0;
+    int exact = 0, retried = 0;
     for (const Plan& p : plans) {
-      if (p.scene != scene || !p.exact) continue;
+      if (p.scene != scene) continue;
+      retried += p.attempts > 1 ? 1 : 0;
+      if (!p.exact) continue;
       ++exact;
       clr.push_back(p.min_clearance_m);
       v.push_back(p.max_speed);
@@ -278,15 +297,19 @@ int main(int argc, char** argv) try {
       j.push_back(p.max_jerk);
       cost.push_back(p.cost_over_rho);
     }
-    std::printf("%-9s %3d/%-2d %10.4f %10.4f %7.2f %7.2f %7.2f %8.3f\n", scene.c_str(), exact, trials, least(clr),
-                median(clr), worst(v), worst(acc), worst(j), median(cost));
+    std::printf("%-9s %3d/%-2d %7d %10.4f %10.4f %7.2f %7.2f %7.2f %8.3f\n", scene.c_str(), exact, trials, retried,
+                least(clr), median(clr), worst(v), worst(acc), worst(j), median(cost));
+    if (check && exact < trials) {
+      std::printf("CHECK FAILED: %s: %d of %d trials have no exact plan within --max-plan-time\n", scene.c_str(),
+                  trials - exact, trials);
+      ok = false;
+    }
   }
 
   std::printf("\n%-9s %-24s %4s %9s %9s %8s %9s %9s %9s %9s %8s\n", "scene", "variant", "n", "clr_min", "clr_med",
               "contacts", "rms_med", "rms_max", "max_med", "max_max", "near_med");
   std::printf("%-9s %-24s %4s %9s %9s %8s %9s %9s %9s %9s %8s\n", "", "", "", "(m)", "(m)", "", "(m)", "(m)", "(m)",
               "(m)", "(s)");
-  bool ok = true;
   std::map<std::string, double> default_rms;
   for (const std::string& scene : scenes) {
     for (const Variant& var : variants) {
@@ -329,15 +352,14 @@ int main(int argc, char** argv) try {
   }
 
   if (!json_path.empty()) {
-    nlohmann::json out = {{"command", "eval_sim_flight_study"},
-                          {"trials", trials},
-                          {"time_s", time_s},
-                          {"first_seed", first_seed},
-                          {"margin", margin}};
+    nlohmann::json out = {{"command", "eval_sim_flight_study"}, {"trials", trials},         {"time_s", time_s},
+                          {"max_plan_time_s", max_plan_time_s}, {"first_seed", first_seed}, {"margin", margin}};
     for (const Plan& p : plans)
       out["plans"].push_back({{"scene", p.scene},
                               {"seed", p.seed},
                               {"exact", p.exact},
+                              {"plan_attempts", p.attempts},
+                              {"plan_time_s", p.plan_time_s},
                               {"min_clearance_m", p.min_clearance_m},
                               {"max_speed", p.max_speed},
                               {"max_acc", p.max_acc},

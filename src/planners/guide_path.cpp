@@ -89,6 +89,12 @@ namespace {
 
 // Expansions between two looks at the clock and the stop condition.
 constexpr std::size_t kStopCheckPeriod = 256;
+// Share of max_expansions the strict pass may use. Where no strict path exists (corridor gaps whose
+// 0.15 m band for the centre holds no cell centre) it fails only after expanding every strictly free
+// cell it reaches, which in two wall chambers of the corridor is more than the whole budget; the
+// relaxed pass then never ran and the tree searched without a guide (corridor seeds 7 and 18: no exact
+// plan in 10 s). Strict paths take at most ~19k of the 100k expansions in 80 seeded scenes.
+constexpr double kStrictPassShare = 0.5;
 
 bool timeUp(const GuideOptions& options, Clock::time_point t0) {
   return std::isfinite(options.max_time_s) &&
@@ -99,7 +105,7 @@ bool timeUp(const GuideOptions& options, Clock::time_point t0) {
 // from t0 and the expansion budget from `spent` (both shared by the passes of findGuidePath).
 GuideResult searchGuide(const collision::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                         const GuideOptions& options, double min_clearance, Clock::time_point t0, std::size_t spent,
-                        const std::function<bool()>& should_stop) {
+                        std::size_t budget, const std::function<bool()>& should_stop) {
   GuideResult result;
   GuideGrid grid(world, options.cell_size_m, min_clearance);
   const std::size_t s = grid.index(grid.cellOf(start)), g = grid.index(grid.cellOf(goal));
@@ -130,7 +136,7 @@ GuideResult searchGuide(const collision::World& world, const Eigen::Vector3d& st
       found = true;
       break;
     }
-    if (spent + result.expansions >= static_cast<std::size_t>(options.max_expansions)) break;
+    if (spent + result.expansions >= budget) break;
     if (result.expansions % kStopCheckPeriod == 0 && (timeUp(options, t0) || (should_stop && should_stop()))) break;
     const Eigen::Vector3i c = grid.cell(i);
     for (int dz = -1; dz <= 1; ++dz)
@@ -179,16 +185,19 @@ GuideResult findGuidePath(const collision::World& world, const Eigen::Vector3d& 
       options.max_expansions < 1)
     throw std::invalid_argument(
         "findGuidePath: need cell_size_m > 0, heuristic_weight >= 1, max_time_s > 0 and max_expansions >= 1");
-  // Pass 1: cells whose centre is free for the sphere (a guide through gaps the robot fits).
-  GuideResult result = searchGuide(world, start, goal, options, options.min_clearance_m, t0, 0, should_stop);
-  if (!result.found && !timeUp(options, t0) && result.expansions < static_cast<std::size_t>(options.max_expansions) &&
-      !(should_stop && should_stop())) {
+  // Pass 1: cells whose centre is free for the sphere (a guide through gaps the robot fits), with at
+  // most its share of the expansions, so that the relaxed pass keeps the rest.
+  const auto budget = static_cast<std::size_t>(options.max_expansions);
+  const auto strict_budget = std::max<std::size_t>(1, static_cast<std::size_t>(kStrictPassShare * budget));
+  GuideResult result =
+      searchGuide(world, start, goal, options, options.min_clearance_m, t0, 0, strict_budget, should_stop);
+  if (!result.found && !timeUp(options, t0) && result.expansions < budget && !(should_stop && should_stop())) {
     // Pass 2: a passage narrower than a cell can hide between free centres (e.g. a 0.75 m gap leaves a
     // 0.15 m band for the centre); relax to "some point of the cell could be free" (clearance is
     // 1-Lipschitz: > -cell·√3/2), which keeps every real passage connected at any cell size.
     const std::size_t strict_expansions = result.expansions;
     result = searchGuide(world, start, goal, options, -options.cell_size_m * std::sqrt(3.0) / 2.0, t0,
-                         strict_expansions, should_stop);
+                         strict_expansions, budget, should_stop);
     result.expansions += strict_expansions;
     result.relaxed = true;
   }

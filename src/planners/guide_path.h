@@ -27,8 +27,8 @@ struct GuideResult {
 };
 
 /// Stops (found = false) after options.max_time_s (an infinite one never reads the clock), after
-/// options.max_expansions, or when `should_stop` returns true (asked every 256 expansions: the
-/// planner's termination condition).
+/// options.max_expansions (the strict pass may use half of them, the relaxed pass the rest), or when
+/// `should_stop` returns true (asked every 256 expansions: the planner's termination condition).
 GuideResult findGuidePath(const collision::World& world, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                           const GuideOptions& options = {}, const std::function<bool()>& should_stop = {});
 
