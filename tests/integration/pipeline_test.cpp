@@ -234,6 +234,48 @@ TEST(Pipeline, FlyWithoutTrajectoryPlansFirst) {
   EXPECT_TRUE(fs::exists(d / "out" / "summary.json"));
 }
 
+// fly plans again with doubled budgets while the plan is not exact (1 ms is too short for the guide
+// and the tree, so the first attempts are not exact; the small scene is solved within 0.1 s), and it
+// records every attempt. The budgets follow the documented schedule: 1, 2, 4, ... ms.
+TEST(Pipeline, FlyPlansAgainUntilThePlanIsExact) {
+  const fs::path d = tempDir("fly_replans");
+  const fs::path scenePath = writeSmallScene(d);
+  const CliRun r =
+      run("fly --scene " + scenePath.string() + " --time 0.001 --max-plan-time 4 --out " + (d / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(readJson(d / "out" / "plan" / "result.json")["status"], "exact");
+  const json attempts = readJson(d / "out" / "summary.json")["plan_attempts"];
+  ASSERT_GE(attempts.size(), 1u);
+  for (std::size_t k = 0; k < attempts.size(); ++k) {
+    EXPECT_EQ(attempts[k]["status"] == "exact", k + 1 == attempts.size()) << attempts.dump();
+    EXPECT_NEAR(attempts[k]["time_budget_s"].get<double>(), 0.001 * std::pow(2.0, static_cast<double>(k)), 1e-12)
+        << attempts.dump();
+  }
+  if (attempts.size() > 1) {
+    EXPECT_NE(r.output.find("planning again with"), std::string::npos) << r.output;
+  }
+}
+
+// A goal behind a wall that spans the whole box has no exact plan: fly says so, exits 1 and flies
+// nothing (an approximate plan ends short of the goal). Budgets 0.05 s, then the rest of the 0.2 s cap.
+TEST(Pipeline, FlyWithoutAnExactPlanWithinTheCapIsAClearErrorAndNoFlight) {
+  const fs::path d = tempDir("fly_no_exact");
+  std::ofstream(d / "scene.json") << R"({"bounds":{"min":[-5,-5,0],"max":[5,5,3]},"resolution":0.1,
+    "robot_radius":0.3,"start":[-4,0,1],"goal":[3.5,0,1.5],"seed":1,"generator":{"name":"manual","parameters":{}},
+    "obstacles":[{"type":"box","center":[2,0,1.5],"size":[0.4,10,3],"yaw":0}]})";
+  const CliRun r = run("fly --scene " + (d / "scene.json").string() + " --time 0.05 --max-plan-time 0.2 --out " +
+                       (d / "out").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("no exact plan in 2 attempts"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(d / "out" / "plan" / "result.json"));
+  EXPECT_FALSE(fs::exists(d / "out" / "summary.json"));
+  EXPECT_FALSE(fs::exists(d / "out" / "flight_log.csv"));
+  for (const char* bad : {"--time 0", "--time nan", "--time 0.05 --max-plan-time 0.01", "--max-plan-time inf"}) {
+    const CliRun u = run("fly --scene " + (d / "scene.json").string() + " " + bad + " --out " + (d / "x").string());
+    EXPECT_EQ(u.status, 2) << bad << ": " << u.output;
+  }
+}
+
 TEST(Pipeline, InvalidProblemsGetAClearErrorAndStatus) {
   const fs::path d = tempDir("invalid");
   const fs::path scenePath = writeSmallScene(d);
