@@ -38,7 +38,8 @@ endforeach()
 # The flight study plans (planners/) and flies (sim/): it needs both layers.
 okr_link_layers(eval_sim_flight_study planners)
 if(OKR_BUILD_TESTS)
-  # A short version (one trial per scene, 0.3 s plans) that checks the tracking targets.
-  add_test(NAME eval_sim_flight_study_short COMMAND eval_sim_flight_study --trials 1 --time 0.3 --check)
+  # A short version (one trial per scene, 0.3 s first plans, seed 7: a corridor that once had no exact
+  # plan) that checks an exact plan in every scene, the tracking targets and no contact.
+  add_test(NAME eval_sim_flight_study_short COMMAND eval_sim_flight_study --trials 1 --first-seed 7 --time 0.3 --check)
   set_tests_properties(eval_sim_flight_study_short PROPERTIES LABELS eval TIMEOUT 300)
 endif()
