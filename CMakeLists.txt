@@ -103,6 +103,8 @@ install(TARGETS ompl_kino_ro EXPORT ompl_kino_roTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS ompl_kino_ro_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The Python helpers the tool runs (plan/fly --plot, the bench report), found in share/ompl_kino_ro.
+install(PROGRAMS scripts/plot_result.py scripts/bench_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_kino_ro)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT ompl_kino_roTargets NAMESPACE ompl_kino_ro:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_kino_ro)
 configure_package_config_file(cmake/ompl_kino_roConfig.cmake.in

@@ -43,6 +43,8 @@
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/scenes/scene_generators.h"
+#include "progress.h"
+#include "script_locator.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
@@ -268,37 +270,6 @@ bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, 
   return true;
 }
 
-/// Where scripts/bench_report.py is: --report-script, else next to the sources this file was
-/// compiled from (__FILE__ is absolute in CMake builds), else via the build tree's CMakeCache.txt
-/// next to the executable's bin/ folder, else an installed share/ompl_kino_ro copy.
-fs::path findReportScript(const Args& a) {
-  if (a.has("report-script")) return a.get("report-script", "");
-  std::vector<fs::path> candidates;
-  const fs::path here(__FILE__);
-  if (here.is_absolute()) candidates.push_back(here.parent_path().parent_path() / "scripts" / "bench_report.py");
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path build = exe.parent_path().parent_path();
-    std::ifstream cache(build / "CMakeCache.txt");
-    std::string line;
-    const std::string key = "ompl_kino_ro_SOURCE_DIR:STATIC=";
-    while (std::getline(cache, line))
-      if (line.compare(0, key.size(), key) == 0)
-        candidates.push_back(fs::path(line.substr(key.size())) / "scripts" / "bench_report.py");
-    candidates.push_back(build / "share" / "ompl_kino_ro" / "bench_report.py");
-  }
-  for (const auto& c : candidates)
-    if (fs::is_regular_file(c, ec)) return c;
-  return {};
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 /// Runs the report step. Returns the exit status of the bench command.
 int runReport(const Args& a, const BenchOptions& o) {
   const std::string python = a.get("python", "/usr/bin/python3");
@@ -315,18 +286,15 @@ int runReport(const Args& a, const BenchOptions& o) {
               << o.out.string() << "\n";
     return 0;
   }
-  const fs::path script = findReportScript(a);
+  const fs::path script = findScript("bench_report.py", a.get("report-script", ""));
   if (script.empty()) {
     std::cerr << "ompl_kino_ro bench: scripts/bench_report.py not found (give --report-script FILE): no report made; "
                  "the .log files are in "
               << o.out.string() << "\n";
     return 0;
   }
-  const std::string cmd = quote(python) + " " + quote(script.string()) + " " + quote(o.out.string()) +
-                          " --statistics " + quote(stats) + " --python " + quote(python);
-  std::fflush(stdout);
-  const int st = std::system(cmd.c_str());
-  const int code = st == -1 ? -1 : WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  const int code = runShell(shellQuote(python) + " " + shellQuote(script.string()) + " " + shellQuote(o.out.string()) +
+                            " --statistics " + shellQuote(stats) + " --python " + shellQuote(python));
   if (code == 3) {  // the script's "a tool is missing" status: it has said which on stderr
     std::cerr << "ompl_kino_ro bench: report incomplete (see above); the .log files are in " << o.out.string() << "\n";
     return 0;
@@ -380,18 +348,26 @@ int runBench(const Args& a) {
   std::printf(" (shard %ld/%ld), %.3g s per run -> %s\n", o.shard_index, o.shard_count, o.time_s, o.out.c_str());
   std::fflush(stdout);
   int written = 0, skipped = 0, kept = 0;
+  const long experiments = static_cast<long>(o.scenes.size() * seeds.size());
+  ProgressReporter progress(progressWanted(a), "bench " + o.suite);
+  progress.phase("running the experiments");
   for (const auto& scene : o.scenes) {
     for (long k : seeds) {
+      progress.count(written + skipped, experiments - kept, "experiments done");
+      progress.detail(scene + " seed " + std::to_string(k) + " running");
       const fs::path log = o.out / (o.suite + "-" + scene + "-seed-" + std::to_string(k) + ".log");
       if (a.has("resume") && (fs::exists(log) || fs::exists(fs::path(log).replace_extension(".skipped")))) {
         ++kept;
+        progress.clear();
         std::printf("  %s: kept (--resume)\n", log.stem().c_str());
         continue;
       }
       bool ok = false;
       try {
         ok = o.suite == "backend" ? runBackendExperiment(o, scene, k, log) : runPlannerExperiment(o, scene, k, log);
+        progress.clear();
       } catch (const std::exception& e) {  // a log that cannot be written, a failing experiment
+        progress.finish();
         std::cerr << "ompl_kino_ro bench: " << log.filename().string() << ": " << e.what() << "\n";
         return 1;
       }
@@ -405,6 +381,7 @@ int runBench(const Args& a) {
       std::fflush(stdout);
     }
   }
+  progress.finish();
   std::printf("bench %s: %d experiment log(s) written, %d skipped, %d kept\n", o.suite.c_str(), written, skipped, kept);
   std::fflush(stdout);
   if (a.has("no-report")) return 0;
@@ -429,6 +406,7 @@ const Registrar kRegistrar{
       {"out", "DIR", "output folder for the logs, benchmark.db and report.md (required)"},
       {"no-report", "", "write only the OMPL logs (no database, no report)"},
       {"resume", "", "keep the complete logs already in DIR and run only the missing trials"},
+      progressOption(),
       {"python", "PATH", "python for the report step (default /usr/bin/python3)"},
       {"statistics", "FILE", "ompl_benchmark_statistics script (default /usr/bin/ompl_benchmark_statistics)"},
       {"report-script", "FILE", "the report script (default: scripts/bench_report.py of the sources)"}},

@@ -16,6 +16,7 @@
 #include "fly_trajectory_io.h"
 #include "ompl_kino_ro/scenes/scene_io.h"
 #include "ompl_kino_ro/sim/simulator.h"
+#include "plot_output.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
@@ -250,8 +251,9 @@ const Registrar kRegistrar{
       {"settle", "S", "hover time after the trajectory ends, in [0, 60] s (default 1)"},
       {"drag-compensation", "", "feed the drag model forward (on by default; kept for old command lines)"},
       {"no-rate-feedforward", "", "turn the body-rate feedforward off"},
-      {"out", "DIR", "output folder; writes DIR/summary.json and DIR/flight_log.csv (required)"}},
-     runFly,
+      {"out", "DIR", "output folder; writes DIR/summary.json and DIR/flight_log.csv (required)"},
+      plotOption(PlotKind::kFlight)},
+     withPlot(runFly, PlotKind::kFlight),
      "Without --trajectory, plans first exactly as `plan --scene S --seed N --refine --time S [--margin M] --out "
      "DIR/plan` does, then flies that result. docs/simulator.md describes the model and the controller."}};
 

@@ -15,6 +15,8 @@
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/scenes/scene_io.h"
 #include "plan_controls.h"
+#include "plan_progress.h"
+#include "plot_output.h"
 #include "result_json.h"
 
 namespace ompl_kino_ro::cli {
@@ -95,6 +97,9 @@ int runPlan(const Args& a) {
     throw UsageError("--margin auto is pursued by the refiner's clearance step: give --refine as well");
   const auto assignments = assignmentsArg(a, "set");
   if (!a.has("verbose")) ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
+  const bool show_progress = progressWanted(a);
+  ProgressReporter progress(show_progress, "plan");
+  progress.phase("loading the scene " + a.require("scene"));
 
   scenes::Scene scene;
   try {
@@ -124,6 +129,8 @@ int runPlan(const Args& a) {
                  {"robot_radius_m", scene.robot_radius},
                  {"start", vec3(start)},
                  {"goal", vec3(goal)}};
+  progress.phase("planning", budget.iterations > 0 ? 0.0 : time_s);
+  reportBestCost(progress, show_progress, *ss->getProblemDefinition(), ss->rho());
   const std::string problem = ss->problemError();
   if (!problem.empty()) {
     result["status"] = ss->startValid() ? "invalid_goal" : "invalid_start";
@@ -139,6 +146,7 @@ int runPlan(const Args& a) {
     result["parameters"] = parametersToJson(planners::kinodynamicAstarParameters(), astar->options());
     ss->setPlanner(astar);
     const ob::PlannerStatus status = ss->solve(time_s);
+    progress.finish();
     const auto& st = astar->statistics();
     json metrics = {{"planning_time_s", st.solve_time_s},
                     {"planning_cpu_time_s", st.solve_cpu_time_s},
@@ -168,6 +176,7 @@ int runPlan(const Args& a) {
   result["deterministic"] = planner->getDeterministic();
   ss->setPlanner(planner);
   const ob::PlannerStatus status = ss->solve(terminationCondition(budget));
+  progress.finish();
   const auto& st = planner->statistics();
 
   const auto timeOrNull = [](double t_s) { return t_s >= 0 ? json(t_s) : json(); };
@@ -214,8 +223,10 @@ const Registrar kRegistrar{
                    "keeps up to 0.15 m wherever the free space allows"),
       {"set", "name=value,...", "planner parameters by their OMPL names (ompl_kino_ro params --planner NAME)"},
       {"out", "DIR", "output folder; writes DIR/result.json (required)"},
+      plotOption(PlotKind::kPlan),
+      progressOption(),
       {"verbose", "", "print OMPL's informational messages"}},
-     runPlan,
+     withPlot(runPlan, PlotKind::kPlan),
      "Exit status 0 when the planner ran (its outcome is result.json's status), 2 for a usage error or an "
      "invalid problem."}};
 

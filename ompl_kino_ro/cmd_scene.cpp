@@ -10,6 +10,7 @@
 #include "command.h"
 #include "ompl_kino_ro/scenes/scene_generators.h"
 #include "ompl_kino_ro/scenes/scene_io.h"
+#include "progress.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
@@ -52,6 +53,8 @@ int runScene(const Args& a) {
     if (a.has("type") || a.has("set")) throw UsageError("--from cannot be combined with --type or --set");
     scenes::MapLoadOptions o;
     o.pcd_resolution = a.getDouble("pcd-resolution", o.pcd_resolution);
+    ProgressReporter progress(progressWanted(a), "scene");
+    progress.phase("loading " + a.require("from"));
     scene = scenes::loadSceneFile(a.require("from"), o);
   } else {
     const std::string type = a.require("type");
@@ -87,7 +90,8 @@ const Registrar kRegistrar{
       {"from", "FILE", "convert a map or scene file (.bt, .ot, .pcd, .json) instead of generating"},
       {"pcd-resolution", "M", "voxel edge for a .pcd cloud, m (default 0.1)"},
       {"list-params", "", "print the parameters of --type with their defaults and exit"},
-      {"out", "FILE.json", "the scene JSON to write (required unless --list-params)"}},
+      {"out", "FILE.json", "the scene JSON to write (required unless --list-params)"},
+      progressOption()},
      runScene,
      "docs/scene-format.md describes the scene JSON; maps load as merged voxel boxes at their own resolution."}};
 

@@ -4,10 +4,12 @@ front-end trajectory, when it has one, thin beside it; further --result files in
 |v|, |a|, |j| over time against the result's limits, and for a flight the flown path and the
 tracking error over time.
 
-usage: plot_result.py --scene SCENE.json --result RESULT.json [--result OTHER.json ...]
+usage: plot_result.py [--scene SCENE.json] --result RESULT.json [--result OTHER.json ...]
                       [--flight FLIGHT_LOG.csv] --out PICTURE.png
 
-Run it with /usr/bin/python3 (Debian's, which has matplotlib and numpy).
+Without --scene the views span the trajectories (no obstacles). `ompl_kino_ro plan|fly --plot FILE.png`
+runs it. Run it with /usr/bin/python3 (Debian's, which has matplotlib). Exit status 3 (with the reason
+on stderr) when matplotlib is missing, 1 for an unreadable input.
 """
 import argparse
 import csv
@@ -16,12 +18,18 @@ import os
 import math
 import sys
 
-import matplotlib
+EXIT_TOOL_MISSING = 3  # the status `ompl_kino_ro plan|fly --plot` reads as "no matplotlib"
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
-from matplotlib.patches import Circle, Polygon  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: E402
+    from matplotlib.collections import LineCollection, PatchCollection  # noqa: E402
+    from matplotlib.patches import Circle, Polygon  # noqa: E402
+except ImportError as e:
+    print(f"plot_result.py: {e} for {sys.executable} (Debian: apt-get install python3-matplotlib, and run it "
+          "with /usr/bin/python3): no picture written", file=sys.stderr)
+    sys.exit(EXIT_TOOL_MISSING)
 
 
 def derivative(c, order, t):
@@ -48,11 +56,11 @@ def sample_trajectory(trajectory, dt=0.02):
     return out
 
 
-def speed_line(ax, xs, ys, speeds, vmax, lw):
+def speed_line(ax, xs, ys, speeds, vmax, lw, ls="solid"):
     """A polyline coloured by speed (0 .. vmax m/s)."""
     points = list(zip(xs, ys))
     segments = [[points[i], points[i + 1]] for i in range(len(points) - 1)]
-    lc = LineCollection(segments, cmap="viridis", norm=plt.Normalize(0.0, vmax), linewidths=lw)
+    lc = LineCollection(segments, cmap="viridis", norm=plt.Normalize(0.0, vmax), linewidths=lw, linestyles=ls)
     lc.set_array(speeds[:-1])
     ax.add_collection(lc)
     return lc
@@ -70,7 +78,9 @@ def z_extent(ob):
 
 
 def draw_obstacles(ax, scene, view):
+    """The obstacles as one patch collection (thousands of single patches take matplotlib minutes)."""
     z0, z1 = scene["bounds"]["min"][2], scene["bounds"]["max"][2]
+    patches = []
     for ob in scene.get("obstacles", []):
         c = ob["center"]
         lo, hi = z_extent(ob)
@@ -85,31 +95,58 @@ def draw_obstacles(ax, scene, view):
                 for dx, dy in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
                     x, y = dx * sx / 2, dy * sy / 2
                     corners.append((c[0] + cy * x - sy_ * y, c[1] + sy_ * x + cy * y))
-                ax.add_patch(Polygon(corners, closed=True, color="0.45", lw=0))
+                patches.append(Polygon(corners, closed=True))
             else:
-                ax.add_patch(Polygon([(c[1] - sy / 2, c[2] - sz / 2), (c[1] + sy / 2, c[2] - sz / 2),
-                                      (c[1] + sy / 2, c[2] + sz / 2), (c[1] - sy / 2, c[2] + sz / 2)],
-                                     closed=True, color="0.45", alpha=0.08, lw=0))
+                patches.append(Polygon([(c[1] - sy / 2, c[2] - sz / 2), (c[1] + sy / 2, c[2] - sz / 2),
+                                        (c[1] + sy / 2, c[2] + sz / 2), (c[1] - sy / 2, c[2] + sz / 2)], closed=True))
         elif ob["type"] in ("cylinder", "sphere"):
             r = ob["radius"]
             if view == "xy":
-                ax.add_patch(Circle((c[0], c[1]), r, color="0.45", lw=0))
+                patches.append(Circle((c[0], c[1]), r))
             else:
                 h = ob.get("height", 2 * r) / 2
-                ax.add_patch(Polygon([(c[1] - r, c[2] - h), (c[1] + r, c[2] - h), (c[1] + r, c[2] + h),
-                                      (c[1] - r, c[2] + h)], closed=True, color="0.45", alpha=0.08, lw=0))
+                patches.append(Polygon([(c[1] - r, c[2] - h), (c[1] + r, c[2] - h), (c[1] + r, c[2] + h),
+                                        (c[1] - r, c[2] + h)], closed=True))
+    if patches:
+        ax.add_collection(PatchCollection(patches, facecolor="0.45", edgecolor="none",
+                                          alpha=None if view == "xy" else 0.08))
+
+
+def read_json(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        print(f"plot_result.py: {path}: {e}", file=sys.stderr)
+        sys.exit(1)
+
+
+def trajectory_bounds(results, margin_m=1.0):
+    """The box around every result's trajectory (with a margin), for a picture without a scene."""
+    points = [p[1] for res in results if res.get("trajectory", {}).get("segments")
+              for p in sample_trajectory(res["trajectory"], dt=0.1)]
+    if not points:
+        return [-1.0, -1.0, -1.0], [1.0, 1.0, 1.0]
+    return ([min(p[k] for p in points) - margin_m for k in range(3)],
+            [max(p[k] for p in points) + margin_m for k in range(3)])
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--scene", required=True)
+    ap.add_argument("--scene")
     ap.add_argument("--result", action="append", default=[])
     ap.add_argument("--flight")
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
 
-    with open(args.scene) as f:
-        scene = json.load(f)
+    results = [read_json(path) for path in args.result]
+    if args.scene:
+        scene = read_json(args.scene)
+    else:
+        lo, hi = trajectory_bounds(results)
+        scene = {"name": "no scene given", "bounds": {"min": lo, "max": hi}, "obstacles": []}
+    if results and "start" in results[0] and "goal" in results[0]:  # the planned problem (--start/--goal)
+        scene["start"], scene["goal"] = results[0]["start"], results[0]["goal"]
     lo, hi = scene["bounds"]["min"], scene["bounds"]["max"]
     fig = plt.figure(figsize=(13, 10))
     grid = fig.add_gridspec(2, 2, width_ratios=[1, 1.3], height_ratios=[2.2, 1])
@@ -119,9 +156,7 @@ def main():
         draw_obstacles(a, scene, view)
     colors = ["tab:orange", "tab:green", "tab:red", "tab:purple"]
     colorbar = None
-    for i, path in enumerate(args.result):
-        with open(path) as f:
-            res = json.load(f)
+    for i, res in enumerate(results):
         if not res.get("trajectory", {}).get("segments"):
             continue
         samples = sample_trajectory(res["trajectory"])
@@ -141,9 +176,11 @@ def main():
             colorbar.set_label("speed [m/s]")
             if res.get("front_end_trajectory", {}).get("segments"):
                 fe = sample_trajectory(res["front_end_trajectory"])
-                ax.plot([p[1][0] for p in fe], [p[1][1] for p in fe], color="tab:red", lw=0.8, ls=":",
+                fe_speeds = [p[2] for p in fe]
+                speed_line(ax, [p[1][0] for p in fe], [p[1][1] for p in fe], fe_speeds, vmax, 1.0, "dotted")
+                speed_line(ax2, [p[1][1] for p in fe], [p[1][2] for p in fe], fe_speeds, vmax, 0.8, "dotted")
+                ax.plot([], [], color=plt.get_cmap("viridis")(0.7), lw=1.0, ls=":",
                         label="front-end (before refinement)")
-                ax2.plot([p[1][1] for p in fe], [p[1][2] for p in fe], color="tab:red", lw=0.8, ls=":")
             ts = [p[0] for p in samples]
             for k, (name, key, col) in enumerate((("|v| [m/s]", "v_max", "tab:blue"), ("|a| [m/s²]", "a_max", "tab:orange"),
                                                   ("|j| [m/s³]", "j_max", "tab:green"))):
@@ -161,7 +198,8 @@ def main():
         with open(args.flight) as f:
             rows = list(csv.DictReader(f))
         if rows and "x_m" in rows[0]:
-            ax.plot([float(r["x_m"]) for r in rows], [float(r["y_m"]) for r in rows], "k--", lw=0.8, label="flown")
+            ax.plot([float(r["x_m"]) for r in rows], [float(r["y_m"]) for r in rows], "k--", lw=0.8,
+                    label="flown (reference: the coloured trajectory)")
             ax2.plot([float(r["y_m"]) for r in rows], [float(r["z_m"]) for r in rows], "k--", lw=0.8)
         if rows and "tracking_error_m" in rows[0]:
             ax_err.plot([float(r["t_s"]) for r in rows], [1e3 * float(r["tracking_error_m"]) for r in rows], "k", lw=1.0)
