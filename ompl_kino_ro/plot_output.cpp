@@ -49,12 +49,6 @@ int drawPicture(const Args& a, PlotKind kind, const fs::path& picture) {
     return 0;
   }
   const fs::path out = a.require("out");
-  std::error_code ec;
-  if (!picture.parent_path().empty()) fs::create_directories(picture.parent_path(), ec);
-  if (ec) {
-    std::cerr << who << picture.string() << ": cannot create its folder (" << ec.message() << "): no picture written\n";
-    return 1;
-  }
   const fs::path scratch = out / ".plot_scene.json";
   std::string command = shellQuote(python) + " " + shellQuote(script.string());
   const std::string scene = sceneJsonFor(a, scratch);
@@ -68,6 +62,7 @@ int drawPicture(const Args& a, PlotKind kind, const fs::path& picture) {
   }
   command += " --out " + shellQuote(picture.string()) + " >/dev/null";
   const int code = runShell(command);
+  std::error_code ec;
   fs::remove(scratch, ec);
   if (code == kScriptToolMissing) {
     std::cerr << who << "no picture written (see the message above)\n";
@@ -95,6 +90,11 @@ std::function<int(const Args&)> withPlot(std::function<int(const Args&)> run, Pl
     if (!a.has("plot")) return run(a);
     const fs::path picture = a.get("plot", "");
     if (picture.extension() != ".png") throw UsageError("--plot expects a FILE.png, got '" + picture.string() + "'");
+    std::error_code ec;  // the picture's folder, made before the command runs so that a bad one fails first
+    if (!picture.parent_path().empty()) fs::create_directories(picture.parent_path(), ec);
+    if (ec || (!picture.parent_path().empty() && !fs::is_directory(picture.parent_path())))
+      throw UsageError("--plot " + picture.string() + ": cannot create its folder " + picture.parent_path().string() +
+                       (ec ? " (" + ec.message() + ")" : ""));
     const int status = run(a);
     return status != 0 ? status : drawPicture(a, kind, picture);
   };

@@ -99,7 +99,9 @@ std::shared_ptr<TripleIntegratorStateSpace> KinoSetup::tripleIntegratorSpace() c
 
 std::string KinoSetup::stateError(const dynamics::KinoState& x) const {
   if (!x.isFinite()) return "has a non-finite value";
-  if (!world_->bounds().contains(x.p)) return "position " + describe(x.p) + " is outside the scene bounds";
+  if (!world_->bounds().contains(x.p))
+    return "position " + describe(x.p) + " is outside the scene bounds " + describe(world_->bounds().min) + " - " +
+           describe(world_->bounds().max) + " m";
   if (x.v.norm() > options_.limits.v_max) return "speed exceeds v_max";
   if (x.a.norm() > options_.limits.a_max) return "acceleration exceeds a_max";
   if (!world_->isFreeExact(x.p)) {
