@@ -213,12 +213,17 @@ void expectPageDrawn(const fs::path& result_dir, double at_time_s) {
 }
 
 TEST(ViewerBrowser, FlownForestResultIsDrawn) {
-  constexpr double kMidFlightS = 8.0;  // the forest flight lasts about 20 s
+  constexpr double kMidFlightS = 8.0;       // the forest flight lasts about 20 s
+  constexpr long kForestIterations = 2000;  // enough for an exact, refined plan of forest seed 2
   const fs::path d = tempDir("viewer_browser_forest");
   ASSERT_EQ(run("scene --type forest --seed 2 --out " + (d / "scene.json").string()).status, 0);
-  const CliRun plan =
-      run("plan --scene " + (d / "scene.json").string() + " --seed 2 --refine --time 0.3 --out " + d.string());
+  // A fixed iteration budget, not a time budget: the same plan and flight in every run, so the
+  // vehicle is where it was checked to be visible at kMidFlightS (a time budget gave a different
+  // trajectory on each run, at times with the vehicle behind a tree or the plan not refined).
+  const CliRun plan = run("plan --scene " + (d / "scene.json").string() + " --seed 2 --refine --iterations " +
+                          std::to_string(kForestIterations) + " --out " + d.string());
   ASSERT_EQ(plan.status, 0) << plan.output;
+  ASSERT_NE(plan.output.find("status: exact"), std::string::npos) << plan.output;
   const CliRun fly = run("fly --scene " + (d / "scene.json").string() + " --trajectory " +
                          (d / "result.json").string() + " --out " + (d / "flight").string());
   ASSERT_EQ(fly.status, 0) << fly.output;
@@ -247,7 +252,7 @@ TEST(ViewerBrowser, MapResultIsDrawn) {
                                << points;
   ASSERT_EQ(run("scene --from " + (d / "map.pcd").string() + " --out " + (d / "scene.json").string()).status, 0);
   const CliRun plan = run("plan --scene " + (d / "scene.json").string() +
-                          " --start 0,-8,1.5 --goal 0,8,1.5 --time 0.3 --out " + d.string());
+                          " --start 0,-8,1.5 --goal 0,8,1.5 --iterations 2000 --out " + d.string());
   ASSERT_EQ(plan.status, 0) << plan.output;
   expectPageDrawn(d, -1.0);
 }
