@@ -2,7 +2,7 @@
 # Runs the README's five-minute tour as a new user would: every command line of the code blocks
 # between <!-- tour:begin --> and <!-- tour:end -->, in order, in a fresh folder, with the built
 # tool first on the PATH. Then checks what the tour promises: exact plans on the built-in scene and on
-# the real scan, a flight without contact, viewer pages, a benchmark database.
+# the real scan, a flight without contact and its picture, viewer pages, a benchmark database.
 # Usage: run_readme_tour.sh README.md BUILD_BIN_DIR WORK_DIR
 set -euo pipefail
 readme=$1 bin=$2 work=$3
@@ -23,4 +23,9 @@ done
 grep -q '"contact": false' tour/forest/flight/summary.json || fail "the forest flight touched an obstacle"
 for page in tour/forest/view.html tour/scan/view.html; do [ -s "$page" ] || fail "no $page"; done
 ls tour/bench/*.log > /dev/null || fail "no benchmark logs in tour/bench"
+if /usr/bin/python3 -c 'import matplotlib' 2> /dev/null; then
+  [ -s tour/forest/flight.png ] || fail "no tour/forest/flight.png (fly --plot)"
+else
+  echo "readme_tour: /usr/bin/python3 has no matplotlib: the flight picture is not checked"
+fi
 echo "readme_tour: passed"
