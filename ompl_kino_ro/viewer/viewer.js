@@ -30,6 +30,9 @@
   var CUBE_BUDGET = 60000;
   // The vehicle's front arms: magenta, a hue the speed colours never take.
   var DRONE_FRONT_COLOR = 0xd020d0;
+  // Beyond this many obstacles the canvas is drawn without multisampling: with software WebGL the
+  // first frame of the 100 x 100 x 10 m map came 0.5-1.8 s sooner (benchmarks/viewer/README.md).
+  var MSAA_MAX_OBSTACLES = 10000;
 
   var data = JSON.parse(document.getElementById('okr-data').textContent);
   var stage = document.getElementById('okr-stage');
@@ -252,7 +255,9 @@
   stats.scene_built_ms = Math.round(performance.now());  // data decoded, meshes made
 
   // ---- renderer, camera, orbit controls
-  var renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  var antialias = obstacleCount <= MSAA_MAX_OBSTACLES;
+  stats.antialias = antialias;
+  var renderer = new THREE.WebGLRenderer({ antialias: antialias, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   stage.insertBefore(renderer.domElement, stage.firstChild);
   var gl = renderer.getContext(), pixel = new Uint8Array(4);
