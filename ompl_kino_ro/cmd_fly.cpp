@@ -20,6 +20,7 @@
 #include "ompl_kino_ro/scenes/scene_io.h"
 #include "ompl_kino_ro/sim/simulator.h"
 #include "plan_budget_schedule.h"
+#include "plot_output.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
@@ -310,8 +311,9 @@ const Registrar kRegistrar{
       {"settle", "S", "hover time after the trajectory ends, in [0, 60] s (default 1)"},
       {"drag-compensation", "", "feed the drag model forward (on by default; kept for old command lines)"},
       {"no-rate-feedforward", "", "turn the body-rate feedforward off"},
-      {"out", "DIR", "output folder; writes DIR/summary.json and DIR/flight_log.csv (required)"}},
-     runFly,
+      {"out", "DIR", "output folder; writes DIR/summary.json and DIR/flight_log.csv (required)"},
+      plotOption(PlotKind::kFlight)},
+     withPlot(runFly, PlotKind::kFlight),
      "Without --trajectory, plans first exactly as `plan --scene S --seed N --refine --time S [--margin M] --out "
      "DIR/plan` does (again with doubled budgets, up to --max-plan-time, while the plan is not exact), then flies "
      "that result. docs/simulator.md describes the model and the controller."}};
