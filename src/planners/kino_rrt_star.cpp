@@ -87,21 +87,7 @@ void KinoRRTstar::setup() {
   // Exact means exact for the problem: the check uses the validity checker's limits (KinoSetup's
   // SetupOptions); the planner's own limits may only tighten them.
   problem_limits_ = checker->limits();
-  limits_ = problem_limits_;
-  const auto tighten = [this](const char* name, double requested, double& limit) {
-    if (!(requested > 0.0)) return;  // 0: the problem's
-    if (requested > limit) {
-      OMPL_WARN(
-          "%s: %s = %g is above the problem's limit %g; planning with the problem's (a planner limit may "
-          "only tighten the problem's)",
-          getName().c_str(), name, requested, limit);
-      return;
-    }
-    limit = requested;
-  };
-  tighten("v_max", options_.v_max, limits_.v_max);
-  tighten("a_max", options_.a_max, limits_.a_max);
-  tighten("j_max", options_.j_max, limits_.j_max);
+  limits_ = tightenedLimits(problem_limits_, {options_.v_max, options_.a_max, options_.j_max}, getName());
   edge_limits_ = {limits_.v_max * (1 - kLimitMargin), limits_.a_max * (1 - kLimitMargin),
                   limits_.j_max * (1 - kLimitMargin)};
   validator_ = std::make_unique<evaluation::TrajectoryValidator>(world_, problem_limits_);
@@ -122,12 +108,7 @@ void KinoRRTstar::resolveProblemSettings() {
 }
 
 void KinoRRTstar::seedRng() {
-  if (options_.seed != 0) {
-    rng_.seed(options_.seed);
-  } else {
-    ::ompl::RNG r;  // seeded from OMPL's global seed sequence
-    rng_.seed(static_cast<std::uint64_t>(r.uniformInt(1, std::numeric_limits<int>::max())));
-  }
+  rng_.seed(plannerSeed(options_.seed));
   rng_seeded_ = true;
 }
 

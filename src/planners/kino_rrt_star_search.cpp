@@ -16,20 +16,13 @@
 #include "planners/guide_path.h"
 #include "planners/guide_sampler.h"
 #include "planners/kino_tree.h"
+#include "planners/near_sets.h"
+#include "planners/planner_support.h"
 #include "planners/position_index.h"
 
 namespace ompl_kino_ro::planners {
 
 namespace ob = ::ompl::base;
-
-namespace {
-// Goal states drawn from a sampleable goal region at initialization (a GoalState gives one).
-constexpr unsigned kMaxGoalSamples = 8;
-// OMPL's nextGoal(ptc) waits for a valid goal sample (10 ms sleeps) until ptc fires; an invalid
-// GoalState never gives one. With a count-based budget (max_iterations, a condition that may
-// never fire) the wait ends after this many polls of the condition (~0.3 s).
-constexpr unsigned long kMaxGoalPolls = 64;
-}  // namespace
 
 ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
@@ -94,15 +87,8 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
     status = ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     return false;
   }
-  unsigned long goal_polls = 0;
   const bool count_based = options_.budget.deterministic || options_.budget.max_iterations > 0;
-  const ob::PlannerTerminationCondition goal_wait(
-      [&] { return ptc() || (count_based && ++goal_polls > kMaxGoalPolls); });
-  while (goals_.size() < kMaxGoalSamples && pis_.haveMoreGoalStates()) {
-    const ob::State* g = goals_.empty() ? pis_.nextGoal(goal_wait) : pis_.nextGoal();
-    if (!g) break;
-    goals_.push_back({adapters::toKinoState(g), nullptr});
-  }
+  for (const dynamics::KinoState& g : goalStates(pis_, ptc, count_based)) goals_.push_back({g, nullptr});
   if (goals_.empty()) {
     OMPL_ERROR("%s: no valid goal state", getName().c_str());
     status = ob::PlannerStatus::INVALID_GOAL;
@@ -134,9 +120,7 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
 }
 
 double KinoRRTstar::lowerBound(const dynamics::KinoState& a, const dynamics::KinoState& b) const {
-  // A feasible edge lasts at least T_lb: |Δp| <= v_max T and |Δv| <= a_max T; and J >= ρT.
-  const double t = std::max((b.p - a.p).norm() / edge_limits_.v_max, (b.v - a.v).norm() / edge_limits_.a_max);
-  return rho_ * t;
+  return edgeCostLowerBound(a, b, edge_limits_, rho_);
 }
 
 double KinoRRTstar::costToGoBound(const dynamics::KinoState& x) {

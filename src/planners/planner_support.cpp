@@ -1,9 +1,13 @@
 #include "planners/planner_support.h"
 
+#include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+#include <limits>
 
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
 #include "ompl_kino_ro/adapters/world_validity_checker.h"
 #include "ompl_kino_ro/dynamics/trajectory_cost.h"
 
@@ -25,6 +29,45 @@ ProblemWorld problemWorld(const ob::SpaceInformation& si, const dynamics::Dynami
   if (overrides.a_max > 0) w.limits.a_max = overrides.a_max;
   if (overrides.j_max > 0) w.limits.j_max = overrides.j_max;
   return w;
+}
+
+dynamics::DynamicLimits tightenedLimits(const dynamics::DynamicLimits& problem,
+                                        const dynamics::DynamicLimits& requested, const std::string& who) {
+  dynamics::DynamicLimits out = problem;
+  const auto tighten = [&who](const char* name, double wanted, double& limit) {
+    if (!(wanted > 0.0)) return;  // 0: the problem's
+    if (wanted > limit) {
+      OMPL_WARN(
+          "%s: %s = %g is above the problem's limit %g; planning with the problem's (a planner limit may "
+          "only tighten the problem's)",
+          who.c_str(), name, wanted, limit);
+      return;
+    }
+    limit = wanted;
+  };
+  tighten("v_max", requested.v_max, out.v_max);
+  tighten("a_max", requested.a_max, out.a_max);
+  tighten("j_max", requested.j_max, out.j_max);
+  return out;
+}
+
+std::vector<dynamics::KinoState> goalStates(ob::PlannerInputStates& pis, const ob::PlannerTerminationCondition& ptc,
+                                            bool count_based) {
+  unsigned long polls = 0;
+  const ob::PlannerTerminationCondition wait([&] { return ptc() || (count_based && ++polls > kMaxGoalPolls); });
+  std::vector<dynamics::KinoState> goals;
+  while (goals.size() < kMaxGoalStates && pis.haveMoreGoalStates()) {
+    const ob::State* g = goals.empty() ? pis.nextGoal(wait) : pis.nextGoal();
+    if (!g) break;
+    goals.push_back(adapters::toKinoState(g));
+  }
+  return goals;
+}
+
+std::uint64_t plannerSeed(unsigned long seed) {
+  if (seed != 0) return seed;
+  ::ompl::RNG r;  // seeded from OMPL's global seed sequence
+  return static_cast<std::uint64_t>(r.uniformInt(1, std::numeric_limits<int>::max()));
 }
 
 dynamics::DynamicLimits edgeLimits(const dynamics::DynamicLimits& l) {

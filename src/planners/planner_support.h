@@ -4,12 +4,15 @@
 // OMPL parameters of its parameter table, and publish an exact trajectory as a TrajectoryPath solution.
 
 #include <ompl/base/GenericParam.h>
+#include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/control/SpaceInformation.h>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <type_traits>
 #include <variant>
+#include <vector>
 
 #include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
@@ -55,6 +58,25 @@ struct ProblemWorld {
 };
 ProblemWorld problemWorld(const ::ompl::base::SpaceInformation& si, const dynamics::DynamicLimits& overrides,
                           const std::string& who);
+
+/// The limits a planner plans with: `problem`'s, each replaced by `requested`'s where that is > 0
+/// and smaller. A larger request is ignored with a warning naming `who`: exact solutions are checked
+/// against the problem's limits, so a planner limit may only tighten them.
+dynamics::DynamicLimits tightenedLimits(const dynamics::DynamicLimits& problem,
+                                        const dynamics::DynamicLimits& requested, const std::string& who);
+
+/// The seed of a planner's generator: `seed`, or for 0 one drawn from OMPL's RNG (seeded from
+/// OMPL's global seed sequence, so reproducible with ompl::RNG::setSeed).
+std::uint64_t plannerSeed(unsigned long seed);
+
+/// The goal states of a planner's input states: up to kMaxGoalStates from a sampleable goal region
+/// (a GoalState gives one). OMPL's nextGoal(ptc) waits for a valid goal sample (10 ms sleeps) until
+/// ptc fires, and an invalid GoalState never gives one: with a count-based budget (`count_based`, a
+/// condition that may never fire) the wait ends after kMaxGoalPolls polls (~0.3 s).
+inline constexpr unsigned kMaxGoalStates = 8;
+inline constexpr unsigned long kMaxGoalPolls = 64;
+std::vector<dynamics::KinoState> goalStates(::ompl::base::PlannerInputStates& pis,
+                                            const ::ompl::base::PlannerTerminationCondition& ptc, bool count_based);
 
 /// `limits` shrunk by kLimitMargin (what planned edges must satisfy).
 dynamics::DynamicLimits edgeLimits(const dynamics::DynamicLimits& limits);

@@ -1,0 +1,57 @@
+#pragma once
+// The options of KinoFMTstar, one nested struct per component, each default written once here (the
+// guide and the sampler are KinoRRTstar's own structs: both planners draw from the same sampler).
+// The ranges and the documentation of the user-settable ones are in the planner's parameter table
+// (kinoFMTstarParameters(), printed in docs/planner.md).
+
+#include "ompl_kino_ro/optimization/regional_optimizer.h"
+#include "ompl_kino_ro/planners/kino_rrt_star_options.h"
+#include "ompl_kino_ro/planners/parameter_table.h"
+
+namespace ompl_kino_ro::planners {
+
+/// The batch of samples the dynamic programming runs over, and how it grows when it fails.
+struct SampleBatchOptions {
+  /// Samples of the first batch and of every added batch; 0 = samples_per_meter × the guide's
+  /// length, clamped to [min_auto_size, max_auto_size].
+  int size = 0;
+  double samples_per_meter = 3.0;  ///< the automatic size's density along the guide (the authors' code: 3)
+  int min_auto_size = 200;         ///< the automatic size at least
+  int max_auto_size = 2000;        ///< the automatic size at most (the authors' sample pool)
+};
+
+/// Regional optimization of the lazily checked colliding edge (paper Alg. 3 in a batch planner).
+struct BatchRegionalOptions {
+  bool enabled = true;                               ///< kFMT*-w/ (true) or kFMT*-w/o (false)
+  optimization::RegionalOptimizerOptions optimizer;  ///< pieces j, iterations, weights, local A*
+  /// Optimizer calls per batch at most: a count, so the budget is the same in deterministic mode
+  /// (the authors' code bounds it by a pool of 100 intermediate nodes).
+  int max_calls_per_batch = 100;
+};
+
+struct KinoFMTstarOptions {
+  double rho = 0.0;  ///< ρ of J = ∫(ρ + ½|j|²)dt; 0 = the problem's TimeJerkObjective's
+  /// Dynamic limits (m/s, m/s², m/s³); 0 = the WorldValidityChecker's; they only tighten the problem's.
+  double v_max = 0.0, a_max = 0.0, j_max = 0.0;
+  SampleBatchOptions batch;
+  BatchRegionalOptions regional;
+  double near_cost_bound_s = 3.0;  ///< neighbourhood cost bound R in seconds of J/ρ (KinoRRTstar's default)
+  int max_near_candidates = 30;    ///< steer calls per neighbourhood at most (smallest lower bound first)
+  bool time_enlargement = true;
+  unsigned long seed = 0;  ///< 0 = drawn from OMPL's RNG
+  bool guide = true;       ///< compute a guide path to bias the sampler
+  GuideOptions guide_path;
+  GuideSamplerOptions sampler;  ///< its frontier window is unused: a batch has no tree progress to follow
+  /// Count-based budgets only (guide and local A* by their expansion caps): with a seed and
+  /// max_samples (or a termination that reads no clock) the trajectory is bit-identical across runs.
+  bool deterministic = false;
+  unsigned long max_samples = 0;  ///< no new batch once this many samples are drawn (0 = no limit)
+
+  /// Throws std::invalid_argument naming the first option outside its range (the parameter table).
+  void validate() const;
+};
+
+/// KinoFMTstar's parameter table: OMPL names, ranges and docs of every option above that a user can set.
+const ParameterTable<KinoFMTstarOptions>& kinoFMTstarParameters();
+
+}  // namespace ompl_kino_ro::planners
