@@ -13,11 +13,7 @@
 // report step (scripts/bench_report.py) builds DIR/benchmark.db with ompl_benchmark_statistics from
 // every DIR/*.log and writes DIR/report.md and its figures. Logs and .skipped files are written to a
 // temporary name and renamed, so one that exists is complete: --resume keeps them and runs only the rest.
-#include <ompl/control/planners/est/EST.h>
-#include <ompl/control/planners/kpiece/KPIECE1.h>
-#include <ompl/control/planners/pdst/PDST.h>
-#include <ompl/control/planners/rrt/RRT.h>
-#include <ompl/control/planners/sst/SST.h>
+#include <ompl/control/PathControl.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/String.h>
 #include <unistd.h>
@@ -39,10 +35,10 @@
 #include "ompl_kino_ro/adapters/refiner_planner.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/optimization/trajectory_refiner.h"
-#include "ompl_kino_ro/planners/geometric_pipeline.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/scenes/scene_generators.h"
+#include "planner_factory.h"
 
 namespace ompl_kino_ro::cli {
 namespace {
@@ -131,12 +127,7 @@ void addCommonParameters(adapters::KinoBenchmark& b, const BenchOptions& o, cons
 
 std::shared_ptr<planners::KinoRRTstar> makeKrrt(const ::ompl::control::SpaceInformationPtr& si, bool ro,
                                                 unsigned long seed) {
-  auto p = std::make_shared<planners::KinoRRTstar>(si);
-  p->setName(ro ? "kRRTstar_RO" : "kRRTstar_noRO");
-  p->setRegionalOptimization(ro);
-  p->setRefine(false);
-  p->setSeed(seed);
-  return p;
+  return std::static_pointer_cast<planners::KinoRRTstar>(makePlanner({"krrtstar", ro, seed}, si));
 }
 
 /// Writes `file` through `write` into file.tmp, then renames it: a killed run never leaves a partial file.
@@ -176,18 +167,18 @@ bool runPlannerExperiment(const BenchOptions& o, const std::string& scene_name, 
   b.addPlanner(ro);
   b.addPlanner(makeKrrt(si, false, static_cast<unsigned long>(seed)));
   if (o.suite == "frontend") {
-    // OMPL's own control planners, with our propagator and jerk-ball control sampler.
-    b.addPlanner(std::make_shared<::ompl::control::RRT>(si));
-    b.addPlanner(std::make_shared<::ompl::control::SST>(si));
-    b.addPlanner(std::make_shared<::ompl::control::KPIECE1>(si));
-    b.addPlanner(std::make_shared<::ompl::control::EST>(si));
-    b.addPlanner(std::make_shared<::ompl::control::PDST>(si));
-    // The geometric pipelines (RRT*, Informed RRT*, BIT* on positions -> spline -> refiner -> check):
+    // kFMT* with and without RO (the paper's Rows 3-4), same seed as kRRT*.
+    b.addPlanner(makePlanner({"kfmtstar", true, static_cast<unsigned long>(seed)}, si));
+    b.addPlanner(makePlanner({"kfmtstar", false, static_cast<unsigned long>(seed)}, si));
+    // OMPL's own control planners (with our propagator and jerk-ball control sampler), then the
+    // geometric pipelines (RRT*, Informed RRT*, BIT* on positions -> spline -> refiner -> check):
     // 80 % of the budget for the geometric planner, the rest for the spline, refiner and check.
-    for (const std::string& g : planners::GeometricPipeline::geometricPlannerNames()) {
-      auto pipeline = std::make_shared<planners::GeometricPipeline>(si, g);
-      pipeline->params().setParam("geometric_time", ::ompl::toString(0.8 * o.time_s));
-      b.addPlanner(pipeline);
+    for (const std::string& name : plannerNames()) {
+      if (name == "krrtstar" || name == "kfmtstar" || name == "kastar") continue;
+      auto planner = makePlanner({name}, si);
+      if (planner->params().hasParam("geometric_time"))
+        planner->params().setParam("geometric_time", ::ompl::toString(0.8 * o.time_s));
+      b.addPlanner(planner);
     }
   }
   addCommonParameters(b, o, scene_name, seed, *ss);
@@ -199,7 +190,7 @@ bool runPlannerExperiment(const BenchOptions& o, const std::string& scene_name, 
   if (o.suite == "frontend" && o.kastar_time_s > 0.0) {
     // Same experiment name, own budget: the logs merge in the database.
     adapters::KinoBenchmark ka(*ss, name);
-    auto astar = std::make_shared<planners::KinodynamicAstar>(si);
+    auto astar = std::static_pointer_cast<planners::KinodynamicAstar>(makePlanner({"kastar"}, si));
     for (const auto& [name, value] : o.kastar_parameters) astar->setParameter(name, value);  // checked in runBench
     ka.addPlanner(astar);
     addCommonParameters(ka, o, scene_name, seed, *ss);

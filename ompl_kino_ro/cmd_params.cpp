@@ -1,4 +1,4 @@
-// `ompl_kino_ro params --planner krrtstar|kastar|geometric [--markdown]`: a planner's parameters from its parameter
+// `ompl_kino_ro params --planner krrtstar|kfmtstar|kastar|geometric [--markdown]`: a planner's parameters from its parameter
 // table (name, default, range, meaning). --markdown prints the table of docs/planner.md, which a
 // test compares with the file.
 #include <cstdio>
@@ -6,6 +6,7 @@
 
 #include "command.h"
 #include "ompl_kino_ro/planners/geometric_pipeline.h"
+#include "ompl_kino_ro/planners/kino_fmt_star_options.h"
 #include "ompl_kino_ro/planners/kino_rrt_star_options.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar_options.h"
 
@@ -28,17 +29,18 @@ int printTable(const planners::ParameterTable<Options>& table, bool markdown) {
 int runParams(const Args& a) {
   const std::string planner = a.get("planner", "krrtstar");
   if (planner == "krrtstar") return printTable(planners::kinoRRTstarParameters(), a.has("markdown"));
+  if (planner == "kfmtstar") return printTable(planners::kinoFMTstarParameters(), a.has("markdown"));
   if (planner == "kastar") return printTable(planners::kinodynamicAstarParameters(), a.has("markdown"));
   if (planner == "geometric") return printTable(planners::geometricPipelineParameters(), a.has("markdown"));
-  throw UsageError("unknown planner \"" + planner + "\" (valid: krrtstar, kastar, geometric)");
+  throw UsageError("unknown planner \"" + planner + "\" (valid: krrtstar, kfmtstar, kastar, geometric)");
 }
 
 const Registrar kRegistrar{
     {"params",
      "a planner's parameters: name, default, range, meaning (--markdown: docs/planner.md's table)",
-     "[--planner krrtstar|kastar|geometric] [--markdown]",
+     "[--planner krrtstar|kfmtstar|kastar|geometric] [--markdown]",
      {{"planner", "NAME",
-       "the planner whose parameters to list: krrtstar, kastar or geometric (the geometric pipeline; default "
+       "the planner whose parameters to list: krrtstar, kfmtstar, kastar or geometric (the geometric pipeline; default "
        "krrtstar)"},
       {"markdown", "", "print the Markdown table of docs/planner.md instead of one line per parameter"}},
      runParams,

@@ -1,20 +1,31 @@
 // `ompl_kino_ro plan`: plans in a scene with kRRT* (regional optimization on unless --no-ro,
-// optionally refined) or kinodynamic A* (--planner kastar) and writes DIR/result.json
-// (docs/result-format.md).
+// optionally refined), kFMT* (--planner kfmtstar, --no-ro for kFMT*-w/o), kinodynamic A* (--planner
+// kastar), one of OMPL's control planners or a geometric pipeline (planner_factory.h) and writes
+// DIR/result.json (docs/result-format.md).
 #include <ompl/base/PlannerData.h>
+#include <ompl/control/PathControl.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <map>
+#include <stdexcept>
 
 #include "command.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/evaluation/trajectory_metrics.h"
+#include "ompl_kino_ro/evaluation/trajectory_validator.h"
 #include "ompl_kino_ro/optimization/clearance_options.h"
+#include "ompl_kino_ro/planners/kino_fmt_star.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/scenes/scene_io.h"
 #include "plan_controls.h"
+#include "planner_factory.h"
 #include "result_json.h"
 
 namespace ompl_kino_ro::cli {
@@ -27,6 +38,31 @@ Eigen::Vector3d positionArg(const Args& a, const std::string& key, const Eigen::
   if (!a.has(key)) return fallback;
   const auto t = a.getTriple(key);
   return {t[0], t[1], t[2]};
+}
+
+/// The solution as a trajectory: our planners' TrajectoryPath, or the trajectory of OMPL's control
+/// planners' PathControl; empty without a solution.
+core::PiecewiseTrajectory solutionTrajectory(const adapters::KinoSetup& ss) {
+  if (auto path = ss.trajectoryPath()) return path->trajectory();
+  const auto& pdef = ss.getProblemDefinition();
+  if (!pdef->hasSolution()) return {};
+  if (auto* pc = dynamic_cast<const ::ompl::control::PathControl*>(pdef->getSolutionPath().get()))
+    return adapters::toTrajectory(*pc);
+  return {};
+}
+
+/// Sets every `NAME=VALUE` through `set` (a planner's range-checked setter); a UsageError names the
+/// option (`--param` or `--set`) and carries the planner's message (valid names, the range).
+template <class Set>
+void applyPlannerParameters(const std::vector<std::pair<std::string, std::string>>& params, const std::string& option,
+                            Set set) {
+  for (const auto& [name, value] : params) {
+    try {
+      set(name, value);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("--" + option + ": " + e.what());
+    }
+  }
 }
 
 /// The common part of every planner's result.json: status, trajectory and its metrics, the
@@ -51,10 +87,10 @@ int writePlanResult(adapters::KinoSetup& ss, const ob::PlannerStatus status,
       result["status"] = "failed";
       break;
   }
-  if (auto path = ss.trajectoryPath()) {
-    const evaluation::TrajectoryMetrics m = evaluation::computeMetrics(path->trajectory(), ss.rho(), world);
+  if (const core::PiecewiseTrajectory t = solutionTrajectory(ss); !t.empty()) {
+    const evaluation::TrajectoryMetrics m = evaluation::computeMetrics(t, ss.rho(), world);
     metrics.update(metricsToJson(m));
-    result["trajectory"] = trajectoryToJson(path->trajectory());
+    result["trajectory"] = trajectoryToJson(t);
     if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
       result["goal_distance"] = ss.getProblemDefinition()->getSolutionDifference();
   }
@@ -80,17 +116,23 @@ int runPlan(const Args& a) {
   const long seed = a.getInt("seed", 1);
   if (seed < 0) throw UsageError("--seed must be >= 0");
   const std::string planner_name = a.get("planner", "krrtstar");
-  if (planner_name != "krrtstar" && planner_name != "kastar")
-    throw UsageError("--planner: krrtstar or kastar (got '" + planner_name + "')");
-  const bool kastar = planner_name == "kastar";
+  const auto& names = plannerNames();
+  if (std::find(names.begin(), names.end(), planner_name) == names.end())
+    throw UsageError("--planner: unknown planner '" + planner_name + "' (valid: " + plannerNameList() + ")");
+  const bool kastar = planner_name == "kastar", kfmt = planner_name == "kfmtstar", krrt = planner_name == "krrtstar";
   const PlanBudget budget = planBudgetArgs(a);
   const double time_s = budget.time_s;
-  if (kastar && budget.iterations > 0) throw UsageError("--iterations is available with --planner krrtstar only");
+  if (!krrt && !kfmt && budget.iterations > 0)
+    throw UsageError("--iterations is available with --planner krrtstar or kfmtstar only");
   const auto params = paramArgs(a);
   const Margin margin_arg = marginArg(a);
   const double margin = margin_arg.hard_m;
-  const bool ro = !kastar && !a.has("no-ro"), refine = a.has("refine");
-  if (kastar && refine) throw UsageError("--refine is available with --planner krrtstar only");
+  if (!krrt && !kfmt && a.has("no-ro"))
+    throw UsageError("--no-ro is available with --planner krrtstar or kfmtstar only");
+  const bool ro = (krrt || kfmt) && !a.has("no-ro"), refine = a.has("refine");
+  if (!krrt && refine) throw UsageError("--refine is available with --planner krrtstar only");
+  // OMPL's planners draw from OMPL's RNG: seed it before anything creates one.
+  if (!krrt && !kfmt && !kastar) ::ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed) + 1);
   if (margin_arg.automatic() && !refine)
     throw UsageError("--margin auto is pursued by the refiner's clearance step: give --refine as well");
   const auto assignments = assignmentsArg(a, "set");
@@ -156,6 +198,72 @@ int runPlan(const Args& a) {
     return writePlanResult(*ss, status, world, result, metrics, out);
   }
 
+  if (kfmt) {
+    auto fmt = std::static_pointer_cast<planners::KinoFMTstar>(
+        makePlanner({planner_name, ro, static_cast<unsigned long>(seed) + 1}, ss->getSpaceInformation()));
+    if (budget.iterations > 0) {  // the count-based budget: samples
+      fmt->setMaxSamples(budget.iterations);
+      fmt->setDeterministic(true);
+    }
+    const auto set = [&](const std::string& n, const std::string& v) { fmt->setParameter(n, v); };
+    applyAssignments(assignments, "set", set);
+    applyPlannerParameters(params, "param", set);
+    result["parameters"] = parametersToJson(planners::kinoFMTstarParameters(), fmt->options());
+    result["deterministic"] = fmt->getDeterministic();
+    ss->setPlanner(fmt);
+    const ob::PlannerStatus status = ss->solve(terminationCondition(budget));
+    const auto& st = fmt->statistics();
+    json metrics = {{"planning_time_s", st.solve_time_s},
+                    {"first_solution_time_s", st.first_solution_time_s >= 0 ? json(st.first_solution_time_s) : json()},
+                    {"batches", st.batches},
+                    {"samples", st.samples},
+                    {"expansions", st.expansions},
+                    {"edge_checks", st.edge_checks},
+                    {"ro_calls", st.ro_calls},
+                    {"ro_successes", st.ro_successes},
+                    {"guide_time_s", st.guide_time_s},
+                    {"validation_time_s", st.validation_time_s},
+                    {"validated", st.validated}};
+    if (!st.validation_message.empty()) result["validation_message"] = st.validation_message;
+    return writePlanResult(*ss, status, world, result, metrics, out);
+  }
+
+  if (!krrt) {
+    // OMPL's control planners and the geometric pipelines: their own parameters (OMPL's ParamSet).
+    const ob::PlannerPtr p = makePlanner({planner_name}, ss->getSpaceInformation());
+    const auto set = [&](const std::string& n, const std::string& v) {
+      if (!p->params().setParam(n, v)) {
+        std::vector<std::string> known;
+        p->params().getParamNames(known);
+        std::string list;
+        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+        throw std::invalid_argument(p->getName() + ": cannot set " + n + " = " + v + " (parameters: " + list + ")");
+      }
+    };
+    applyAssignments(assignments, "set", set);
+    applyPlannerParameters(params, "param", set);
+    std::map<std::string, std::string> values;
+    p->params().getParams(values);
+    result["parameters"] = values;
+    ss->setPlanner(p);
+    const auto t0 = std::chrono::steady_clock::now();
+    const ob::PlannerStatus status = ss->solve(time_s);
+    const double planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // Exact is the planner's claim; "validated" is the independent check of the problem's limits,
+    // world and end states (the pipelines publish only what passed it; the control planners' exact
+    // means OMPL's goal test of their last propagated state).
+    bool validated = false;
+    if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+      const evaluation::TrajectoryValidator validator(ss->world(), ss->limits());
+      const evaluation::ValidationReport report =
+          validator.validate(solutionTrajectory(*ss), ss->startState(), ss->goalState());
+      validated = report.valid;
+      if (!report.valid) result["validation_message"] = report.message;
+    }
+    const json metrics = {{"planning_time_s", planning_s}, {"validated", validated}};
+    return writePlanResult(*ss, status, world, result, metrics, out);
+  }
+
   auto planner = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
   planner->setRegionalOptimization(ro);
   planner->setRefine(refine);
@@ -197,18 +305,21 @@ int runPlan(const Args& a) {
 
 const Registrar kRegistrar{
     {"plan",
-     "plan with kRRT* (+ regional optimization, --refine) or kinodynamic A* (--planner kastar) in a scene; "
-     "writes DIR/result.json",
+     "plan with kRRT* (+ regional optimization, --refine), kFMT*, kinodynamic A*, OMPL's control planners or a "
+     "geometric pipeline (--planner) in a scene; writes DIR/result.json",
      "--scene NAME|FILE [options] --out DIR",
      {sceneOption(),
       {"seed", "N", "seed of the scene generator and of the planner (default 1)"},
-      {"planner", "NAME", "the planner: krrtstar (default) or kastar"},
-      {"no-ro", "", "turn regional optimization off"},
+      {"planner", "NAME",
+       "the planner: krrtstar (default), kfmtstar, kastar, rrt, sst, kpiece, est, pdst (OMPL's control planners), "
+       "geometric-rrtstar, geometric-informed-rrtstar, geometric-bitstar (geometric pipelines)"},
+      {"no-ro", "", "turn regional optimization off (krrtstar, kfmtstar)"},
       {"refine", "", "post-process the solution with the back-end refiner"},
       {"start", "x,y,z", "start position at rest, m (default: the scene's start)"},
       {"goal", "x,y,z", "goal position at rest, m (default: the scene's goal)"},
       {"time", "SECONDS", "planning time budget, in (0, 3600] s (default 1; not with --iterations)"},
-      {"iterations", "N", "deterministic mode: stop after N samples (krrtstar; bit-identical for a seed)"},
+      {"iterations", "N",
+       "deterministic mode: stop after N samples (krrtstar, kfmtstar: max_samples; bit-identical for a seed)"},
       {"param", "NAME=VALUE", "set one planner parameter (repeatable; ompl_kino_ro params --planner NAME)"},
       marginOption("safety margin: plan with the robot radius inflated by M; auto (with --refine): the refiner "
                    "keeps up to 0.15 m wherever the free space allows"),

@@ -28,9 +28,9 @@ PAPER_FRONTEND = [
                                          (24.31, 24.88, 23.45), (100.0, 84.33, 96.67)]),
     ("kRRT*-w/o (Row 2)", "kRRTstar_noRO", [(60.6, 1678.6, 2548.7), (67.9, 67.5, 65.3), (20.0, 19.8, 18.4),
                                             (24.78, 24.70, 22.76), (99.33, 75.67, 74.33)]),
-    ("kFMT*-w/ (Row 3)", None, [(1610.4, 1127.9, 1888.6), (64.8, 67.3, 65.0), (17.8, 20.5, 19.1),
+    ("kFMT*-w/ (Row 3)", "kFMTstar_RO", [(1610.4, 1127.9, 1888.6), (64.8, 67.3, 65.0), (17.8, 20.5, 19.1),
                                 (22.28, 26.83, 24.82), (81.67, 96.33, 44.00)]),
-    ("kFMT*-w/o (Row 4)", None, [(1524.9, 1127.0, 1885.1), (65.0, 67.5, 65.2), (17.6, 20.3, 19.1),
+    ("kFMT*-w/o (Row 4)", "kFMTstar_noRO", [(1524.9, 1127.0, 1885.1), (65.0, 67.5, 65.2), (17.6, 20.3, 19.1),
                                  (21.52, 25.40, 23.80), (89.00, 94.67, 32.67)]),
     ("kA* (Row 5)", "kAstar", [(6979.9, 89802.0, 37624.0), (64.1, 71.6, 64.1), (13.1, 16.1, 13.4),
                            (14.16, 18.71, 14.58), (100.0, 81.00, 98.33)]),
@@ -50,7 +50,8 @@ PAPER_BACKEND = [
 # The paper's text: Base 3 "requires a distance field computed a prior (about 150ms in the test cases)".
 PAPER_DISTANCE_FIELD_MS = {"Base 3": "~150"}
 SCENE_COLUMN = {"forest": 0, "cave": 1, "corridor": 2}  # paper F. / C. / W.
-FRONTEND_PLANNERS = ["kRRTstar_RO", "kRRTstar_noRO", "RRT", "SST", "KPIECE1", "EST", "PDST", "pipeline_RRTstar",
+FRONTEND_PLANNERS = ["kRRTstar_RO", "kRRTstar_noRO", "kFMTstar_RO", "kFMTstar_noRO", "RRT", "SST", "KPIECE1", "EST",
+                     "PDST", "pipeline_RRTstar",
                      "pipeline_InformedRRTstar", "pipeline_BITstar", "kAstar"]
 BACKEND_PLANNERS = ["Proposed", "Base1", "Base1_ref", "Base2", "Base3"]
 
@@ -155,7 +156,7 @@ def frontend_section(runs, figs, plt, out_dir):
              "One experiment per scene and trial seed (the seed draws the obstacles and the start/goal offset; the paper "
              "varied start and goal on fixed maps), one "
              "run per planner. *Time* is the time to the first solution (kRRT\\*'s `first solution time`; "
-             "control::RRT, KPIECE1, EST and PDST stop at their first solution, so their run time; the geometric "
+             "kFMT\\*, control::RRT, KPIECE1, EST and PDST stop at their first solution, so their run time; the geometric "
              "pipelines run their geometric planner for 80 % of the budget, then spline, refine and check, so their run "
              "time; control::SST runs to the limit and has no "
              "first-solution time, so its run time is shown in brackets). The paper's *Planning Time* is the "

@@ -1,7 +1,7 @@
 # Fails if a parameter table in docs/planner.md differs from its planner's parameter table
 # (`ompl_kino_ro params --planner NAME --markdown`, for every planner with a table).
 file(READ ${SOURCE_DIR}/docs/planner.md doc)
-foreach(planner krrtstar kastar)
+foreach(planner krrtstar kfmtstar kastar)
   execute_process(COMMAND ${CLI} params --planner ${planner} --markdown OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "ompl_kino_ro params --planner ${planner} failed: ${rc}")
