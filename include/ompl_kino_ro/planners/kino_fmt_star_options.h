@@ -29,6 +29,16 @@ struct BatchRegionalOptions {
   int max_calls_per_batch = 100;
 };
 
+/// KinoRRTstar's sampler with half its lateral spread: a batch's states must connect among
+/// themselves through narrow gaps without a growing tree's frontier or RO on every sample, and
+/// 0.5 m found first solutions in cave and corridor where 1 m did not within the same samples
+/// (docs/planner.md § kFMT*).
+inline GuideSamplerOptions batchSamplerOptions() {
+  GuideSamplerOptions o;
+  o.lateral_sigma = 0.5;
+  return o;
+}
+
 struct KinoFMTstarOptions {
   double rho = 0.0;  ///< ρ of J = ∫(ρ + ½|j|²)dt; 0 = the problem's TimeJerkObjective's
   /// Dynamic limits (m/s, m/s², m/s³); 0 = the WorldValidityChecker's; they only tighten the problem's.
@@ -36,12 +46,14 @@ struct KinoFMTstarOptions {
   SampleBatchOptions batch;
   BatchRegionalOptions regional;
   double near_cost_bound_s = 3.0;  ///< neighbourhood cost bound R in seconds of J/ρ (KinoRRTstar's default)
-  int max_near_candidates = 30;    ///< steer calls per neighbourhood at most (smallest lower bound first)
+  /// Steer calls per neighbourhood at most (smallest lower bound first); twice KinoRRTstar's 30:
+  /// each state is reached by one lazy check per expansion of a neighbour, not by a stream of samples.
+  int max_near_candidates = 60;
   bool time_enlargement = true;
   unsigned long seed = 0;  ///< 0 = drawn from OMPL's RNG
   bool guide = true;       ///< compute a guide path to bias the sampler
   GuideOptions guide_path;
-  GuideSamplerOptions sampler;  ///< its frontier window is unused: a batch has no tree progress to follow
+  GuideSamplerOptions sampler = batchSamplerOptions();  ///< its frontier window is unused: a batch has no tree progress
   /// Count-based budgets only (guide and local A* by their expansion caps): with a seed and
   /// max_samples (or a termination that reads no clock) the trajectory is bit-identical across runs.
   bool deterministic = false;
