@@ -127,7 +127,7 @@ int runPlan(const Args& a) {
   const auto params = paramArgs(a);
   const Margin margin_arg = marginArg(a);
   const double margin = margin_arg.hard_m;
-  if (!krrt && !kfmt && a.has("no-ro"))
+  if (!krrt && !kfmt && !kastar && a.has("no-ro"))  // kastar: no effect (it has no RO), as before
     throw UsageError("--no-ro is available with --planner krrtstar or kfmtstar only");
   const bool ro = (krrt || kfmt) && !a.has("no-ro"), refine = a.has("refine");
   if (!krrt && refine) throw UsageError("--refine is available with --planner krrtstar only");

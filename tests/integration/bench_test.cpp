@@ -53,9 +53,15 @@ TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM experiments"), "4");
   EXPECT_EQ(query(db, "SELECT COUNT(DISTINCT name) FROM experiments"), "2");
   EXPECT_EQ(query(db, "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT name FROM plannerConfigs ORDER BY name)"),
-            "control_EST,control_KPIECE1,control_PDST,control_RRT,control_SST,control_kAstar,control_kRRTstar_RO,"
-            "control_kRRTstar_noRO,control_pipeline_BITstar,control_pipeline_InformedRRTstar,control_pipeline_RRTstar");
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "22");
+            "control_EST,control_KPIECE1,control_PDST,control_RRT,control_SST,control_kAstar,control_kFMTstar_RO,"
+            "control_kFMTstar_noRO,control_kRRTstar_RO,control_kRRTstar_noRO,control_pipeline_BITstar,"
+            "control_pipeline_InformedRRTstar,control_pipeline_RRTstar");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "26");
+  // Every row's logs are in the one database: each planner ran once per trial seed.
+  EXPECT_EQ(query(db,
+                  "SELECT COUNT(*) FROM (SELECT p.name, COUNT(*) AS n FROM runs r JOIN plannerConfigs p ON "
+                  "r.plannerid = p.id GROUP BY p.name HAVING n = 2)"),
+            "13");
   EXPECT_EQ(query(db, "SELECT MIN(version) FROM experiments"), "OMPL 1.5.2");
   // Every kRRT* run finds the forest's easy solution within 0.2 s and it is validated.
   EXPECT_EQ(query(db,
@@ -69,8 +75,11 @@ TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
   const std::string report = readFile(d / "report.md");
   EXPECT_NE(report.find("46.5"), std::string::npos) << report;
   EXPECT_NE(report.find("ours kAstar"), std::string::npos) << report;
-  EXPECT_NE(report.find("kFMT"), std::string::npos);
-  EXPECT_NE(report.find("not implemented"), std::string::npos);
+  // The paper's five front-end rows all have ours beside them now (kFMT* with and without RO).
+  EXPECT_NE(report.find("ours kFMTstar_RO"), std::string::npos) << report;
+  EXPECT_NE(report.find("ours kFMTstar_noRO"), std::string::npos) << report;
+  EXPECT_NE(report.find("paper kFMT*-w/ (Row 3)"), std::string::npos) << report;
+  EXPECT_EQ(report.find("not implemented"), std::string::npos) << report;
   EXPECT_NE(report.find("i7-6700"), std::string::npos);
   EXPECT_TRUE(fs::exists(d / "frontend_success.png"));
   EXPECT_TRUE(fs::exists(d / "frontend_time.png"));
@@ -113,7 +122,7 @@ TEST(Bench, ShardsCoverEverySeedOnceAndMerge) {
   const fs::path db = merged / "benchmark.db";
   EXPECT_EQ(query(db, "SELECT GROUP_CONCAT(scene_seed) FROM (SELECT scene_seed FROM experiments ORDER BY scene_seed)"),
             "1,2,3");
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "30");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "36");
   EXPECT_TRUE(fs::exists(merged / "report.md"));
 }
 

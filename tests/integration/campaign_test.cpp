@@ -22,9 +22,9 @@ using okr_test::shell;
 using okr_test::tempDir;
 
 const std::string kCampaign = "/usr/bin/python3 '" + std::string(OKR_SOURCE_DIR) + "/scripts/campaign'";
-/// The frontend suite's planners: kRRT* with and without RO, OMPL's control RRT, SST, KPIECE1, EST, PDST,
-/// and the three geometric pipelines (RRT*, Informed RRT*, BIT*).
-constexpr int kFrontendPlanners = 10;
+/// The frontend suite's planners: kRRT* and kFMT* with and without RO, OMPL's control RRT, SST, KPIECE1,
+/// EST, PDST, and the three geometric pipelines (RRT*, Informed RRT*, BIT*).
+constexpr int kFrontendPlanners = 12;
 const std::string kRuns =
     "FROM runs r JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id";
 

@@ -225,6 +225,64 @@ TEST(Pipeline, PlanWithKinodynamicAstarOnASmallScene) {
         << bad;
 }
 
+// plan --planner NAME: an unknown name is a usage error that lists every valid one.
+TEST(Pipeline, PlanRejectsAnUnknownPlannerAndListsTheValidOnes) {
+  const fs::path d = tempDir("plan_names");
+  const fs::path scenePath = writeSmallScene(d);
+  const CliRun r = run("plan --scene " + scenePath.string() + " --planner nope --out " + (d / "x").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  for (const char* name : {"krrtstar", "kfmtstar", "kastar", "rrt", "sst", "kpiece", "est", "pdst", "geometric-rrtstar",
+                           "geometric-informed-rrtstar", "geometric-bitstar"})
+    EXPECT_NE(r.output.find(name), std::string::npos) << name << ": " << r.output;
+  EXPECT_FALSE(fs::exists(d / "x" / "result.json"));
+  // Options that only some planners have are usage errors for the others.
+  EXPECT_EQ(run("plan --scene " + scenePath.string() + " --planner rrt --no-ro --out " + (d / "x").string()).status, 2);
+  EXPECT_EQ(
+      run("plan --scene " + scenePath.string() + " --planner sst --iterations 10 --out " + (d / "x").string()).status,
+      2);
+}
+
+// Every planner name plan accepts besides krrtstar and kastar writes a result file; an exact and
+// validated answer passes the test's own trajectory check (limits, bounds, obstacles, end states).
+TEST(Pipeline, PlanWithEveryOtherPlannerWritesAResult) {
+  const fs::path d = tempDir("plan_planners");
+  const fs::path scenePath = writeSmallScene(d);
+  const json scene = readJson(scenePath);
+  for (const std::string name : {"kfmtstar", "rrt", "sst", "kpiece", "est", "pdst", "geometric-rrtstar",
+                                 "geometric-informed-rrtstar", "geometric-bitstar"}) {
+    const fs::path out = d / name;
+    const CliRun r =
+        run("plan --scene " + scenePath.string() + " --planner " + name + " --time 0.3 --out " + out.string());
+    ASSERT_EQ(r.status, 0) << name << ": " << r.output;
+    const json plan = readJson(out / "result.json");
+    EXPECT_EQ(plan["planner"], name);
+    const std::string status = plan["status"];
+    EXPECT_TRUE(status == "exact" || status == "approximate" || status == "failed") << name << ": " << status;
+    ASSERT_TRUE(plan["metrics"].contains("validated")) << name;
+    if (plan["metrics"]["validated"].get<bool>()) {
+      EXPECT_EQ(status, "exact") << name;
+      expectValidTrajectory(plan, scene, plan);
+    }
+  }
+  // kFMT* solves the small scene, with and without RO, and under a sample budget deterministically.
+  for (const std::string flags : {"", " --no-ro"}) {
+    const fs::path a = d / ("kfmt_a" + flags), b = d / ("kfmt_b" + flags);
+    for (const fs::path& out : {a, b})
+      ASSERT_EQ(run("plan --scene " + scenePath.string() + " --planner kfmtstar --iterations 1000" + flags + " --out " +
+                    out.string())
+                    .status,
+                0);
+    const json pa = readJson(a / "result.json"), pb = readJson(b / "result.json");
+    ASSERT_EQ(pa["status"], "exact") << flags;
+    EXPECT_TRUE(pa["metrics"]["validated"].get<bool>());
+    EXPECT_EQ(pa["regional_optimization"], flags.empty());
+    EXPECT_EQ(pa["parameters"]["regional_optimization"], flags.empty() ? "1" : "0");
+    EXPECT_EQ(pa["deterministic"], true);
+    EXPECT_EQ(pa["trajectory"], pb["trajectory"]) << flags;
+    expectValidTrajectory(pa, scene, pa);
+  }
+}
+
 TEST(Pipeline, FlyWithoutTrajectoryPlansFirst) {
   const fs::path d = tempDir("fly_plans");
   const fs::path scenePath = writeSmallScene(d);

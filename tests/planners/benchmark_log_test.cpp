@@ -12,6 +12,7 @@
 
 #include "../adapters/adapters_test_util.h"
 #include "ompl_kino_ro/adapters/kino_benchmark.h"
+#include "ompl_kino_ro/planners/kino_fmt_star.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 
 namespace ob = ompl::base;
@@ -41,6 +42,13 @@ TEST(Benchmark, KinoRRTstarNextToNativePlannersAndTheLogLoads) {
   k_off->setName("kRRTstar_noRO");
   k_off->setRegionalOptimization(false);
   b.addPlanner(k_off);
+  for (const bool ro : {true, false}) {  // kFMT*-w/ and -w/o in the same experiment
+    auto f = std::make_shared<planners::KinoFMTstar>(si);
+    f->setName(ro ? "kFMTstar_RO" : "kFMTstar_noRO");
+    f->setRegionalOptimization(ro);
+    f->setSeed(1);
+    b.addPlanner(f);
+  }
   b.addPlanner(std::make_shared<oc::RRT>(si));
   b.addPlanner(std::make_shared<oc::SST>(si));
   b.addExperimentParameter("scene", "INTEGER", "0");
@@ -59,10 +67,10 @@ TEST(Benchmark, KinoRRTstarNextToNativePlannersAndTheLogLoads) {
     std::getline(in, first);
     EXPECT_EQ(first, "OMPL version 1.5.2");
   }
-  // The kRRT* runs found exact, validated solutions on this easy problem.
+  // The kRRT* and kFMT* runs found exact, validated solutions on this easy problem.
   const auto& exp = b.getRecordedExperimentData();
-  ASSERT_EQ(exp.planners.size(), 4u);
-  for (std::size_t i = 0; i < 2; ++i)
+  ASSERT_EQ(exp.planners.size(), 6u);
+  for (std::size_t i = 0; i < 4; ++i)
     for (const auto& runp : exp.planners[i].runs) {
       EXPECT_EQ(runp.at("solved BOOLEAN"), "1") << exp.planners[i].name;
       EXPECT_EQ(runp.at("validated BOOLEAN"), "1") << exp.planners[i].name;
@@ -76,6 +84,7 @@ TEST(Benchmark, KinoRRTstarNextToNativePlannersAndTheLogLoads) {
   EXPECT_EQ(run("sqlite3 '" + db + "' 'SELECT version FROM experiments;'"),
             "OMPL 1.5.2\n");  // the script keeps "OMPL <version>"
   EXPECT_EQ(run("sqlite3 '" + db + "' \"SELECT COUNT(*) FROM plannerConfigs WHERE name LIKE '%kRRTstar%';\""), "2\n");
+  EXPECT_EQ(run("sqlite3 '" + db + "' \"SELECT COUNT(*) FROM plannerConfigs WHERE name LIKE '%kFMTstar%';\""), "2\n");
   // Progress properties made it into the progress table.
   EXPECT_NE(run("sqlite3 '" + db + "' 'SELECT COUNT(*) FROM progress;'"), "0\n");
 }

@@ -23,7 +23,7 @@ using namespace ompl_kino_ro;
 namespace {
 
 // Count-based budget (deterministic mode): a solve is the same on a loaded machine as on a quiet one.
-constexpr unsigned long kMaxSamples = 4000;
+constexpr unsigned long kMaxSamples = 2000;
 constexpr double kWallCapS = 20.0;  // a safety cap only; the sample budget ends the search first
 
 struct SceneFile {

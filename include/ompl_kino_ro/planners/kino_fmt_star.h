@@ -13,8 +13,8 @@
 // with RO on, handed to the regional optimizer (within a per-batch call budget); a successful
 // optimized edge opens x too. Then z is closed. The batch succeeds when a goal state is taken from
 // the open set (its cost is then the least of any path in the batch's graph, up to the lazy
-// checks); it fails when the open set runs empty. A failed batch is followed by a new one with n
-// more samples (all samples kept, the dynamic programming run again), so the planner stays
+// checks); it fails when the open set runs empty. A failed batch is followed by a new one with as
+// many more samples as drawn so far (all kept, the dynamic programming run again), so the planner stays
 // probabilistically complete; it stops at the first solution, at max_samples or when the
 // termination condition fires.
 //

@@ -12,8 +12,8 @@ namespace ompl_kino_ro::planners {
 
 /// The batch of samples the dynamic programming runs over, and how it grows when it fails.
 struct SampleBatchOptions {
-  /// Samples of the first batch and of every added batch; 0 = samples_per_meter × the guide's
-  /// length, clamped to [min_auto_size, max_auto_size].
+  /// Samples of the first batch (each failed batch doubles the sample set); 0 = samples_per_meter ×
+  /// the guide's length, clamped to [min_auto_size, max_auto_size].
   int size = 0;
   double samples_per_meter = 3.0;  ///< the automatic size's density along the guide (the authors' code: 3)
   int min_auto_size = 200;         ///< the automatic size at least
@@ -24,9 +24,10 @@ struct SampleBatchOptions {
 struct BatchRegionalOptions {
   bool enabled = true;                               ///< kFMT*-w/ (true) or kFMT*-w/o (false)
   optimization::RegionalOptimizerOptions optimizer;  ///< pieces j, iterations, weights, local A*
-  /// Optimizer calls per batch at most: a count, so the budget is the same in deterministic mode
-  /// (the authors' code bounds it by a pool of 100 intermediate nodes).
-  int max_calls_per_batch = 100;
+  /// Optimizer calls per batch at most: a count, so the budget is the same in deterministic mode.
+  /// The authors' code bounds RO by a pool of 100 intermediate nodes; 100 calls (~1-3 ms each) took
+  /// most of a 1 s budget in the cave without connecting more states, 20 did better there.
+  int max_calls_per_batch = 20;
 };
 
 /// KinoRRTstar's sampler with half its lateral spread: a batch's states must connect among
