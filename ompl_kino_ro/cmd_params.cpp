@@ -1,6 +1,6 @@
-// `ompl_kino_ro params --planner krrtstar|kfmtstar|kastar|geometric [--markdown]`: a planner's parameters from its parameter
-// table (name, default, range, meaning). --markdown prints the table of docs/planner.md, which a
-// test compares with the file.
+// `ompl_kino_ro params --planner krrtstar|kfmtstar|kastar|geometric [--markdown]`: a planner's parameters from its
+// parameter table (name, default, range, meaning). --markdown prints the table of docs/planner.md, which a test
+// compares with the file.
 #include <cstdio>
 #include <iostream>
 
