@@ -80,7 +80,7 @@ TEST(Benchmark, KinoRRTstarNextToNativePlannersAndTheLogLoads) {
   const std::string cmd = "/usr/bin/python3 /usr/bin/ompl_benchmark_statistics '" + log + "' -d '" + db + "' 2>&1";
   const int rc = std::system((cmd + " > /dev/null").c_str());
   ASSERT_EQ(rc, 0) << run(cmd);
-  EXPECT_EQ(run("sqlite3 '" + db + "' 'SELECT COUNT(*) FROM runs;'"), "8\n");
+  EXPECT_EQ(run("sqlite3 '" + db + "' 'SELECT COUNT(*) FROM runs;'"), "12\n");
   EXPECT_EQ(run("sqlite3 '" + db + "' 'SELECT version FROM experiments;'"),
             "OMPL 1.5.2\n");  // the script keeps "OMPL <version>"
   EXPECT_EQ(run("sqlite3 '" + db + "' \"SELECT COUNT(*) FROM plannerConfigs WHERE name LIKE '%kRRTstar%';\""), "2\n");
