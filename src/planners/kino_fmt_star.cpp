@@ -58,7 +58,7 @@ void KinoFMTstar::setup() {
   ob::Planner::setup();
   // Exact means exact for the problem: the check uses the validity checker's limits; the planner's
   // own limits may only tighten them.
-  const ProblemWorld pw = problemWorld(*si_, {}, "KinoFMTstar");
+  const ProblemWorld pw = problemWorld(*si_, dynamics::DynamicLimits{0.0, 0.0, 0.0}, "KinoFMTstar");  // no overrides
   world_ = pw.world;
   problem_limits_ = pw.limits;
   limits_ = tightenedLimits(problem_limits_, {options_.v_max, options_.a_max, options_.j_max}, getName());

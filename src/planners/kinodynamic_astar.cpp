@@ -69,9 +69,10 @@ void KinodynamicAstar::setParameter(const std::string& name, const std::string& 
 
 void KinodynamicAstar::setup() {
   ob::Planner::setup();
-  const ProblemWorld pw = problemWorld(*si_, {options_.v_max, options_.a_max, options_.j_max}, kWho);
+  // The planner's limits may only tighten the problem's: exact solutions are checked against limits_.
+  const ProblemWorld pw = problemWorld(*si_, dynamics::DynamicLimits{0.0, 0.0, 0.0}, kWho);
   world_ = pw.world;
-  limits_ = pw.limits;
+  limits_ = tightenedLimits(pw.limits, {options_.v_max, options_.a_max, options_.j_max}, getName());
   edge_limits_ = edgeLimits(limits_);
   const ResolvedObjective r = resolveObjective(si_, pdef_, options_.rho);
   rho_ = r.rho;

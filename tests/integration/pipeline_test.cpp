@@ -266,7 +266,8 @@ TEST(Pipeline, PlanWithEveryOtherPlannerWritesAResult) {
   }
   // kFMT* solves the small scene, with and without RO, and under a sample budget deterministically.
   for (const std::string flags : {"", " --no-ro"}) {
-    const fs::path a = d / ("kfmt_a" + flags), b = d / ("kfmt_b" + flags);
+    const std::string suffix = flags.empty() ? "_ro" : "_noro";
+    const fs::path a = d / ("kfmt_a" + suffix), b = d / ("kfmt_b" + suffix);
     for (const fs::path& out : {a, b})
       ASSERT_EQ(run("plan --scene " + scenePath.string() + " --planner kfmtstar --iterations 1000" + flags + " --out " +
                     out.string())

@@ -47,8 +47,9 @@ struct Planned {
   double cost = 0.0;
 };
 
-Planned plan(const std::string& scene_path, unsigned long seed, bool ro, unsigned long max_samples = kMaxSamples) {
-  auto ss = adapters::makeSetup(scenes::loadSceneJson(scene_path));
+Planned plan(const std::string& scene_path, unsigned long seed, bool ro, unsigned long max_samples = kMaxSamples,
+             const adapters::SetupOptions& problem = {}) {
+  auto ss = adapters::makeSetup(scenes::loadSceneJson(scene_path), problem);
   auto p = std::make_shared<planners::KinoFMTstar>(ss->getSpaceInformation());
   p->setSeed(seed);
   p->setRegionalOptimization(ro);
@@ -133,6 +134,31 @@ TEST(KinoFMTstar, TooSmallABudgetIsReportedHonestly) {
     const auto& s = planned.trajectory.segments().front();
     EXPECT_LT((s.position(0.0) - planned.start.p).norm(), 1e-9);
   }
+}
+
+// Exact means exact for the problem: with problem limits below the planner's defaults (and a planner
+// v_max above them, which may only tighten), the oracle checks the problem's limits.
+TEST(KinoFMTstar, ExactSolutionsKeepTheProblemsLimits) {
+  const SceneFile file("forest", 4);
+  adapters::SetupOptions problem;
+  problem.limits.v_max = 5.0;
+  problem.limits.a_max = 4.0;
+  problem.limits.j_max = 12.0;
+  auto ss = adapters::makeSetup(scenes::loadSceneJson(file.path), problem);
+  auto p = std::make_shared<planners::KinoFMTstar>(ss->getSpaceInformation());
+  p->setSeed(4);
+  p->setDeterministic(true);
+  p->setMaxSamples(kMaxSamples);
+  p->setParameter("v_max", "7");  // above the problem's 5 m/s: clamped to it
+  ss->setPlanner(p);
+  ASSERT_EQ(ss->solve(kWallCapS), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_EQ(p->planningLimits().v_max, 5.0);
+  EXPECT_EQ(p->problemLimits().j_max, 12.0);
+  const oracle::Report r = oracle::check(file.path, oracle::fromLibrary(ss->trajectoryPath()->trajectory()),
+                                         oracle::fromLibrary(problem.limits), oracle::fromLibrary(ss->startState()),
+                                         oracle::fromLibrary(ss->goalState()));
+  EXPECT_TRUE(r.within_limits) << "max |v| = " << r.max_speed << " m/s (" << r.message << ")";
+  EXPECT_TRUE(r.valid) << r.message;
 }
 
 // A seed and a sample budget give the same trajectory twice.
