@@ -16,6 +16,8 @@
 #include "planners/guide_path.h"
 #include "planners/guide_sampler.h"
 #include "planners/kino_tree.h"
+#include "planners/near_sets.h"
+#include "planners/planner_support.h"
 #include "planners/position_index.h"
 #include "planners/regional_attempts.h"
 #include "planners/ro_budget.h"
@@ -26,12 +28,6 @@ namespace ompl_kino_ro::planners {
 namespace ob = ::ompl::base;
 
 namespace {
-// Goal states drawn from a sampleable goal region at initialization (a GoalState gives one).
-constexpr unsigned kMaxGoalSamples = 8;
-// OMPL's nextGoal(ptc) waits for a valid goal sample (10 ms sleeps) until ptc fires; an invalid
-// GoalState never gives one. With a count-based budget (max_iterations, a condition that may
-// never fire) the wait ends after this many polls of the condition (~0.3 s).
-constexpr unsigned long kMaxGoalPolls = 64;
 // The authors' ball centres: the state extrapolated by this share of R backwards (candidate
 // parents) or forwards (rewire targets), docs/reference.md §2.
 constexpr double kBallBackwardShare = 0.25, kBallForwardShare = 0.75;
@@ -107,15 +103,8 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
     status = ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     return false;
   }
-  unsigned long goal_polls = 0;
   const bool count_based = options_.budget.deterministic || options_.budget.max_iterations > 0;
-  const ob::PlannerTerminationCondition goal_wait(
-      [&] { return ptc() || (count_based && ++goal_polls > kMaxGoalPolls); });
-  while (goals_.size() < kMaxGoalSamples && pis_.haveMoreGoalStates()) {
-    const ob::State* g = goals_.empty() ? pis_.nextGoal(goal_wait) : pis_.nextGoal();
-    if (!g) break;
-    goals_.push_back({adapters::toKinoState(g), nullptr});
-  }
+  for (const dynamics::KinoState& g : goalStates(pis_, ptc, count_based)) goals_.push_back({g, nullptr});
   if (goals_.empty()) {
     OMPL_ERROR("%s: no valid goal state", getName().c_str());
     status = ob::PlannerStatus::INVALID_GOAL;
@@ -175,9 +164,7 @@ std::size_t KinoRRTstar::nearCandidates() const {
 }
 
 double KinoRRTstar::lowerBound(const dynamics::KinoState& a, const dynamics::KinoState& b) const {
-  // A feasible edge lasts at least T_lb: |Δp| <= v_max T and |Δv| <= a_max T; and J >= ρT.
-  const double t = std::max((b.p - a.p).norm() / edge_limits_.v_max, (b.v - a.v).norm() / edge_limits_.a_max);
-  return rho_ * t;
+  return edgeCostLowerBound(a, b, edge_limits_, rho_);
 }
 
 double KinoRRTstar::costToGoBound(const dynamics::KinoState& x) {
