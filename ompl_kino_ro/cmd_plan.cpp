@@ -26,8 +26,8 @@
 #include "ompl_kino_ro/scenes/scene_io.h"
 #include "plan_controls.h"
 #include "plan_progress.h"
-#include "plot_output.h"
 #include "planner_factory.h"
+#include "plot_output.h"
 #include "result_json.h"
 
 namespace ompl_kino_ro::cli {

@@ -241,10 +241,12 @@ bool KinoFMTstar::runBatch(const ob::PlannerTerminationCondition& ptc) {
       core::PolySegment colliding;
       const ConnectOutcome o = connector_->connect(parent->x, vx.x, e, ro ? &colliding : nullptr);
       bool connected = o == ConnectOutcome::kFeasible;
-      if (!connected && o == ConnectOutcome::kCollision && ro && connector_->mayOptimize(colliding)) {
+      // The paper's NeedOptimize gates (as kRRT*'s ChooseParent): one re-emerging interval, 2-5 m, <= 0.5 s.
+      const optimization::NeedOptimizeOptions gates;
+      if (!connected && o == ConnectOutcome::kCollision && ro && connector_->eligible(colliding, gates, intervals_)) {
         const unsigned long calls = connector_->counters().ro_calls - b.ro_calls_at_start;
         if (calls < static_cast<unsigned long>(options_.regional.max_calls_per_batch))
-          connected = connector_->regionalConnect(colliding, e);
+          connected = connector_->regionalConnect(colliding, intervals_, e);
         else
           ++stats_.ro_skipped_budget;
         ro_calls_ = connector_->counters().ro_calls;

@@ -43,6 +43,7 @@
 #include <string>
 #include <vector>
 
+#include "ompl_kino_ro/collision/trajectory_checker.h"
 #include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
 #include "ompl_kino_ro/dynamics/trajectory_cost.h"
@@ -151,6 +152,7 @@ class KinoFMTstar : public ::ompl::base::Planner {
   double rho_ = dynamics::kDefaultRho;
   std::shared_ptr<adapters::TimeJerkObjective> objective_;
   std::unique_ptr<EdgeConnector> connector_;
+  std::vector<collision::CollisionInterval> intervals_;  // scratch of the RO eligibility test
 
   // The problem and the samples of the current solve.
   std::mt19937_64 rng_;
