@@ -38,9 +38,9 @@
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/scenes/scene_generators.h"
+#include "planner_factory.h"
 #include "progress.h"
 #include "script_locator.h"
-#include "planner_factory.h"
 
 namespace ompl_kino_ro::cli {
 namespace {

@@ -192,7 +192,10 @@
   // enlarged in big scenes so that it stays visible; the translucent sphere is the true R.
   var R = data.robot_radius || 0.3;
   var drone = new THREE.Group(), body = new THREE.Group();
-  var dark = lambert(0x333a40), nose = lambert(DRONE_FRONT_COLOR), grey = lambert(0x9aa0a6);
+  // The body is drawn over everything (no depth test, last): it marks where the vehicle is and must
+  // not disappear behind a tree or the trajectory line.
+  var overlay = { depthTest: false, depthWrite: false };
+  var dark = lambert(0x333a40, overlay), nose = lambert(DRONE_FRONT_COLOR, overlay), grey = lambert(0x9aa0a6, overlay);
   body.add(single(new THREE.BoxBufferGeometry(0.5 * R, 0.5 * R, 0.2 * R), dark));
   for (var arm = 0; arm < 4; ++arm) {
     var ang = Math.PI / 4 + arm * Math.PI / 2, front = arm === 0 || arm === 3;
@@ -205,6 +208,7 @@
     body.add(rotor);
   }
   body.scale.setScalar(Math.max(1, DRONE_FRACTION * diagonal / (2 * R)));
+  body.traverse(function (o) { if (o.isMesh) o.renderOrder = 10; });
   drone.add(body);
   drone.add(single(new THREE.SphereBufferGeometry(R, 20, 14), lambert(0x4080ff, { transparent: true, opacity: 0.18, depthWrite: false })));
   scene.add(drone);

@@ -33,10 +33,13 @@ struct BatchRegionalOptions {
 /// KinoRRTstar's sampler with half its lateral spread: a batch's states must connect among
 /// themselves through narrow gaps without a growing tree's frontier or RO on every sample, and
 /// 0.5 m found first solutions in cave and corridor where 1 m did not within the same samples
-/// (docs/planner.md § kFMT*).
+/// (docs/planner.md § kFMT*). No fast speed prior: kRRT*'s switches to it once a solution exists,
+/// a batch is drawn before any; with a quarter of fast (7 m/s) states a 2000-sample forest batch
+/// connected 120 states and no goal (test KinoFMTstarOracle, forest seed 2).
 inline GuideSamplerOptions batchSamplerOptions() {
   GuideSamplerOptions o;
   o.lateral_sigma = 0.5;
+  o.fast_speed_fraction = 0.0;
   return o;
 }
 
