@@ -163,9 +163,11 @@ int runPlan(const Args& a) {
   planner->setSeed(static_cast<unsigned long>(seed) + 1);  // 0 would mean "from OMPL's RNG"
   applyAssignments(assignments, "set",
                    [&](const std::string& n, const std::string& v) { planner->setParameter(n, v); });
-  result["parameters"] = parametersToJson(planners::kinoRRTstarParameters(), planner->options());
   configurePlanner(*planner, budget, params);
+  result["parameters"] = parametersToJson(planners::kinoRRTstarParameters(), planner->options());
   result["deterministic"] = planner->getDeterministic();
+  result["regional_optimization"] = planner->getRegionalOptimization();  // --set / --param may change them
+  result["refine"] = planner->getRefine();
   ss->setPlanner(planner);
   const ob::PlannerStatus status = ss->solve(terminationCondition(budget));
   const auto& st = planner->statistics();
@@ -177,13 +179,21 @@ int runPlan(const Args& a) {
                   {"finish_time_s", st.finish_time_s},
                   {"independent_checks", st.checks},
                   {"validation_time_s", st.validation_time_s},
+                  {"ro_eligible", st.ro_eligible},
                   {"ro_calls", st.ro_calls},
                   {"ro_successes", st.ro_successes},
+                  {"ro_goal_calls", st.ro_goal_calls},
+                  {"ro_goal_successes", st.ro_goal_successes},
+                  {"ro_nodes", st.ro_nodes},
+                  {"ro_edges", st.ro_edges},
+                  {"ro_path_edges", st.ro_path_edges},
+                  {"ro_skipped_budget", st.ro_skipped_budget},
+                  {"ro_time_s", st.ro_time_s},
                   {"iterations", st.iterations},
                   {"steer_calls_per_sample", st.steerCallsPerSample()},
                   {"guide_time_s", st.guide_time_s},
                   {"validated", st.validated}};
-  if (refine) {
+  if (planner->getRefine()) {
     metrics["refine_time_s"] = st.refine_time_s;
     metrics["refined"] = st.refined;
     metrics["refine_status"] = st.refine_status;

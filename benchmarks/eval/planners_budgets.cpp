@@ -6,7 +6,7 @@
 // check), and the process CPU time spent after the condition first answered true (the overrun
 // without the machine's load: on a loaded machine the wall overrun also holds the time the
 // process waited for a core). The promise (docs/planner.md § Budgets and determinism): overrun <= 10 ms. Also the
-// deterministic mode's sample cost in RO QP solves (ro_qp_solves_per_sample; measure it without
+// time of a sample in RO QP solves (a measurement for the RO budget's price; measure it without
 // --refine). A program, not a unit test: timing depends on the machine and its load.
 //
 //   eval_planners_budgets [--runs 200] [--time 0.2] [--scenes forest,cave,corridor,walls]
@@ -157,7 +157,7 @@ int main(int argc, char** argv) try {
   std::printf("  finish time after the search loop (ms): median %.2f, worst %.2f\n", 1e3 * quantile(finish, 0.5),
               1e3 * *std::max_element(finish.begin(), finish.end()));
   if (ro_samples > 0)
-    std::printf("  a sample costs %.2f RO QP solves of time (mean over %d runs with RO; ro_qp_solves_per_sample)\n",
+    std::printf("  a sample costs %.2f RO QP solves of time (mean over %d runs with RO)\n",
                 qp_per_sample_sum / ro_samples, ro_samples);
   std::printf("  promise: worst overrun <= %.0f ms: %s\n", 1e3 * kPromisedOverrunS,
               worst <= kPromisedOverrunS ? "met" : "NOT met");

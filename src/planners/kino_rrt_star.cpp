@@ -22,6 +22,7 @@
 #include "planners/kino_tree.h"
 #include "planners/planner_support.h"
 #include "planners/position_index.h"
+#include "planners/solution_sampler.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -44,6 +45,8 @@ KinoRRTstar::KinoRRTstar(const oc::SpaceInformationPtr& si)
   addPlannerProgressProperty("tree size INTEGER", [this] { return std::to_string(tree_size_.load()); });
   addPlannerProgressProperty("ro calls INTEGER", [this] { return std::to_string(ro_calls_.load()); });
   addPlannerProgressProperty("ro successes INTEGER", [this] { return std::to_string(ro_successes_.load()); });
+  addPlannerProgressProperty("ro nodes INTEGER", [this] { return std::to_string(ro_nodes_.load()); });
+  addPlannerProgressProperty("ro path edges INTEGER", [this] { return std::to_string(ro_path_edges_.load()); });
   clear();
 }
 
@@ -106,9 +109,11 @@ void KinoRRTstar::setup() {
                   limits_.j_max * (1 - kLimitMargin)};
   validator_ = std::make_unique<evaluation::TrajectoryValidator>(world_, problem_limits_);
   resolveProblemSettings();
-  optimization::RegionalOptimizerOptions regional = options_.regional.optimizer;
-  if (options_.budget.deterministic) regional.astar.max_time_s = 0.0;  // its expansion cap alone
-  const EdgeOptions eo{edge_limits_, rho_, options_.time_enlargement, regional};
+  optimization::RegionalOptimizerOptions ro = options_.regional.optimizer;
+  ro.method = optimization::regionalMethodFromString(options_.regional.method);
+  // On the work clock nothing in RO may depend on wall time: its local A* keeps its expansion cap only.
+  if (roBudgetOnWorkClock()) ro.astar.max_time_s = 0.0;
+  const EdgeOptions eo{edge_limits_, rho_, options_.time_enlargement, ro};
   connector_ = std::make_unique<EdgeConnector>(world_, eo, options_.regional.enabled);
   if (options_.regional.enabled && !connector_->regionalAvailable())
     OMPL_WARN("%s: regional optimization requested but the optimization layer has no RegionalOptimizer",
@@ -161,6 +166,8 @@ void KinoRRTstar::clear() {
   tree_size_ = 0;
   ro_calls_ = 0;
   ro_successes_ = 0;
+  ro_nodes_ = 0;
+  ro_path_edges_ = 0;
 }
 
 void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
@@ -194,6 +201,14 @@ void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
   data.properties["steer calls per sample REAL"] = ::ompl::toString(stats_.steerCallsPerSample());
   data.properties["ro time REAL"] = ::ompl::toString(stats_.ro_time_s);
   data.properties["ro skipped by budget INTEGER"] = std::to_string(stats_.ro_skipped_budget);
+  data.properties["ro eligible INTEGER"] = std::to_string(stats_.ro_eligible);
+  data.properties["ro calls INTEGER"] = std::to_string(stats_.ro_calls);
+  data.properties["ro successes INTEGER"] = std::to_string(stats_.ro_successes);
+  data.properties["ro goal calls INTEGER"] = std::to_string(stats_.ro_goal_calls);
+  data.properties["ro goal successes INTEGER"] = std::to_string(stats_.ro_goal_successes);
+  data.properties["ro nodes INTEGER"] = std::to_string(stats_.ro_nodes);
+  data.properties["ro edges INTEGER"] = std::to_string(stats_.ro_edges);
+  data.properties["ro path edges INTEGER"] = std::to_string(stats_.ro_path_edges);
   data.properties["improvements INTEGER"] = std::to_string(stats_.improvements);
 }
 
@@ -218,6 +233,18 @@ bool KinoRRTstar::treeIsConsistent() const {
     if (std::find(c.begin(), c.end(), &n) == c.end()) return false;
   }
   return true;
+}
+
+unsigned long KinoRRTstar::regionalEdgesOnPath(const TreeNode* goal) const {
+  unsigned long n = 0;
+  for (const TreeNode* v = goal; v->parent; v = v->parent) n += v->edge.regional ? 1 : 0;
+  return n;
+}
+
+unsigned long KinoRRTstar::regionalEdgesInTree() const {
+  unsigned long n = 0;
+  for (const TreeNode& node : tree_->nodes()) n += node.parent && node.edge.regional ? 1 : 0;
+  return n;
 }
 
 }  // namespace ompl_kino_ro::planners

@@ -13,11 +13,23 @@ Table::Parameter row(Args&&... args) {
   return Table::row<T>(std::forward<Args>(args)...);
 }
 
+std::string wordList(const std::vector<std::string>& words) {
+  std::string s;
+  for (const std::string& w : words) s += (s.empty() ? "" : ",") + w;
+  return s;
+}
+
 Table makeTable() {
   constexpr bool kSetup = true;  // the change takes effect at the next setup()
   return Table(
       "KinoRRTstar",
       {
+          row<std::string>(
+              "preset", [](Options& o) -> std::string& { return o.preset; }, wordList(presetNames()),
+              "sets every option it covers at once (applied when set; later settings override it): "
+              "`default`, or `paper` = the authors' benchmark front end (sampler widths, speed prior, fixed "
+              "29.9 m neighbour balls, their NeedOptimize gates; docs/planner.md § Presets)",
+              kSetup, applyPreset),
           row<double>(
               "rho", [](Options& o) -> double& { return o.rho; }, "0.:1.:1000.",
               "ρ of J = ∫(ρ + ½\\|j\\|²)dt (cost units per second); 0 = the problem's TimeJerkObjective's ρ, "
@@ -41,35 +53,81 @@ Table makeTable() {
               "regional optimization of colliding edges in ChooseParent and TryConnectGoal (1: kRRT*-w/, "
               "0: kRRT*-w/o)",
               kSetup),
+          row<std::string>(
+              "ro_method", [](Options& o) -> std::string& { return o.regional.method; }, "paper",
+              "how a colliding edge is repaired: `paper` (equal-time pieces and attracting points, paper "
+              "Alg. 3)",
+              kSetup),
           row<int>(
               "ro_pieces", [](Options& o) -> int& { return o.regional.optimizer.pieces; }, "2:1:4",
               "pieces j a colliding edge is split into by the regional optimizer", kSetup),
           row<int>(
-              "ro_max_attempts", [](Options& o) -> int& { return o.regional.max_attempts; }, "1:1:10",
-              "regional optimizer calls per sample in ChooseParent (candidates in ascending cost)"),
+              "ro_max_iterations", [](Options& o) -> int& { return o.regional.optimizer.loop.max_iterations; },
+              "1:1:100", "QP solves per regional optimization at most (time enlargements included)", kSetup),
+          row<int>(
+              "ro_max_attempts", [](Options& o) -> int& { return o.regional.max_attempts; }, "0:1:100",
+              "regional optimizer calls per sample in ChooseParent: the colliding candidates that pass the "
+              "gates, in ascending cost, until the first success; 0 = no limit"),
+          row<double>(
+              "ro_min_distance", [](Options& o) -> double& { return o.regional.gates.min_distance_m; }, "0.:0.5:100.",
+              "ChooseParent RO gate: \\|Δp\\| of the colliding edge above this (m)"),
+          row<double>(
+              "ro_max_distance", [](Options& o) -> double& { return o.regional.gates.max_distance_m; }, "0.:0.5:1000.",
+              "ChooseParent RO gate: \\|Δp\\| of the colliding edge below this (m)"),
+          row<double>(
+              "ro_max_collision_time", [](Options& o) -> double& { return o.regional.gates.max_collision_duration_s; },
+              "0.:0.1:100.", "ChooseParent RO gate: colliding time of the edge at most this (s)"),
+          row<double>(
+              "ro_min_progress", [](Options& o) -> double& { return o.regional.gates.min_progress_m; }, "0.:0.5:100.",
+              "ChooseParent RO gate: the sample at least this much farther from the start than the parent (m); "
+              "0 = off"),
+          row<bool>(
+              "ro_goal_gates", [](Options& o) -> bool& { return o.regional.goal_uses_gates; }, "0,1",
+              "1: the goal edge passes the ChooseParent gates too; 0: only the collision shape (one interval "
+              "that re-emerges), as in the authors' code"),
           row<bool>(
               "ro_junction_nodes", [](Options& o) -> bool& { return o.regional.junction_nodes; }, "0,1",
               "a successful j-piece edge enters the tree as j nodes, one per junction state (paper §III-D), "
               "each a near-set candidate; 0: one j-piece edge to the sample"),
           row<double>(
               "ro_time_fraction", [](Options& o) -> double& { return o.regional.time_fraction; }, "0.:0.05:1.",
-              "RO time budget: an optimization is tried only while the time spent in RO is at most this "
-              "share of the elapsed solve time (1 = no budget), scaled down by min(1, (successes + 1) / "
-              "(0.1 calls + 1)); in deterministic mode the same share of a work count (see ro_qp_solves_per_sample)"),
+              "RO budget: an optimization is tried only while RO's share of the solve, on `ro_budget_clock`, "
+              "is at most this (1 = no budget)"),
+          row<bool>(
+              "ro_budget_adapts", [](Options& o) -> bool& { return o.regional.budget_adapts; }, "0,1",
+              "1: the RO budget is scaled by min(1, (successes + 1) / (0.1 calls + 1)), so it shrinks "
+              "while RO keeps failing"),
+          row<std::string>(
+              "ro_budget_clock", [](Options& o) -> std::string& { return o.regional.budget_clock; }, "work,wall",
+              "what the RO budget is measured in: `work` (samples drawn, one RO call = `ro_call_cost` samples, "
+              "and no wall-clock limit in RO's local A*: a seeded run with an iteration budget is "
+              "deterministic) or `wall` (wall-clock time in RO against the elapsed solve time)",
+              kSetup),
           row<double>(
-              "ro_qp_solves_per_sample", [](Options& o) -> double& { return o.regional.qp_solves_per_sample; },
-              "0.1:0.1:1000.",
-              "deterministic mode's RO budget: RO work is counted in the optimizer's QP solves and a sample counts as "
-              "this many (its measured cost ratio), so RO may make ro_time_fraction of the total work"),
+              "ro_call_cost", [](Options& o) -> double& { return o.regional.call_cost_samples; }, "0.:1.:1000.",
+              "the `work` clock's price of one RO call, in samples"),
           row<double>(
               "near_cost_bound", [](Options& o) -> double& { return o.near_cost_bound_s; }, "0.5:0.25:5.",
               "near-set cost bound R in seconds of J/ρ: candidates are nodes with J* <= ρR"),
           row<int>(
               "max_near_candidates", [](Options& o) -> int& { return o.max_near_candidates; }, "5:5:200",
               "near-set candidates that get a steer call per query at most (smallest lower bound first)"),
+          row<double>(
+              "near_ball_radius", [](Options& o) -> double& { return o.near_ball_radius_m; }, "0.:1.:100.",
+              "> 0: near sets are fixed Euclidean balls of this radius (m) around the state extrapolated by "
+              "0.25 R backwards (parents) or 0.75 R forwards (rewiring), with no cost filter and no candidate "
+              "cap (the authors' rule); 0: the cost-bounded set"),
+          row<double>(
+              "near_log_factor", [](Options& o) -> double& { return o.near_log_factor; }, "0.:0.5:50.",
+              "near sets grow with the tree as RRT* requires: K(n) = max(max_near_candidates, "
+              "⌈near_log_factor·ln n⌉) candidates for n nodes (0 = a fixed K)"),
           row<bool>(
               "rewire", [](Options& o) -> bool& { return o.rewire; }, "0,1",
               "rewire after each insertion (RRT*); 0 gives a kinodynamic RRT with best-parent choice"),
+          row<bool>(
+              "rewire_goal", [](Options& o) -> bool& { return o.rewire_goal; }, "0,1",
+              "a node that a rewire made cheaper tries the goal edge again (the goal is in no near set, so "
+              "otherwise only new nodes reach it)"),
           row<bool>(
               "time_enlargement", [](Options& o) -> bool& { return o.time_enlargement; }, "0,1",
               "re-solve an edge at longer durations when the optimal one violates a limit (paper §III-A)", kSetup),
@@ -127,7 +185,7 @@ Table makeTable() {
               "guide sampled) until the progress advances; 0 = never"),
           row<bool>(
               "deterministic", [](Options& o) -> bool& { return o.budget.deterministic; }, "0,1",
-              "count-based budgets only (RO budget in QP solves, local A* and guide by expansion caps, refiner by "
+              "count-based budgets only (RO budget on the work clock, local A* and guide by expansion caps, refiner by "
               "its QP solve cap): with a seed and max_iterations the trajectory is bit-identical across runs and "
               "processes; 0 = the wall-clock budgets",
               kSetup),
@@ -138,6 +196,39 @@ Table makeTable() {
               "refine_time_budget", [](Options& o) -> double& { return o.budget.refine_time_s; }, "0.:0.001:10.",
               "wall time (s) the refiner may use after the termination condition; it stops between QP solves and "
               "the checked front-end is returned (not in deterministic mode: there only its QP solve cap)"),
+          row<double>(
+              "sample_fast_speed_fraction", [](Options& o) -> double& { return o.sampler.fast_speed_fraction; },
+              "0.:0.05:1.",
+              "guided samples: the fast speed prior's mean μ_fast = this·v_max (used where larger than "
+              "sample_speed_mean; 0 = no fast prior)"),
+          row<double>(
+              "sample_fast_share", [](Options& o) -> double& { return o.sampler.fast_share; }, "0.:0.05:1.",
+              "share of guided samples drawn with μ_fast before the first solution (slow ones pass clutter, "
+              "fast ones make short trajectories); once a solution exists all guided samples use μ_fast"),
+          row<double>(
+              "informed_fraction", [](Options& o) -> double& { return o.solution_sampler.fraction; }, "0.:0.05:1.",
+              "once a solution exists, this share of samples are full states (p, v, a) near the best trajectory "
+              "(the rest: guide and uniform samples, which keep the search complete)"),
+          row<double>(
+              "informed_position_sigma", [](Options& o) -> double& { return o.solution_sampler.position_sigma_m; },
+              "0.:0.1:10.", "informed samples: position noise per axis, standard deviation before the scale (m)"),
+          row<double>(
+              "informed_velocity_sigma", [](Options& o) -> double& { return o.solution_sampler.velocity_sigma; },
+              "0.:0.1:10.", "informed samples: velocity noise per axis, standard deviation before the scale (m/s)"),
+          row<double>(
+              "informed_acceleration_sigma",
+              [](Options& o) -> double& { return o.solution_sampler.acceleration_sigma; }, "0.:0.1:10.",
+              "informed samples: acceleration noise per axis, standard deviation before the scale (m/s²)"),
+          row<double>(
+              "informed_min_scale", [](Options& o) -> double& { return o.solution_sampler.min_scale; }, "0.01:0.05:10.",
+              "informed samples: the noise scale k is log-uniform in [informed_min_scale, informed_max_scale]"),
+          row<double>(
+              "informed_max_scale", [](Options& o) -> double& { return o.solution_sampler.max_scale; }, "0.01:0.05:10.",
+              "informed samples: upper end of the noise scale k"),
+          row<double>(
+              "informed_max_speedup", [](Options& o) -> double& { return o.solution_sampler.max_speedup; }, "1.:0.1:4.",
+              "informed samples: the best trajectory's state at t is sped up by λ, log-uniform in [1, this] "
+              "(v·λ, a·λ², then clamped to the limits), before the noise"),
           row<int>(
               "max_tree_size", [](Options& o) -> int& { return o.max_tree_size; }, "1000:1000:1000000",
               "stop growing the tree at this many nodes (memory bound)"),
