@@ -59,22 +59,34 @@ void validateSafetyMargin(double m) {
   }
 }
 
-KinoSetup::KinoSetup(std::shared_ptr<const collision::World> world, const SetupOptions& options)
-    : oc::SimpleSetup(makeControlSpace(makeSpace(world, options), options)),
-      world_(std::move(world)),
-      options_(options) {
-  if (!(options.rho > 0 && std::isfinite(options.rho))) throw std::invalid_argument("KinoSetup: rho must be > 0");
-  if (!(options.propagation_step_s > 0 && std::isfinite(options.propagation_step_s)))
-    throw std::invalid_argument("KinoSetup: the propagation step must be > 0");
-  if (options.min_control_steps < 1 || options.max_control_steps < options.min_control_steps)
-    throw std::invalid_argument("KinoSetup: need 1 <= min_control_steps <= max_control_steps");
-  if (!(options.goal_threshold > 0 && std::isfinite(options.goal_threshold)))
-    throw std::invalid_argument("KinoSetup: the goal threshold must be > 0");
+void SetupOptions::validate() const {
+  const auto positive = [](double x) { return std::isfinite(x) && x > 0; };
+  if (!limits.isValid())
+    throw std::invalid_argument("invalid dynamic limits (v_max, a_max, j_max must be finite and > 0)");
+  if (!positive(rho)) throw std::invalid_argument("rho must be finite and > 0");
+  if (!positive(propagation_step_s)) throw std::invalid_argument("the propagation step must be finite and > 0");
+  if (min_control_steps < 1 || max_control_steps < min_control_steps)
+    throw std::invalid_argument("need 1 <= min_control_steps <= max_control_steps");
+  if (!positive(goal_threshold)) throw std::invalid_argument("the goal threshold must be finite and > 0");
+  validateSafetyMargin(safety_margin_m);
+}
+
+namespace {
+// The options, checked before any member is built from them.
+const SetupOptions& checked(const SetupOptions& o) {
   try {
-    validateSafetyMargin(options.safety_margin_m);
+    o.validate();
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("KinoSetup: ") + e.what());
   }
+  return o;
+}
+}  // namespace
+
+KinoSetup::KinoSetup(std::shared_ptr<const collision::World> world, const SetupOptions& options)
+    : oc::SimpleSetup(makeControlSpace(makeSpace(world, checked(options)), options)),
+      world_(std::move(world)),
+      options_(options) {
   const oc::SpaceInformationPtr& si = getSpaceInformation();
   si->setPropagationStepSize(options.propagation_step_s);
   si->setMinMaxControlDuration(options.min_control_steps, options.max_control_steps);

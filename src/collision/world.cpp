@@ -33,15 +33,20 @@ void validate(const Bounds& b, const WorldOptions& o) {
       bad("bounds must be finite (|x| <= 1e6 m)");
     if (!(b.max[k] > b.min[k])) bad("bounds must satisfy min < max on every axis");
   }
-  if (!std::isfinite(o.robot_radius) || o.robot_radius < 0.0 || o.robot_radius > 1e3)
-    bad("robot radius must be finite and in [0, 1000] m");
-  if (!std::isfinite(o.resolution) || !(o.resolution >= 1e-3) || o.resolution > 1e3)
-    bad("resolution must be finite and in [0.001, 1000] m");
-  if (o.max_grid_cells < 1) bad("max_grid_cells must be >= 1");
-  if (!std::isfinite(o.candidate_range) || o.candidate_range < 0.0) bad("candidate_range must be finite and >= 0");
+  o.validate();
 }
 
 }  // namespace
+
+void WorldOptions::validate() const {
+  auto bad = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (!std::isfinite(robot_radius) || robot_radius < 0.0 || robot_radius > 1e3)
+    bad("robot radius must be finite and in [0, 1000] m");
+  if (!std::isfinite(resolution) || !(resolution >= 1e-3) || resolution > 1e3)
+    bad("resolution must be finite and in [0.001, 1000] m");
+  if (max_grid_cells < 1) bad("max_grid_cells must be >= 1");
+  if (!std::isfinite(candidate_range) || candidate_range < 0.0) bad("candidate_range must be finite and >= 0");
+}
 
 struct World::Impl {
   Bounds bounds;

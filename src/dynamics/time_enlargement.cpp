@@ -1,10 +1,21 @@
 #include "ompl_kino_ro/dynamics/time_enlargement.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "ompl_kino_ro/dynamics/trajectory_cost.h"
 
 namespace ompl_kino_ro::dynamics {
+
+void TimeEnlargementOptions::validate() const {
+  if (!(std::isfinite(factor) && factor > 1.0))
+    throw std::invalid_argument("TimeEnlargementOptions: factor must be finite and > 1 (got " + std::to_string(factor) +
+                                ")");
+  if (max_steps < 0 || max_steps > kMaxSteps)
+    throw std::invalid_argument("TimeEnlargementOptions: max_steps must be in [0, " + std::to_string(kMaxSteps) +
+                                "] (got " + std::to_string(max_steps) + ")");
+}
 
 bool enlargeUntilFeasible(const KinoState& from, const KinoState& to, const SteerOptions& steer_options,
                           const DynamicLimits& limits, const TimeEnlargementOptions& options, SteerResult& result) {

@@ -1,8 +1,22 @@
 #include "ompl_kino_ro/optimization/need_optimize.h"
 
+#include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace ompl_kino_ro::optimization {
+
+void NeedOptimizeOptions::validate() const {
+  const auto bad = [](const char* what) { throw std::invalid_argument(std::string("NeedOptimizeOptions: ") + what); };
+  if (!(std::isfinite(min_distance_m) && min_distance_m >= 0)) bad("min_distance_m must be finite and >= 0");
+  if (!(max_distance_m > min_distance_m)) bad("max_distance_m must be > min_distance_m (+inf allowed)");
+  if (!(max_collision_duration_s >= 0)) bad("max_collision_duration_s must be >= 0 (+inf allowed)");
+  if (!std::isfinite(min_progress_m)) bad("min_progress_m must be finite (<= 0 turns the test off)");
+  if (!progress_origin.allFinite()) bad("progress_origin must be finite");
+  if (!(std::isfinite(sample_dt_s) && sample_dt_s > 0)) bad("sample_dt_s must be finite and > 0");
+  if (!(max_end_acceleration > 0)) bad("max_end_acceleration must be > 0 (+inf turns the test off)");
+}
 
 NeedOptimizeOptions collisionShapeGates() {
   NeedOptimizeOptions o;

@@ -245,6 +245,7 @@ const ParameterTable<KinoRRTstarOptions>& kinoRRTstarParameters() {
 void KinoRRTstarOptions::validate() const {
   kinoRRTstarParameters().validate(*this);
   refine_clearance.validate();
+  regional.gates.validate();
 }
 
 }  // namespace ompl_kino_ro::planners

@@ -161,6 +161,32 @@ TEST(KinoSetup, ProblemErrorsNameTheCause) {
   EXPECT_THROW(adapters::KinoSetup(nullptr), std::invalid_argument);
 }
 
+// SetupOptions::validate() is what the KinoSetup constructor checks: each bad field throws alone,
+// and the constructor's message names it.
+TEST(KinoSetup, OptionsValidateEachField) {
+  EXPECT_NO_THROW(adapters::SetupOptions{}.validate());
+  using O = adapters::SetupOptions;
+  const auto with = [](auto edit) {
+    O o;
+    edit(o);
+    return o;
+  };
+  const auto world =
+      std::make_shared<collision::World>(collision::Bounds{{0, 0, 0}, {5, 5, 5}}, std::vector<collision::Obstacle>{});
+  for (const O& o : {with([](O& s) { s.limits.a_max = 0; }), with([](O& s) { s.limits.j_max = std::nan(""); }),
+                     with([](O& s) { s.rho = INFINITY; }), with([](O& s) { s.propagation_step_s = 0; }),
+                     with([](O& s) { s.min_control_steps = 0; }), with([](O& s) { s.max_control_steps = 0; }),
+                     with([](O& s) { s.goal_threshold = -1; }), with([](O& s) { s.safety_margin_m = 11; })}) {
+    EXPECT_THROW(o.validate(), std::invalid_argument);
+    try {
+      adapters::KinoSetup setup(world, o);
+      ADD_FAILURE() << "KinoSetup accepted bad options";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("KinoSetup: ", 0), 0u) << e.what();
+    }
+  }
+}
+
 // SetupOptions::safety_margin_m: the scene overloads plan in a world whose robot radius is
 // inflated by the margin, so a clearance there + the margin is the true-radius clearance.
 TEST(KinoSetup, SafetyMarginInflatesTheRobotRadius) {

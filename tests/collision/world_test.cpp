@@ -108,6 +108,25 @@ TEST(World, RejectsBadInput) {
   EXPECT_THROW(World(Bounds{{0, 0, 0}, {1e4, 1e4, 1e2}}, {}, o), std::invalid_argument);  // 1e16 cells
   o.resolution = -0.1;
   EXPECT_THROW(World(ok, {}, o), std::invalid_argument);
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+}
+
+// WorldOptions::validate() is the check the constructor applies: each bad field throws alone.
+TEST(World, OptionsValidateEachField) {
+  EXPECT_NO_THROW(WorldOptions{}.validate());
+  const auto bad = [](auto edit) {
+    WorldOptions o;
+    edit(o);
+    return o;
+  };
+  for (const WorldOptions& o :
+       {bad([](WorldOptions& w) { w.robot_radius = -0.1; }),
+        bad([](WorldOptions& w) { w.robot_radius = std::nan(""); }), bad([](WorldOptions& w) { w.resolution = 1e-4; }),
+        bad([](WorldOptions& w) { w.max_grid_cells = 0; }),
+        bad([](WorldOptions& w) { w.candidate_range = INFINITY; })}) {
+    EXPECT_THROW(o.validate(), std::invalid_argument);
+    EXPECT_THROW(World(Bounds{{0, 0, 0}, {1, 1, 1}}, {}, o), std::invalid_argument);
+  }
 }
 
 TEST(World, EmptyWorld) {

@@ -95,5 +95,15 @@ TEST(TimeEnlargement, GivesUpWithinItsBudget) {
   EXPECT_FALSE(enlargeUntilFeasible(c, d, {}, DynamicLimits(), {}, bad));
 }
 
+// validate() names what is wrong; the defaults pass.
+TEST(TimeEnlargement, OptionsValidateTheirRanges) {
+  EXPECT_NO_THROW(TimeEnlargementOptions{}.validate());
+  EXPECT_NO_THROW((TimeEnlargementOptions{1.5, 0}).validate());
+  for (const TimeEnlargementOptions bad :
+       {TimeEnlargementOptions{1.0, 8}, TimeEnlargementOptions{std::nan(""), 8}, TimeEnlargementOptions{INFINITY, 8},
+        TimeEnlargementOptions{1.1, -1}, TimeEnlargementOptions{1.1, TimeEnlargementOptions::kMaxSteps + 1}})
+    EXPECT_THROW(bad.validate(), std::invalid_argument) << bad.factor << " " << bad.max_steps;
+}
+
 }  // namespace
 }  // namespace ompl_kino_ro::dynamics

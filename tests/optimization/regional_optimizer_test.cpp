@@ -122,6 +122,24 @@ TEST(NeedOptimize, ThresholdsAreApplied) {
   EXPECT_FALSE(optimization::worthOptimizing(edge, c, o));
 }
 
+// NeedOptimizeOptions::validate(): the defaults and the collision-shape gates pass, each bad field throws.
+TEST(NeedOptimize, OptionsValidateTheirRanges) {
+  EXPECT_NO_THROW(optimization::NeedOptimizeOptions{}.validate());
+  EXPECT_NO_THROW(optimization::collisionShapeGates().validate());
+  const auto with = [](auto edit) {
+    optimization::NeedOptimizeOptions o;
+    edit(o);
+    return o;
+  };
+  using O = optimization::NeedOptimizeOptions;
+  for (const O& o :
+       {with([](O& g) { g.min_distance_m = -1; }), with([](O& g) { g.max_distance_m = 1; }),
+        with([](O& g) { g.max_collision_duration_s = -0.1; }), with([](O& g) { g.min_progress_m = std::nan(""); }),
+        with([](O& g) { g.progress_origin.x() = INFINITY; }), with([](O& g) { g.sample_dt_s = 0; }),
+        with([](O& g) { g.max_end_acceleration = 0; })})
+    EXPECT_THROW(o.validate(), std::invalid_argument);
+}
+
 TEST(RegionalOptimizer, RepairsAnEdgeThroughAPillar) {
   const auto w = pillarWorld();
   const dynamics::DynamicLimits limits;

@@ -50,6 +50,11 @@ struct SetupOptions {
   /// takes its world as the planning world (already inflated) and only records the margin.
   double safety_margin_m = 0.0;
   static constexpr double kMaxSafetyMarginM = 10.0;
+
+  /// Throws std::invalid_argument naming the first option out of range: limits finite and > 0,
+  /// ρ finite and > 0, propagation step finite and > 0, 1 <= min_control_steps <= max_control_steps,
+  /// goal threshold finite and > 0, the safety margin as validateSafetyMargin().
+  void validate() const;
 };
 
 /// Throws std::invalid_argument unless safety_margin_m is finite and in [0, kMaxSafetyMarginM].

@@ -51,6 +51,10 @@ struct WorldOptions {
   /// Range (m) of the per-block candidate lists: clearance() is analytic when the nearest
   /// obstacle is closer than this, and falls back to FCL's distance beyond it.
   double candidate_range = 1.0;
+
+  /// Throws std::invalid_argument naming the first option out of range: robot_radius in [0, 1000] m,
+  /// resolution in [0.001, 1000] m, max_grid_cells >= 1, candidate_range finite and >= 0.
+  void validate() const;
 };
 
 /// Geometry of the fast grid: cell (i, j, k) covers origin + h [i, i+1) x [j, j+1) x [k, k+1).

@@ -12,6 +12,11 @@ namespace ompl_kino_ro::dynamics {
 struct TimeEnlargementOptions {
   double factor = 1.1;  ///< T <- factor * T per step (> 1)
   int max_steps = 8;    ///< bounded number of re-solves
+  static constexpr int kMaxSteps = 1000;
+
+  /// Throws std::invalid_argument unless factor is finite and > 1 and 0 <= max_steps <= kMaxSteps.
+  /// (enlargeUntilFeasible() itself only declines bad options: it is on the steer's hot path.)
+  void validate() const;
 };
 
 /// From an optimal steer result that violates `limits`, re-solve at T·factor^k, k = 1..max_steps,

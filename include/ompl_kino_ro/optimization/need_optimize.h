@@ -38,6 +38,11 @@ struct NeedOptimizeOptions {
   double sample_dt_s = 0.02;
   /// The authors' later |a(T)| < a_max test (m/s²). Off when infinite (default).
   double max_end_acceleration = std::numeric_limits<double>::infinity();
+
+  /// Throws std::invalid_argument naming the first option out of range: 0 <= min_distance_m <
+  /// max_distance_m (max may be +inf), max_collision_duration_s >= 0, min_progress_m and
+  /// progress_origin finite, sample_dt_s finite and > 0, max_end_acceleration > 0 (+inf = off).
+  void validate() const;
 };
 
 /// The collision-shape test alone (one interval that re-emerges, not a bounds collision): no
