@@ -52,4 +52,27 @@ bool hullInsideBounds(const core::PolySegment& s, const Bounds& bounds) {
   return true;
 }
 
+core::PolySegment::Coefficients normalizedCoefficients(const core::PolySegment& s) {
+  core::PolySegment::Coefficients out = s.coeffs;
+  double pw = 1.0;
+  for (int i = 0; i < 6; ++i, pw *= s.duration) out.col(i) *= pw;
+  return out;
+}
+
+core::PolySegment::Coefficients controlPoints(const core::PolySegment::Coefficients& scaled, double u, double w) {
+  core::PolySegment::Coefficients out;
+  const double len = w - u;
+  for (int k = 0; k < 3; ++k) {
+    double a[6], b[6];
+    for (int i = 0; i < 6; ++i) a[i] = scaled(k, i);
+    for (int i = 0; i < 5; ++i)  // Taylor shift to u (synthetic division)
+      for (int j = 4; j >= i; --j) a[j] += u * a[j + 1];
+    double pw = 1.0;
+    for (int i = 0; i < 6; ++i, pw *= len) a[i] *= pw;
+    toBernstein(a, 5, b);
+    for (int j = 0; j < 6; ++j) out(k, j) = b[j];
+  }
+  return out;
+}
+
 }  // namespace ompl_kino_ro::collision::detail

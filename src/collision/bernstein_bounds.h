@@ -18,4 +18,11 @@ double speedBound(const core::PolySegment& s, double t0, double t1);
 /// True if the position control points over [0, T] all lie in the bounds (so does the segment).
 bool hullInsideBounds(const core::PolySegment& s, const Bounds& b);
 
+/// The coefficients of the segment in normalized time tau = t / T (column i times T^i).
+core::PolySegment::Coefficients normalizedCoefficients(const core::PolySegment& s);
+
+/// The 6 position control points (columns) over [u, w] of the curve with normalized coefficients
+/// `scaled` (0 <= u <= w <= 1).
+core::PolySegment::Coefficients controlPoints(const core::PolySegment::Coefficients& scaled, double u, double w);
+
 }  // namespace ompl_kino_ro::collision::detail

@@ -15,9 +15,12 @@ SegmentMarcher::SegmentMarcher(const World& world, const TrajectoryCheckOptions&
     : world_(world), options_(options), s_(s) {
   if (!std::isfinite(s.duration) || s.duration < 0.0 || !s.coeffs.allFinite())
     throw std::invalid_argument("trajectory segment must have finite coefficients and a finite duration >= 0");
-  // The grid bound is conservative by up to ~2 half cell diagonals: below that, the exact
-  // clearance gives much longer steps.
-  exact_below_ = options.exact_only ? std::numeric_limits<double>::infinity() : 1.8 * world.resolution();
+  exact_below_ = exactClearanceBelow(world, options);
+}
+
+double SegmentMarcher::exactClearanceBelow(const World& world, const TrajectoryCheckOptions& options) {
+  constexpr double kCellDiagonalShare = 1.8;  // ~2 half diagonals (sqrt 3 / 2 cells each) of the grid's slack
+  return options.exact_only ? std::numeric_limits<double>::infinity() : kCellDiagonalShare * world.resolution();
 }
 
 bool SegmentMarcher::freeAt(const Eigen::Vector3d& p) const {
@@ -105,6 +108,10 @@ std::optional<SegmentMarcher::Entry> SegmentMarcher::firstHit(double a, double b
         if (!freeAt(p)) break;  // collision at t
         c = 0.0;
       }
+    }
+    if (record_) {
+      double piece_end = 0.0;
+      record_->push_back({t, c, speedAt(t, piece_end)});
     }
     if (t >= b) return std::nullopt;
     last_free = t;

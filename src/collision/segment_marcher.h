@@ -4,6 +4,7 @@
 
 #include <array>
 #include <optional>
+#include <vector>
 
 #include "ompl_kino_ro/collision/trajectory_checker.h"
 #include "ompl_kino_ro/collision/world.h"
@@ -22,10 +23,20 @@ struct IntervalSet {
   void push(double a, double b) { item[static_cast<std::size_t>(count++)] = {a, b}; }
 };
 
+/// One free sample of the time-ordered march: time t (s), the clearance lower bound c (m, >= 0)
+/// used for the step from t, and the speed bound v (m/s) of that step.
+struct MarchSample {
+  double t, c, v;
+};
+
 class SegmentMarcher {
  public:
   /// Throws std::invalid_argument for a non-finite segment or a negative duration.
   SegmentMarcher(const World& world, const TrajectoryCheckOptions& options, const core::PolySegment& s);
+
+  /// Below this grid lower bound (m) a clearance query asks for the exact clearance: the grid bound
+  /// is conservative by up to ~2 half cell diagonals, and there the exact value gives much longer steps.
+  static double exactClearanceBelow(const World& world, const TrajectoryCheckOptions& options);
 
   double duration() const { return s_.duration; }
   Eigen::Vector3d position(double t) const {
@@ -33,6 +44,10 @@ class SegmentMarcher {
     for (int i = 4; i >= 0; --i) p = p * t + s_.coeffs.col(i);
     return p;
   }
+
+  /// firstHit() appends each free sample it takes to `samples` (nullptr: none). Recording does not
+  /// change the march.
+  void record(std::vector<MarchSample>* samples) { record_ = samples; }
 
   /// The times in [0, T] at which the position lies in the bounds (exact, from polynomial roots).
   IntervalSet inBoundsIntervals() const;
@@ -77,6 +92,7 @@ class SegmentMarcher {
   static constexpr int kPieces = 4;
   static constexpr long kMaxSamples = 10'000'000;
   long samples_ = 0;
+  std::vector<MarchSample>* record_ = nullptr;
   const World& world_;
   const TrajectoryCheckOptions& options_;
   const core::PolySegment& s_;

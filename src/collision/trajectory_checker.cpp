@@ -6,29 +6,16 @@
 #include <limits>
 #include <stdexcept>
 
+#include "segment_intervals.h"
 #include "segment_marcher.h"
 
 namespace ompl_kino_ro::collision {
-namespace {
-
-// Appends `next` to `out`, merging it into the last interval when they touch.
-void appendMerged(std::vector<CollisionInterval>& out, const CollisionInterval& next) {
-  if (!out.empty() && out.back().t_exit >= next.t_entry) {
-    CollisionInterval& last = out.back();
-    if (next.t_exit >= last.t_exit) {
-      last.t_exit = next.t_exit;
-      last.p_exit = next.p_exit;
-      last.exits = next.exits;
-    }
-    last.out_of_bounds = last.out_of_bounds || next.out_of_bounds;
-    return;
-  }
-  out.push_back(next);
-}
+namespace detail {
 
 std::vector<CollisionInterval> segmentIntervals(const World& world, const TrajectoryCheckOptions& options,
-                                                const core::PolySegment& s) {
+                                                const core::PolySegment& s, std::vector<MarchSample>* samples) {
   detail::SegmentMarcher m(world, options, s);
+  m.record(samples);
   const double T = s.duration;
   const detail::IntervalSet in = m.inBoundsIntervals();
   std::vector<CollisionInterval> out;
@@ -73,6 +60,11 @@ std::vector<CollisionInterval> segmentIntervals(const World& world, const Trajec
   return out;
 }
 
+}  // namespace detail
+
+namespace {
+using detail::appendMerged;
+using detail::segmentIntervals;
 }  // namespace
 
 TrajectoryChecker::TrajectoryChecker(std::shared_ptr<const World> world, const TrajectoryCheckOptions& options)
@@ -114,14 +106,14 @@ bool TrajectoryChecker::isFree(const core::PiecewiseTrajectory& t) const {
 }
 
 std::vector<CollisionInterval> TrajectoryChecker::collisionIntervals(const core::PolySegment& s) const {
-  return segmentIntervals(*world_, options_, s);
+  return segmentIntervals(*world_, options_, s, nullptr);
 }
 
 std::vector<CollisionInterval> TrajectoryChecker::collisionIntervals(const core::PiecewiseTrajectory& t) const {
   std::vector<CollisionInterval> out;
   double t0 = 0.0;
   for (const auto& s : t.segments()) {
-    for (CollisionInterval c : segmentIntervals(*world_, options_, s)) {
+    for (CollisionInterval c : segmentIntervals(*world_, options_, s, nullptr)) {
       c.t_entry += t0;
       c.t_exit += t0;
       appendMerged(out, c);  // a segment ending in collision continues into the next one

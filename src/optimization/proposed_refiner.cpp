@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "ompl_kino_ro/collision/incremental_checker.h"
 #include "optimization/attracting_points.h"
 #include "optimization/clearance_step.h"
 #include "optimization/refine_support.h"
@@ -50,23 +51,32 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end,
   qp.setWeights(o.weights);
   bool switched = false;
 
+  // Consecutive iterates differ little away from their new attracting points: those segments are
+  // certified by their distance to the last marched free one (same intervals as a full march).
+  collision::IncrementalChecker incremental(checker_);
+  if (o.incremental_check && o.remember_front_end) incremental.collisionIntervals(front_end);
+  auto intervals_of = [&](const core::PiecewiseTrajectory& c) {
+    return o.incremental_check ? incremental.collisionIntervals(c) : checker_.collisionIntervals(c);
+  };
+
   core::PiecewiseTrajectory candidate;
   bool interrupted = false;
   const SolveLoopResult r =
-      solveUntilFeasible(qp, checker_, limits_, o.loop, candidate,
-                         [&](const core::PiecewiseTrajectory& traj,
-                             const std::vector<collision::CollisionInterval>& intervals, SplineQP& q) {
-                           if (should_stop && should_stop()) {
-                             interrupted = true;
-                             return false;
-                           }
-                           if (!switched) {
-                             q.setWeights(o.weights_after_collision);
-                             switched = true;
-                           }
-                           // docs/reference.md §8.2: P_r = the front-end at the same normalized time of the same piece.
-                           return addMirroredPoints(traj, intervals, front, o.window_s, o.sample_dt_s, q) > 0;
-                         });
+      solveUntilFeasibleWith(qp, intervals_of, limits_, o.loop, candidate,
+                             [&](const core::PiecewiseTrajectory& traj,
+                                 const std::vector<collision::CollisionInterval>& intervals, SplineQP& q) {
+                               if (should_stop && should_stop()) {
+                                 interrupted = true;
+                                 return false;
+                               }
+                               if (!switched) {
+                                 q.setWeights(o.weights_after_collision);
+                                 switched = true;
+                               }
+                               // docs/reference.md §8.2: P_r = the front-end at the same normalized time of the same
+                               // piece.
+                               return addMirroredPoints(traj, intervals, front, o.window_s, o.sample_dt_s, q) > 0;
+                             });
   result.iterations = r.iterations;
   result.enlargements = r.enlargements;
   result.attracting_points = static_cast<int>(qp.attractingPoints().size());

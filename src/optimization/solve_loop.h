@@ -10,6 +10,7 @@
 //
 // Each solve counts as one iteration (the reference's getIterationTimes()).
 
+#include <utility>
 #include <vector>
 
 #include "ompl_kino_ro/collision/trajectory_checker.h"
@@ -37,13 +38,15 @@ struct SolveLoopResult {
 };
 
 /// Runs the loop on a configured `qp`. `candidate` receives the last iterate.
+/// `intervals_of(const core::PiecewiseTrajectory& candidate) -> std::vector<collision::CollisionInterval>`
+/// gives the collision intervals of an iterate (global times; empty = free).
 /// `on_collision(const core::PiecewiseTrajectory& candidate,
 ///               const std::vector<collision::CollisionInterval>& intervals /* global times */,
 ///               SplineQP& qp) -> bool` adjusts the problem and returns false to stop.
-template <class OnCollision>
-SolveLoopResult solveUntilFeasible(SplineQP& qp, const collision::TrajectoryChecker& checker,
-                                   const dynamics::DynamicLimits& limits, const SolveLoopOptions& options,
-                                   core::PiecewiseTrajectory& candidate, OnCollision&& on_collision) {
+template <class IntervalsOf, class OnCollision>
+SolveLoopResult solveUntilFeasibleWith(SplineQP& qp, IntervalsOf&& intervals_of, const dynamics::DynamicLimits& limits,
+                                       const SolveLoopOptions& options, core::PiecewiseTrajectory& candidate,
+                                       OnCollision&& on_collision) {
   SolveLoopResult r;
   while (r.iterations < options.max_iterations) {
     ++r.iterations;
@@ -52,7 +55,8 @@ SolveLoopResult solveUntilFeasible(SplineQP& qp, const collision::TrajectoryChec
       return r;
     }
     candidate = qp.trajectory();
-    const std::vector<collision::CollisionInterval> intervals = checker.collisionIntervals(candidate);
+    const std::vector<collision::CollisionInterval> intervals =
+        intervals_of(static_cast<const core::PiecewiseTrajectory&>(candidate));
     if (intervals.empty()) {
       if (dynamics::withinLimits(candidate, limits)) {
         r.status = SolveLoopStatus::kFeasible;
@@ -73,6 +77,16 @@ SolveLoopResult solveUntilFeasible(SplineQP& qp, const collision::TrajectoryChec
   }
   r.status = SolveLoopStatus::kMaxIterations;
   return r;
+}
+
+/// The loop with every iterate marched by `checker` (TrajectoryChecker::collisionIntervals).
+template <class OnCollision>
+SolveLoopResult solveUntilFeasible(SplineQP& qp, const collision::TrajectoryChecker& checker,
+                                   const dynamics::DynamicLimits& limits, const SolveLoopOptions& options,
+                                   core::PiecewiseTrajectory& candidate, OnCollision&& on_collision) {
+  return solveUntilFeasibleWith(
+      qp, [&checker](const core::PiecewiseTrajectory& c) { return checker.collisionIntervals(c); }, limits, options,
+      candidate, std::forward<OnCollision>(on_collision));
 }
 
 }  // namespace ompl_kino_ro::optimization

@@ -9,6 +9,7 @@
 
 #include "../adapters/adapters_test_util.h"
 #include "../oracle/from_library.h"
+#include "../oracle/random_world.h"
 #include "ompl_kino_ro/dynamics/bvp_steer.h"
 #include "ompl_kino_ro/evaluation/trajectory_validator.h"
 
@@ -17,6 +18,8 @@ using namespace ompl_kino_ro;
 namespace {
 
 using Check = evaluation::ValidationOptions::CollisionCheck;
+using oracle::RandomWorld;
+using oracle::randomWorld;
 
 evaluation::ValidationReport validate(const std::shared_ptr<const collision::World>& w,
                                       const core::PiecewiseTrajectory& t, Check mode) {
@@ -29,49 +32,6 @@ evaluation::ValidationReport validate(const std::shared_ptr<const collision::Wor
 
 core::PolySegment straight(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return dynamics::steer(dynamics::KinoState::atRest(a), dynamics::KinoState::atRest(b), {}).segment;
-}
-
-// A seeded random world, built twice from the same draws: as a library World and as the oracle's
-// own scene. Boxes (with yaw; one in four a plate 0.3-0.9 mm thin), cylinders and spheres.
-struct RandomWorld {
-  std::shared_ptr<collision::World> world;
-  oracle::Scene scene;
-};
-
-RandomWorld randomWorld(std::uint64_t seed, double robot_radius, int obstacles) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  RandomWorld rw;
-  collision::Bounds b;
-  b.min = {0, -5, 0};
-  b.max = {20, 5, 3};
-  rw.scene.bounds_min = oracle::fromLibrary(b.min);
-  rw.scene.bounds_max = oracle::fromLibrary(b.max);
-  rw.scene.robot_radius = robot_radius;
-  std::vector<collision::Obstacle> obs;
-  for (int i = 0; i < obstacles; ++i) {
-    const Eigen::Vector3d c(20 * u(rng), -5 + 10 * u(rng), 3 * u(rng));
-    const int kind = static_cast<int>(4 * u(rng));
-    if (kind <= 1) {
-      Eigen::Vector3d size(0.1 + 1.4 * u(rng), 0.1 + 1.4 * u(rng), 0.1 + 2.0 * u(rng));
-      if (kind == 1) size.x() = 0.3e-3 + 0.6e-3 * u(rng);  // a thin plate
-      const double yaw = 3.14159 * (2 * u(rng) - 1);
-      obs.push_back(collision::Obstacle::box(c, size, yaw));
-      rw.scene.boxes.push_back({oracle::fromLibrary(c), oracle::fromLibrary(Eigen::Vector3d(size / 2)), yaw});
-    } else if (kind == 2) {
-      const double r = 0.05 + 0.6 * u(rng), h = 0.2 + 2.5 * u(rng);
-      obs.push_back(collision::Obstacle::cylinder(c, r, h));
-      rw.scene.cylinders.push_back({oracle::fromLibrary(c), r, h});
-    } else {
-      const double r = 0.05 + 0.6 * u(rng);
-      obs.push_back(collision::Obstacle::sphere(c, r));
-      rw.scene.spheres.push_back({oracle::fromLibrary(c), r});
-    }
-  }
-  collision::WorldOptions wo;
-  wo.robot_radius = robot_radius;
-  rw.world = std::make_shared<collision::World>(b, obs, wo);
-  return rw;
 }
 
 // Two steer segments through random states, each 2-6 m long.

@@ -54,6 +54,7 @@ class TrajectoryChecker {
   explicit TrajectoryChecker(std::shared_ptr<const World> world, const TrajectoryCheckOptions& options = {});
 
   const World& world() const { return *world_; }
+  const TrajectoryCheckOptions& options() const { return options_; }
 
   /// True iff every point of the segment is free.
   bool isFree(const core::PolySegment& s) const;

@@ -11,8 +11,10 @@
 // pulls [t - window_s, t + window_s]; the weights switch once from `weights` to
 // `weights_after_collision`. Points accumulate. Iterate until collision-free and within
 // the limits (durations enlarged with fixed boundary states on a limit violation) or
-// `max_iterations` solves. Never returns a worse trajectory than its input: on failure the result
-// holds the input unchanged and success = false.
+// `max_iterations` solves. An iterate's segments that stay close enough to the last marched free
+// segment of the same index are certified without marching (collision::IncrementalChecker), with
+// the same collision intervals as a full march. Never returns a worse trajectory than its input: on failure the
+// result holds the input unchanged and success = false.
 //
 // Optionally (options.clearance.target_margin_m > 0) a clearance step follows a success: attracting
 // points push the parts closer than the target margin to an obstacle away from it, as far as the
@@ -49,6 +51,14 @@ struct ProposedRefinerOptions {
   double sample_dt_s = 0.02;
   /// The clearance step after a successful refinement (off by default: target_margin_m = 0).
   ClearanceOptions clearance;
+  /// true (default): an iterate's segments are certified free by their distance to the last
+  /// marched free segment of the same index (collision::IncrementalChecker) and only the others are
+  /// marched; false: every iterate is marched whole. The collision intervals, hence every result,
+  /// are the same either way; only the time differs (docs/optimizer.md, "Checking the iterates").
+  bool incremental_check = true;
+  /// With incremental_check: march the front-end first, so that the first iterate can already be
+  /// certified by its distance to it (costs one march of the front-end).
+  bool remember_front_end = false;
 
   /// Throws std::invalid_argument unless the loop and the clearance options are valid, window_s and
   /// sample_dt_s are > 0 and both resemblance weights are > 0 (the QP needs them).
