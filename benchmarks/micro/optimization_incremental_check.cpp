@@ -23,8 +23,8 @@ namespace {
 
 using namespace ompl_kino_ro;
 
-const char* kScenes[] = {"forest", "cave", "corridor", "walls"};
-constexpr int kSceneCount = 4;
+const char* kScenes[] = {"forest", "cave", "corridor"};
+constexpr int kSceneCount = 3;
 
 struct Input {
   std::shared_ptr<const collision::World> world;
@@ -83,10 +83,35 @@ void BM_IncrementalNextIterate(benchmark::State& state) {
     state.SetLabel(label(scene, probe) + " (incl. the first iterate's march)");
   }
   for (auto _ : state) {
-    state.PauseTiming();
-    collision::IncrementalChecker c = warm;
-    state.ResumeTiming();
+    collision::IncrementalChecker c = warm;  // a fresh memory each time (BM_CopyMemory: its cost)
     benchmark::DoNotOptimize(c.collisionIntervals(in.next_iterate));
+  }
+}
+
+// The certificate alone: certifiesFree() on every segment of the second iterate.
+void BM_CertifyNextIterate(benchmark::State& state) {
+  const Input& in = sceneInput(static_cast<int>(state.range(0)));
+  const collision::TrajectoryChecker checker(in.world);
+  collision::IncrementalChecker warm(checker);
+  warm.collisionIntervals(in.iterate);
+  int certified = 0;
+  for (std::size_t k = 0; k < in.next_iterate.size(); ++k)
+    certified += warm.certifiesFree(k, in.next_iterate.segments()[k]) ? 1 : 0;
+  state.SetLabel(std::string(kScenes[state.range(0)]) + ", " + std::to_string(certified) + " of " +
+                 std::to_string(in.next_iterate.size()) + " certified");
+  for (auto _ : state)
+    for (std::size_t k = 0; k < in.next_iterate.size(); ++k)
+      benchmark::DoNotOptimize(warm.certifiesFree(k, in.next_iterate.segments()[k]));
+}
+
+void BM_CopyMemory(benchmark::State& state) {
+  const Input& in = sceneInput(static_cast<int>(state.range(0)));
+  const collision::TrajectoryChecker checker(in.world);
+  collision::IncrementalChecker warm(checker);
+  warm.collisionIntervals(in.iterate);
+  for (auto _ : state) {
+    collision::IncrementalChecker c = warm;
+    benchmark::DoNotOptimize(c.counts());
   }
 }
 
@@ -103,15 +128,15 @@ void BM_IncrementalFirstIterate(benchmark::State& state) {
     state.SetLabel(label(scene, probe) + " (incl. the front-end's march)");
   }
   for (auto _ : state) {
-    state.PauseTiming();
     collision::IncrementalChecker c = warm;
-    state.ResumeTiming();
     benchmark::DoNotOptimize(c.collisionIntervals(in.iterate));
   }
 }
 
 BENCHMARK(BM_MarchIterate)->DenseRange(0, kSceneCount - 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IncrementalNextIterate)->DenseRange(0, kSceneCount - 1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CertifyNextIterate)->DenseRange(0, kSceneCount - 1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CopyMemory)->DenseRange(0, kSceneCount - 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IncrementalFirstIterate)->DenseRange(0, kSceneCount - 1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
