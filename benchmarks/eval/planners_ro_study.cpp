@@ -445,11 +445,15 @@ int main(int argc, char** argv) try {
     }
     // Paired: the seeds both solved, RO on against off on the same world and seed.
     std::vector<double> cost_ratio, time_ratio;
-    for (std::size_t k = 0; k + 1 < rows.size(); k += 2) {
-      const Trial &on = rows[k], &off = rows[k + 1];
-      if (!(on.exact && on.validated && off.exact && off.validated)) continue;
-      cost_ratio.push_back(on.final_cost / off.final_cost);
-      time_ratio.push_back(on.first_time_s / off.first_time_s);
+    // Matched by seed (rows may hold one mode only, with --ro on|off, or come from --load-json).
+    for (const Trial& on : rows) {
+      if (!on.ro || !(on.exact && on.validated)) continue;
+      for (const Trial& off : rows) {
+        if (off.ro || off.seed != on.seed || !(off.exact && off.validated)) continue;
+        cost_ratio.push_back(on.final_cost / off.final_cost);
+        time_ratio.push_back(on.first_time_s / off.first_time_s);
+        break;
+      }
     }
     const auto [r_lo, r_hi] = medianInterval(cost_ratio);
     const auto [q_lo, q_hi] = medianInterval(time_ratio);
