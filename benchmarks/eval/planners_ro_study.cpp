@@ -87,34 +87,15 @@ double threadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-constexpr double kZ95 = 1.959964;  // two-sided 95 % normal quantile
+using okr_eval::median;
+using okr_eval::medianInterval;
 
-// 95 % Wilson score interval of the success rate k / n, in percent.
-std::pair<double, double> wilson(int k, int n) {
-  if (n == 0) return {NAN, NAN};
-  const double p = static_cast<double>(k) / n, z2 = kZ95 * kZ95, d = 1 + z2 / n;
-  const double centre = (p + z2 / (2.0 * n)) / d, half = kZ95 * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / d;
-  return {100.0 * std::max(0.0, centre - half), 100.0 * std::min(1.0, centre + half)};
+// 95 % Wilson interval of the success rate k / n, in percent.
+std::pair<double, double> wilsonPercent(int k, int n) {
+  const auto [lo, hi] = okr_eval::wilsonInterval(k, n);
+  return {100.0 * lo, 100.0 * hi};
 }
 
-// Distribution-free 95 % interval of the median: the order statistics at ranks n/2 ∓ z√n/2
-// (normal approximation of the binomial); NaN bounds when n is too small.
-std::pair<double, double> medianInterval(std::vector<double> v) {
-  const double n = static_cast<double>(v.size());
-  if (v.size() < 6) return {NAN, NAN};
-  std::sort(v.begin(), v.end());
-  const auto lo = static_cast<long>(std::floor(n / 2 - kZ95 * std::sqrt(n) / 2));
-  const auto hi = static_cast<long>(std::ceil(n / 2 + kZ95 * std::sqrt(n) / 2));
-  const auto at = [&](long r) { return v[static_cast<std::size_t>(std::clamp(r, 1L, static_cast<long>(n)) - 1)]; };
-  return {at(lo), at(hi)};
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 double mean(const std::vector<double>& v) {
   return v.empty() ? NAN : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
@@ -248,7 +229,7 @@ void printBestKnownRatios(const std::vector<Trial>& all, const std::vector<std::
   for (const double c : checks) std::printf(" %21s", ("at " + std::to_string(c).substr(0, 4) + " s").c_str());
   std::printf(" %21s %24s %18s %8s\n", "at the end", "t1 ms med [95%]", "success [95%]", "no best");
   const auto cell = [](const std::vector<double>& v) {
-    const auto [lo, hi] = okr_eval::medianInterval(v);
+    const auto [lo, hi] = medianInterval(v);
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.3f [%.3f, %.3f]", median(v), lo, hi);
     return std::string(buf);
@@ -281,7 +262,7 @@ void printBestKnownRatios(const std::vector<Trial>& all, const std::vector<std::
       const auto [slo, shi] = okr_eval::wilsonInterval(ok, n);
       char succ[64];
       std::snprintf(succ, sizeof succ, "%.1f%% [%.0f, %.0f]", n ? 100.0 * ok / n : NAN, 100 * slo, 100 * shi);
-      const auto [tlo, thi] = okr_eval::medianInterval(t1);
+      const auto [tlo, thi] = medianInterval(t1);
       char t1s[64];
       std::snprintf(t1s, sizeof t1s, "%.1f [%.1f, %.1f]", median(t1), tlo, thi);
       std::printf(" %21s %24s %18s %8d\n", cell(end).c_str(), t1s, succ, missing);
@@ -429,7 +410,7 @@ int main(int argc, char** argv) try {
         cf.push_back(t.final_cost);
       }
       total_fail += fail;
-      const auto [s_lo, s_hi] = wilson(ok, trials);
+      const auto [s_lo, s_hi] = wilsonPercent(ok, trials);
       const auto [t_lo, t_hi] = medianInterval(t1);
       const auto [c_lo, c_hi] = medianInterval(cf);
       std::printf(

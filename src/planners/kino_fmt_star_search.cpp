@@ -242,7 +242,7 @@ bool KinoFMTstar::runBatch(const ob::PlannerTerminationCondition& ptc) {
       const ConnectOutcome o = connector_->connect(parent->x, vx.x, e, ro ? &colliding : nullptr);
       bool connected = o == ConnectOutcome::kFeasible;
       // The paper's NeedOptimize gates (as kRRT*'s ChooseParent): one re-emerging interval, 2-5 m, <= 0.5 s.
-      const optimization::NeedOptimizeOptions gates;
+      static const optimization::NeedOptimizeOptions gates;
       if (!connected && o == ConnectOutcome::kCollision && ro && connector_->eligible(colliding, gates, intervals_)) {
         const unsigned long calls = connector_->counters().ro_calls - b.ro_calls_at_start;
         if (calls < static_cast<unsigned long>(options_.regional.max_calls_per_batch))
