@@ -20,6 +20,9 @@ set(_okr_ubsan -fsanitize=undefined -fsanitize=float-cast-overflow -fno-sanitize
 
 string(TOLOWER "${OKR_SANITIZE}" _okr_sanitize)
 set(OKR_SANITIZER_FLAGS "")
+# How much longer the tests' wall-clock planner budgets are in this build (tests/support/test_budget.h):
+# the instrumented planners run slower (measured: ASan + UBSan about 2-4x, TSan 5-15x).
+set(OKR_TEST_TIME_SCALE 1)
 if(OKR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "OKR_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
@@ -31,8 +34,10 @@ if(OKR_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 elseif(_okr_sanitize MATCHES "^(on|true|yes|1|address)$")
   set(OKR_SANITIZER_FLAGS -fsanitize=address ${_okr_ubsan})
+  set(OKR_TEST_TIME_SCALE 4)
 elseif(_okr_sanitize STREQUAL "thread")
   set(OKR_SANITIZER_FLAGS -fsanitize=thread)
+  set(OKR_TEST_TIME_SCALE 10)
 elseif(NOT _okr_sanitize MATCHES "^(off|false|no|0|)$")
   message(FATAL_ERROR "OKR_SANITIZE='${OKR_SANITIZE}': expected OFF, ON, address or thread")
 endif()

@@ -18,7 +18,8 @@ foreach(_layer core dynamics sim collision scenes optimization evaluation adapte
     okr_link_layers(test_${_layer} ${_layer})
     target_link_libraries(test_${_layer} PRIVATE GTest::gtest GTest::gtest_main)
     target_compile_definitions(test_${_layer} PRIVATE
-      OKR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OKR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+      OKR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OKR_BINARY_DIR="${PROJECT_BINARY_DIR}"
+      OKR_TEST_TIME_SCALE=${OKR_TEST_TIME_SCALE})
     okr_apply_warnings(test_${_layer})
     if(_layer MATCHES "^(optimization|evaluation)$")
       okr_link_layers(test_${_layer} scenes)
@@ -51,7 +52,8 @@ if(_srcs)
                                                  GTest::gtest_main)
   target_compile_definitions(test_integration PRIVATE
     OKR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OKR_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    OKR_CLI="$<TARGET_FILE:ompl_kino_ro_cli>" OKR_VERSION="${PROJECT_VERSION}")
+    OKR_CLI="$<TARGET_FILE:ompl_kino_ro_cli>" OKR_VERSION="${PROJECT_VERSION}"
+    OKR_TEST_TIME_SCALE=${OKR_TEST_TIME_SCALE})
   add_dependencies(test_integration ompl_kino_ro_cli ${OKR_DEMOS})
   okr_apply_warnings(test_integration)
   gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration

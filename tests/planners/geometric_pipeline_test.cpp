@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "../../src/planners/waypoint_spline.h"
+#include "../support/test_budget.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/evaluation/trajectory_validator.h"
@@ -33,7 +34,7 @@ TEST(GeometricPipeline, ExactAnswersPassTheCheckAgainstTheProblemOnEveryScene) {
       auto planner = std::make_shared<GeometricPipeline>(ss->getSpaceInformation(), name);
       planner->params().setParam("geometric_time", "1.0");
       ss->setPlanner(planner);
-      const ob::PlannerStatus status = ss->solve(3.0);
+      const ob::PlannerStatus status = ss->solve(okr_test::budgetS(3.0));
       ob::PlannerData data(ss->getSpaceInformation());
       planner->getPlannerData(data);
       if (status != ob::PlannerStatus::EXACT_SOLUTION) {

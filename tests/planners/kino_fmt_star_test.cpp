@@ -11,6 +11,7 @@
 #include <string>
 
 #include "../oracle/from_library.h"
+#include "../support/test_budget.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/planners/kino_fmt_star.h"
@@ -56,7 +57,7 @@ Planned plan(const std::string& scene_path, unsigned long seed, bool ro, unsigne
   p->setDeterministic(true);
   p->setMaxSamples(max_samples);
   ss->setPlanner(p);
-  Planned out{ss->solve(kWallCapS), {}, ss->startState(), ss->goalState(), {}, 0.0};
+  Planned out{ss->solve(okr_test::budgetS(kWallCapS)), {}, ss->startState(), ss->goalState(), {}, 0.0};
   out.stats = p->statistics();
   if (auto path = ss->trajectoryPath()) out.trajectory = path->trajectory();
   if (ss->getProblemDefinition()->hasSolution())
@@ -151,7 +152,7 @@ TEST(KinoFMTstar, ExactSolutionsKeepTheProblemsLimits) {
   p->setMaxSamples(kMaxSamples);
   p->setParameter("v_max", "7");  // above the problem's 5 m/s: clamped to it
   ss->setPlanner(p);
-  ASSERT_EQ(ss->solve(kWallCapS), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss->solve(okr_test::budgetS(kWallCapS)), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_EQ(p->planningLimits().v_max, 5.0);
   EXPECT_EQ(p->problemLimits().j_max, 12.0);
   const oracle::Report r = oracle::check(file.path, oracle::fromLibrary(ss->trajectoryPath()->trajectory()),
@@ -193,7 +194,7 @@ TEST(KinoFMTstar, ParametersAndProgressProperties) {
   p->setDeterministic(true);
   p->setMaxSamples(3000);
   ss->setPlanner(p);
-  ASSERT_EQ(ss->solve(kWallCapS), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss->solve(okr_test::budgetS(kWallCapS)), ob::PlannerStatus::EXACT_SOLUTION);
   ob::PlannerData data(ss->getSpaceInformation());
   p->getPlannerData(data);
   EXPECT_EQ(data.numStartVertices(), 1u);

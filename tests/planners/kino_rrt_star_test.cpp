@@ -8,6 +8,7 @@
 #include <ompl/base/goals/GoalStates.h>
 
 #include "../adapters/adapters_test_util.h"
+#include "../support/test_budget.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
@@ -49,7 +50,7 @@ TEST(KinoRRTstar, DirectShotInAnEmptyWorld) {
   auto ss = adapters::makeSetup(okr_test::emptyWorld(), dynamics::KinoState::atRest({2, 0, 1}),
                                 dynamics::KinoState::atRest({12, 1, 2}));
   auto p = plannerFor(*ss, true, 1);
-  ASSERT_EQ(ss->solve(0.2), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss->solve(okr_test::budgetS(0.2)), ob::PlannerStatus::EXACT_SOLUTION);
   auto path = ss->trajectoryPath();
   ASSERT_TRUE(path);
   EXPECT_TRUE(path->check());
@@ -76,7 +77,7 @@ TEST_P(ThroughAWindow, ExactSolutionsPassTheIndependentCheck) {
     auto ss = adapters::makeSetup(world, dynamics::KinoState::atRest({2, -2, 1.5}),
                                   dynamics::KinoState::atRest({18, -2, 1.5}));
     auto p = plannerFor(*ss, ro, seed);
-    const ob::PlannerStatus st = ss->solve(0.5);
+    const ob::PlannerStatus st = ss->solve(okr_test::budgetS(0.5));
     if (st != ob::PlannerStatus::EXACT_SOLUTION) {
       EXPECT_EQ(st, ob::PlannerStatus::APPROXIMATE_SOLUTION);
       continue;
@@ -102,7 +103,7 @@ TEST(KinoRRTstar, TreeCostsStayConsistentAfterRewiring) {
   auto ss = adapters::makeSetup(windowWorld(), dynamics::KinoState::atRest({2, -2, 1.5}),
                                 dynamics::KinoState::atRest({18, -2, 1.5}));
   auto p = plannerFor(*ss, true, 7);
-  ss->solve(0.3);
+  ss->solve(okr_test::budgetS(0.3));
   ob::PlannerData data(ss->getSpaceInformation());
   p->getPlannerData(data);
   ASSERT_GT(data.numVertices(), 10u);
@@ -132,7 +133,7 @@ TEST(KinoRRTstar, ParamsAndProgressPropertiesFollowOmplConventions) {
   }
   const auto spec = p->getSpecs();
   EXPECT_TRUE(spec.approximateSolutions && spec.optimizingPaths && spec.directed);
-  ss->solve(0.1);
+  ss->solve(okr_test::budgetS(0.1));
   EXPECT_NE(props.at("best cost REAL")(), "inf");
   p->clear();
   EXPECT_EQ(props.at("tree size INTEGER")(), "0");
@@ -148,13 +149,13 @@ TEST(KinoRRTstar, HonestStatusesForInvalidProblems) {
     auto ss = adapters::makeSetup(world, dynamics::KinoState::atRest({10, -3, 1.5}),  // inside the wall
                                   dynamics::KinoState::atRest({18, -2, 1.5}));
     plannerFor(*ss, true, 1);
-    EXPECT_EQ(ss->solve(0.1), ob::PlannerStatus::INVALID_START);
+    EXPECT_EQ(ss->solve(okr_test::budgetS(0.1)), ob::PlannerStatus::INVALID_START);
   }
   {
     auto ss = adapters::makeSetup(world, dynamics::KinoState::atRest({2, -2, 1.5}),
                                   dynamics::KinoState::atRest({10, -3, 1.5}));
     plannerFor(*ss, true, 1);
-    EXPECT_EQ(ss->solve(0.1), ob::PlannerStatus::INVALID_GOAL);
+    EXPECT_EQ(ss->solve(okr_test::budgetS(0.1)), ob::PlannerStatus::INVALID_GOAL);
   }
   {
     // A goal region that cannot be sampled: not a full goal state.
@@ -168,7 +169,7 @@ TEST(KinoRRTstar, HonestStatusesForInvalidProblems) {
                                   dynamics::KinoState::atRest({18, -2, 1.5}));
     ss->setGoal(std::make_shared<XGoal>(ss->getSpaceInformation()));
     plannerFor(*ss, true, 1);
-    EXPECT_EQ(ss->solve(0.1), ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+    EXPECT_EQ(ss->solve(okr_test::budgetS(0.1)), ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
   }
 }
 
@@ -183,7 +184,7 @@ TEST(KinoRRTstar, SampleableGoalRegionsAreAccepted) {
   goals->addState(g2);
   ss->setGoal(goals);
   auto p = plannerFor(*ss, false, 3);
-  ASSERT_EQ(ss->solve(0.2), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss->solve(okr_test::budgetS(0.2)), ob::PlannerStatus::EXACT_SOLUTION);
   const auto& t = ss->trajectoryPath()->trajectory();
   EXPECT_LT((t.position(t.duration()) - Eigen::Vector3d(6, -1, 1)).norm(), 1e-6);
 }
@@ -197,7 +198,7 @@ TEST(KinoRRTstar, RegionalEdgesEnterTheTreeAsJunctionNodes) {
   auto p = plannerFor(*ss, true, 3);
   ASSERT_TRUE(p->params().setParam("ro_junction_nodes", "1"));
   ASSERT_TRUE(p->params().setParam("ro_time_fraction", "1"));
-  ss->solve(0.5);
+  ss->solve(okr_test::budgetS(0.5));
   EXPECT_GT(p->statistics().ro_successes, 0u) << "no RO success: the junction-node path was not exercised";
   EXPECT_TRUE(p->treeIsConsistent());
 }
@@ -217,7 +218,7 @@ TEST(KinoRRTstar, ReportsIntermediateSolutionsThroughOmplsCallback) {
                   pdef->getGoal()->isSatisfied(states.back());
         costs.push_back(cost.value());
       });
-  ASSERT_EQ(ss->solve(0.5), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss->solve(okr_test::budgetS(0.5)), ob::PlannerStatus::EXACT_SOLUTION);
   ASSERT_FALSE(costs.empty());
   EXPECT_TRUE(ends_ok);
   EXPECT_EQ(costs.size(), p->statistics().improvements);

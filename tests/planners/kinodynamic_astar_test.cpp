@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "../support/test_budget.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
@@ -215,7 +216,7 @@ TEST_P(OnSeededScenes, ExactSolutionsPassTheIndependentOracle) {
   p->setHeuristicWeight(3.0);
   p->setInitialWeight(3.0);
   p->setPrimitiveJerk(c.primitive_jerk);
-  const ob::PlannerStatus st = ss->solve(60.0);
+  const ob::PlannerStatus st = ss->solve(okr_test::budgetS(60.0));
   ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << c.type << " seed " << c.seed;
   auto path = ss->trajectoryPath();
   ASSERT_TRUE(path);
@@ -251,13 +252,13 @@ TEST(KinodynamicAstar, UnreachableGoalGivesNoExactSolution) {
                                   dynamics::KinoState::atRest({17, 0, 1.5}));
     auto p = plannerFor(*ss);
     p->setGeodesicGuidance(guidance);
-    const double budget = 1.0;
+    const double budget = okr_test::budgetS(1.0);
     const auto t0 = std::chrono::steady_clock::now();
     const ob::PlannerStatus st = ss->solve(budget);
     const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_NE(st, ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_FALSE(p->statistics().validated);
-    EXPECT_LT(took, budget + 1.0) << "guidance " << guidance;
+    EXPECT_LT(took, budget + okr_test::budgetS(1.0)) << "guidance " << guidance;
     if (guidance) {
       EXPECT_TRUE(p->statistics().exhausted);
       EXPECT_EQ(st, ob::PlannerStatus::ABORT);
@@ -281,7 +282,7 @@ TEST(KinodynamicAstar, CpuTimeBoundEndsTheSearch) {
   auto p = plannerFor(*ss);
   p->setGeodesicGuidance(false);
   p->setMaxCpuTime(0.3);
-  const ob::PlannerStatus st = ss->solve(60.0);
+  const ob::PlannerStatus st = ss->solve(okr_test::budgetS(60.0));
   EXPECT_NE(st, ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_TRUE(p->statistics().interrupted);
   EXPECT_FALSE(p->statistics().exhausted);
@@ -299,14 +300,14 @@ TEST(KinodynamicAstar, FruitlessFirstPhaseFallsBackOnce) {
   p->setGeodesicGuidance(false);  // else the sealed goal is proven unreachable at once
   p->setFallbackExpansions(1000);
   p->setMaxCpuTime(0.5);
-  EXPECT_NE(sealed->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_NE(sealed->solve(okr_test::budgetS(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_TRUE(p->statistics().fell_back);
   EXPECT_EQ(p->statistics().phases, 2u);
   EXPECT_GE(p->statistics().expansions, 1000u);
   auto open = adapters::makeSetup(wallWorld(true), dynamics::KinoState::atRest({2, -3, 1.5}),
                                   dynamics::KinoState::atRest({18, 3, 1.5}));
   auto q = plannerFor(*open);
-  ASSERT_EQ(open->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(open->solve(okr_test::budgetS(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_FALSE(q->statistics().fell_back);
   EXPECT_EQ(q->statistics().phases, 1u);
 }
@@ -320,7 +321,7 @@ TEST(KinodynamicAstar, HeuristicNeverExceedsTheCostToGoAlongTheSolution) {
   auto ss = adapters::makeSetup(wallWorld(true), dynamics::KinoState::atRest({2, -3, 1.5}),
                                 dynamics::KinoState::atRest({18, 3, 1.5}));
   auto p = plannerFor(*ss);
-  ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss->solve(okr_test::budgetS(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
   const auto& segs = ss->trajectoryPath()->trajectory().segments();
   ASSERT_GE(segs.size(), 2u);
   double rest = 0.0;
@@ -350,18 +351,18 @@ TEST(KinodynamicAstar, SameProblemSameTrajectoryAlsoAfterClear) {
   auto p = plannerFor(*ss);
   p->setHeuristicWeight(3.0);
   p->setInitialWeight(3.0);
-  ASSERT_EQ(ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss->solve(okr_test::budgetS(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
   runs.push_back(ss->trajectoryPath()->trajectory());
   ss->clear();  // the planner's clear(): back to the constructed state
   EXPECT_EQ(p->getPlannerProgressProperties().at("expansions INTEGER")(), "0");
   EXPECT_DOUBLE_EQ(p->getHeuristicWeight(), 3.0);  // parameters survive clear()
-  ASSERT_EQ(ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss->solve(okr_test::budgetS(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
   runs.push_back(ss->trajectoryPath()->trajectory());
   auto ss2 = adapters::makeSetup(scene);  // a fresh planner
   auto p2 = plannerFor(*ss2);
   p2->setHeuristicWeight(3.0);
   p2->setInitialWeight(3.0);
-  ASSERT_EQ(ss2->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss2->solve(okr_test::budgetS(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
   runs.push_back(ss2->trajectoryPath()->trajectory());
   for (std::size_t r = 1; r < runs.size(); ++r) {
     ASSERT_EQ(runs[r].size(), runs[0].size()) << "run " << r;
@@ -394,7 +395,7 @@ TEST(KinodynamicAstar, BadParametersAreRejected) {
   // refused by solve(), not run.
   p->setJerkLevels(2);
   p->setPrimitiveJerk(15.0);
-  EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::ABORT);
+  EXPECT_EQ(ss->solve(okr_test::budgetS(1.0)), ob::PlannerStatus::ABORT);
 }
 
 TEST(KinodynamicAstar, ParamsProgressPropertiesAndPlannerData) {
@@ -431,7 +432,7 @@ TEST(KinodynamicAstar, ParamsProgressPropertiesAndPlannerData) {
   for (const char* name : {"best cost REAL", "expansions INTEGER", "open size INTEGER"})
     ASSERT_TRUE(props.count(name)) << name;
   EXPECT_EQ(props.at("best cost REAL")(), "inf");
-  ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss->solve(okr_test::budgetS(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_NE(props.at("best cost REAL")(), "inf");
   EXPECT_NE(props.at("expansions INTEGER")(), "0");
   ob::PlannerData data(ss->getSpaceInformation());
@@ -477,7 +478,7 @@ TEST(KinodynamicAstar, PrimitiveJerkCapIsAnOption) {
   auto p = plannerFor(*ss);
   EXPECT_NE(p->getPrimitiveJerk(), 2.5);
   p->setPrimitiveJerk(2.5);
-  ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss->solve(okr_test::budgetS(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
   const auto& segs = ss->trajectoryPath()->trajectory().segments();
   // Every segment but the goal edge is a primitive: constant jerk within 2.5 per axis.
   for (std::size_t i = 0; i + 1 < segs.size(); ++i) {

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/test_budget.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/time_jerk_objective.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
@@ -50,7 +51,7 @@ TEST_P(NativePlanners, ReturnHonestAnswersOnEveryPlannerAndSceneWithShortBudgets
         adapters::makeSetup(world, dynamics::KinoState::atRest(scene.start), dynamics::KinoState::atRest(scene.goal));
     ASSERT_EQ(ss->problemError(), "");
     ss->setPlanner(make(ss->getSpaceInformation()));
-    const ob::PlannerStatus status = ss->solve(0.3);
+    const ob::PlannerStatus status = ss->solve(okr_test::budgetS(0.3));
     // Each planner ends in one of these; a crash or an exception would end the test.
     EXPECT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION ||
                 status == ob::PlannerStatus::TIMEOUT)
@@ -85,7 +86,7 @@ TEST(NativePlanners, ExactAnswersInAReachableGoalRegionPassTheCheck) {
     auto ss = adapters::makeSetup(world, dynamics::KinoState::atRest({0, 0, 1.5}),
                                   dynamics::KinoState::atRest({1, 0, 1.5}), options);
     ss->setPlanner(make(ss->getSpaceInformation()));
-    if (ss->solve(0.5) != ob::PlannerStatus::EXACT_SOLUTION) continue;
+    if (ss->solve(okr_test::budgetS(0.5)) != ob::PlannerStatus::EXACT_SOLUTION) continue;
     ++exact;
     const auto* path = dynamic_cast<const oc::PathControl*>(ss->getProblemDefinition()->getSolutionPath().get());
     ASSERT_NE(path, nullptr);

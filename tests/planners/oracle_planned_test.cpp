@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "../oracle/from_library.h"
+#include "../support/test_budget.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
@@ -22,7 +23,7 @@ constexpr double kSolveTimeS = 1.0;
 // The guide search stops at a wall-clock cap (0.25 s by default); on a loaded machine it can stop
 // before it finds the corridor's guide, and the test is about what an exact answer satisfies, not
 // about speed, so the cap is lifted to the whole solve time.
-constexpr double kGuideTimeS = kSolveTimeS;
+constexpr double kGuideTimeS = okr_test::budgetS(kSolveTimeS);
 
 // Problem limits below the planner's defaults (7 / 5 / 15), so that obeying the problem is visible.
 adapters::SetupOptions problemOptions() {
@@ -65,7 +66,7 @@ Planned plan(const SceneFile& file, const adapters::SetupOptions& options, unsig
   p->setRefine(refine);
   if (planner_v_max > 0) p->setVMax(planner_v_max);
   ss->setPlanner(p);
-  Planned out{ss->solve(kSolveTimeS), {}, ss->startState(), ss->goalState()};
+  Planned out{ss->solve(okr_test::budgetS(kSolveTimeS)), {}, ss->startState(), ss->goalState()};
   if (auto path = ss->trajectoryPath()) out.trajectory = path->trajectory();
   return out;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../adapters/adapters_test_util.h"
+#include "../support/test_budget.h"
 #include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/evaluation/trajectory_validator.h"
@@ -114,7 +115,7 @@ TEST(RegionalIntegration, CountersAreConsistent) {
   auto p = plannerFor(*ss, 3);
   p->setParameter("ro_time_fraction", "1");
   p->setParameter("ro_max_attempts", "0");
-  ss->solve(0.5);
+  ss->solve(okr_test::budgetS(0.5));
   const auto& st = p->statistics();
   ASSERT_GT(st.ro_successes, 0u) << "no RO success: the counters were not exercised";
   const unsigned long in_tree = p->regionalEdgesInTree();
@@ -200,7 +201,7 @@ TEST(RegionalIntegration, PaperPresetSolvesAWindowProblem) {
                                 dynamics::KinoState::atRest({18, 3, 1.5}));
   auto p = plannerFor(*ss, 2);
   p->setParameter("preset", "paper");
-  ASSERT_EQ(ss->solve(0.5), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss->solve(okr_test::budgetS(0.5)), ob::PlannerStatus::EXACT_SOLUTION);
   const evaluation::TrajectoryValidator v(ss->world(), ss->limits());
   EXPECT_TRUE(v.validate(ss->trajectoryPath()->trajectory(), ss->startState(), ss->goalState()).valid);
   EXPECT_TRUE(p->treeIsConsistent());
