@@ -151,22 +151,31 @@ def save_figure(plt, fig, figs, out_dir, name, caption):
     figs.append((name, caption))
 
 
+def time_ms(run, key):
+    """A run's time property `key` (seconds; negative or missing = never reached) in ms, else None."""
+    v = run.get(key)
+    return 1e3 * v if v is not None and v >= 0 else None
+
+
 def frontend_section(runs, figs, plt, out_dir):
     lines = ["## Front-end (`--suite frontend`)", "",
              "One experiment per scene and trial seed (the seed draws the obstacles and the start/goal offset; the paper "
              "varied start and goal on fixed maps), one "
-             "run per planner. *Time* is the time to the first solution (kRRT\\*'s `first solution time`; "
-             "kFMT\\*, control::RRT, KPIECE1, EST and PDST stop at their first solution, so their run time; the geometric "
+             "run per planner. *Time to exact* is the headline: the time until the first solution that passed the "
+             "independent check against the problem (kRRT\\*'s `first exact solution time`; kFMT\\*, kA\\*, control::RRT, "
+             "KPIECE1, EST and PDST stop at their first solution and check it, so their run time; the geometric "
              "pipelines run their geometric planner for 80 % of the budget, then spline, refine and check, so their run "
              "time; control::SST runs to the limit and has no "
-             "first-solution time, so its run time is shown in brackets). The paper's *Planning Time* is the "
-             "time to a solution too. Exact = OMPL exact solution; validated = it also passed the independent "
+             "first-solution time, so its run time is shown in brackets). *Search* is kRRT\\*'s time to its first "
+             "solution before that check (`first solution time`). The paper's *Planning Time* is the "
+             "time to a solution (its code has no separate check). Exact = OMPL exact solution; validated = it also passed the independent "
              "re-validation (exact limits, FCL every 1 ms, end states). Length, duration, cost/ρ (= paper "
              "Cost/100) and ∫|j|² are means over validated runs. Approximate = OMPL approximate solution (the goal "
              "region not reached; the goal distance is OMPL's `solution difference` in the state metric).", ""]
-    hdr = ("| scene | method | n | time median ms | time mean ms | exact % | validated % | length m | duration s "
-           "| cost/ρ | ∫\\|j\\|² | min clearance m | approximate % (mean goal distance) |")
-    sep = "|" + "---|" * 13
+    hdr = ("| scene | method | n | time to exact median ms | time to exact mean ms | search median ms | exact % "
+           "| validated % | length m | duration s | cost/ρ | ∫\\|j\\|² | min clearance m "
+           "| approximate % (mean goal distance) |")
+    sep = "|" + "---|" * 14
     for scene in scenes_of(runs):
         lines += [f"### {scene}", "", hdr, sep]
         col = SCENE_COLUMN.get(scene)
@@ -174,10 +183,11 @@ def frontend_section(runs, figs, plt, out_dir):
             rs = [r for r in runs if r["scene"] == scene and r["planner"] == planner]
             if not rs:
                 continue
+            search = "—"
             if planner.startswith("kRRTstar"):
-                t = [1e3 * r["first_solution_time"] if r.get("first_solution_time") not in (None,) and
-                     r["first_solution_time"] >= 0 else None for r in rs]
+                t = [time_ms(r, "first_exact_solution_time") for r in rs]
                 tmed, tmean = fmt(median(t)), fmt(mean(t))
+                search = fmt(median([time_ms(r, "first_solution_time") for r in rs]))
             elif planner == "SST":
                 t = [1e3 * r["time"] for r in rs if r.get("solved")]
                 tmed, tmean = f"({fmt(median(t))})", f"({fmt(mean(t))})"
@@ -186,7 +196,8 @@ def frontend_section(runs, figs, plt, out_dir):
                 tmed, tmean = fmt(median(t)), fmt(mean(t))
             ok = [r for r in rs if r.get("validated")]
             lines.append(
-                f"| {scene} | ours {planner} | {len(rs)} | {tmed} | {tmean} | {fmt(rate([r.get('solved') for r in rs]))} "
+                f"| {scene} | ours {planner} | {len(rs)} | {tmed} | {tmean} | {search} "
+                f"| {fmt(rate([r.get('solved') for r in rs]))} "
                 f"| {fmt(rate([r.get('validated') for r in rs]))} | {fmt(mean([r.get('trajectory_length') for r in ok]))} "
                 f"| {fmt(mean([r.get('trajectory_duration') for r in ok]))} "
                 f"| {fmt(mean([r.get('cost_over_rho') for r in ok]), 2)} "
@@ -196,14 +207,14 @@ def frontend_section(runs, figs, plt, out_dir):
                 f"({fmt(mean([r.get('solution_difference') for r in rs if r.get('approximate_solution')]), 2)}) |")
             for label, ours, vals in PAPER_FRONTEND:
                 if ours == planner and col is not None:
-                    lines.append(f"| {scene} | paper {label} | 300 | — | {vals[0][col]} | — | {vals[4][col]} "
+                    lines.append(f"| {scene} | paper {label} | 300 | — | {vals[0][col]} | — | — | {vals[4][col]} "
                                  f"| {vals[1][col]} | {vals[2][col]} | {vals[3][col]} | — | — | — |")
         if col is not None:
             for label, ours, vals in PAPER_FRONTEND:
                 if ours is None:
-                    lines.append(f"| {scene} | paper {label} | 300 | — | {vals[0][col]} | — | {vals[4][col]} "
+                    lines.append(f"| {scene} | paper {label} | 300 | — | {vals[0][col]} | — | — | {vals[4][col]} "
                                  f"| {vals[1][col]} | {vals[2][col]} | {vals[3][col]} | — | — | — |")
-                    lines.append(f"| {scene} | ours {label.split(' ')[0]} | not implemented | | | | | | | | | | |")
+                    lines.append(f"| {scene} | ours {label.split(' ')[0]} | not implemented | | | | | | | | | | | |")
         lines.append("")
     if plt is not None and runs:
         scenes = scenes_of(runs)
@@ -227,7 +238,7 @@ def frontend_section(runs, figs, plt, out_dir):
             for p in planners:
                 rs = [r for r in runs if r["scene"] == s and r["planner"] == p]
                 if p.startswith("kRRTstar"):
-                    t = [1e3 * r["first_solution_time"] for r in rs if (r.get("first_solution_time") or -1) >= 0]
+                    t = [v for v in (time_ms(r, "first_exact_solution_time") for r in rs) if v is not None]
                 else:
                     t = [1e3 * r["time"] for r in rs if r.get("solved")]
                 data.append(t if t else [float("nan")])
@@ -237,7 +248,7 @@ def frontend_section(runs, figs, plt, out_dir):
             ax.set_xticklabels(labels, fontsize=7)
             ax.set_yscale("log")
             ax.set_title(s)
-            ax.set_ylabel("time to solution (ms)")
+            ax.set_ylabel("time to exact solution (ms)")
         save_figure(plt, fig, figs, out_dir, "frontend_time.png",
                     "Front-end time to first solution (solved runs; SST: run time)")
     return lines
