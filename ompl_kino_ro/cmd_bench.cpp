@@ -13,12 +13,10 @@
 // report step (scripts/bench_report.py) builds DIR/benchmark.db with ompl_benchmark_statistics from
 // every DIR/*.log and writes DIR/report.md and its figures. Logs and .skipped files are written to a
 // temporary name and renamed, so one that exists is complete: --resume keeps them and runs only the rest.
-#include <ompl/control/PathControl.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/String.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -32,12 +30,12 @@
 
 #include "command.h"
 #include "ompl_kino_ro/adapters/kino_benchmark.h"
+#include "ompl_kino_ro/adapters/planner_study.h"
 #include "ompl_kino_ro/adapters/refiner_planner.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/optimization/trajectory_refiner.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
-#include "ompl_kino_ro/scenes/scene_generators.h"
 #include "planner_factory.h"
 #include "progress.h"
 #include "script_locator.h"
@@ -95,41 +93,30 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 
-/// The trial seeds this shard runs.
-std::vector<long> shardSeeds(const BenchOptions& o) {
-  std::vector<long> seeds;
-  for (long k = o.first_seed; k < o.first_seed + o.runs; ++k)
-    if ((k - o.first_seed) % o.shard_count == o.shard_index - 1) seeds.push_back(k);
-  return seeds;
+/// The problems this shard runs (the planner-study harness's grid).
+adapters::StudyGrid studyGrid(const BenchOptions& o) {
+  adapters::StudyGrid grid;
+  grid.scenes = o.scenes;
+  grid.first_seed = static_cast<unsigned long>(o.first_seed);
+  grid.runs = o.runs;
+  grid.shard_index = o.shard_index;
+  grid.shard_count = o.shard_count;
+  return grid;
 }
 
-/// scoreRun() plus the arc length in metres (the control setup's "solution length" is a duration).
-void installScoring(adapters::KinoBenchmark& b, const adapters::KinoSetup& setup) {
-  b.setPostRunEvent([&setup](const ::ompl::base::PlannerPtr&, ot::Benchmark::RunProperties& run) {
-    adapters::scoreRun(setup, run);
-    const auto& pdef = setup.getProblemDefinition();
-    if (!pdef->hasSolution()) return;
-    const ::ompl::base::PathPtr path = pdef->getSolutionPath();
-    core::PiecewiseTrajectory traj;
-    if (auto* tp = dynamic_cast<const adapters::TrajectoryPath*>(path.get()))
-      traj = tp->trajectory();
-    else if (auto* pc = dynamic_cast<const ::ompl::control::PathControl*>(path.get()))
-      traj = adapters::toTrajectory(*pc);
-    if (!traj.empty()) run["trajectory length REAL"] = ::ompl::toString(traj.length());
-  });
-}
-
-void addCommonParameters(adapters::KinoBenchmark& b, const BenchOptions& o, const std::string& scene, long seed,
+void addCommonParameters(adapters::KinoBenchmark& b, const BenchOptions& o, const adapters::StudyProblem& problem,
                          const adapters::KinoSetup& ss) {
   b.addExperimentParameter("suite", "TEXT", o.suite);
-  b.addExperimentParameter("scene", "TEXT", scene);
-  b.addExperimentParameter("scene_seed", "INTEGER", std::to_string(seed));
+  b.addExperimentParameter("scene", "TEXT", problem.scene_name);
+  b.addExperimentParameter("scene_seed", "INTEGER", std::to_string(problem.seed));
   b.addExperimentParameter("rho", "REAL", ::ompl::toString(ss.rho()));
 }
 
-std::shared_ptr<planners::KinoRRTstar> makeKrrt(const ::ompl::control::SpaceInformationPtr& si, bool ro,
-                                                unsigned long seed) {
-  return std::static_pointer_cast<planners::KinoRRTstar>(makePlanner({"krrtstar", ro, seed}, si));
+/// A row of the CLI's planner factory (planner_factory.h) as a study configuration.
+adapters::PlannerConfig plannerConfig(const std::string& name, bool ro = true) {
+  return {name, [name, ro](const ::ompl::control::SpaceInformationPtr& si, unsigned long seed) {
+            return makePlanner({name, ro, seed}, si);
+          }};
 }
 
 /// Writes `file` through `write` into file.tmp, then renames it: a killed run never leaves a partial file.
@@ -153,111 +140,114 @@ void writeSkipped(const fs::path& file, const std::string& why) {
     throw std::runtime_error("cannot write " + file.string());
 }
 
+/// The planner rows of the frontend or convergence suite, in the log's order (the first is the
+/// setup's planner).
+std::vector<adapters::PlannerConfig> plannerRows(const BenchOptions& o) {
+  std::vector<adapters::PlannerConfig> rows = {plannerConfig("krrtstar", true), plannerConfig("krrtstar", false)};
+  if (o.suite != "frontend") return rows;
+  // kFMT* with and without RO (the paper's Rows 3-4), same seed as kRRT*.
+  rows.push_back(plannerConfig("kfmtstar", true));
+  rows.push_back(plannerConfig("kfmtstar", false));
+  // OMPL's own control planners (with our propagator and jerk-ball control sampler), then the
+  // geometric pipelines (RRT*, Informed RRT*, BIT* on positions -> spline -> refiner -> check):
+  // 80 % of the budget for the geometric planner, the rest for the spline, refiner and check.
+  const double geometric_time_s = 0.8 * o.time_s;
+  for (const std::string& name : plannerNames()) {
+    if (name == "krrtstar" || name == "kfmtstar" || name == "kastar") continue;
+    rows.push_back({name, [name, geometric_time_s](const ::ompl::control::SpaceInformationPtr& si, unsigned long) {
+                      auto planner = makePlanner({name}, si);
+                      if (planner->params().hasParam("geometric_time"))
+                        planner->params().setParam("geometric_time", ::ompl::toString(geometric_time_s));
+                      return planner;
+                    }});
+  }
+  return rows;
+}
+
+/// Runs `planners` on the problem as one ompl::tools::Benchmark experiment, every run scored by the
+/// harness (KinoBenchmark::useScoringEvent), and writes its log.
+void runBenchmarkLog(const BenchOptions& o, const adapters::StudyProblem& problem, adapters::KinoSetup& ss,
+                     const std::vector<::ompl::base::PlannerPtr>& planners, double time_s, double period_s,
+                     const fs::path& log, const std::function<void(adapters::KinoBenchmark&)>& add_parameters = {}) {
+  adapters::KinoBenchmark b(ss, o.suite + "-" + problem.scene_name + "-seed-" + std::to_string(problem.seed));
+  for (const auto& p : planners) b.addPlanner(p);
+  addCommonParameters(b, o, problem, ss);
+  if (add_parameters) add_parameters(b);
+  b.useScoringEvent();
+  ss.setPlanner(planners.front());
+  b.benchmark(ot::Benchmark::Request(time_s, 4096.0, 1, period_s, false, false, false));
+  if (!save(b, log)) throw std::runtime_error("cannot write " + log.string());
+}
+
 /// One experiment of the frontend or convergence suite. Returns false if the problem is invalid.
-bool runPlannerExperiment(const BenchOptions& o, const std::string& scene_name, long seed, const fs::path& log) {
-  const scenes::Scene scene = scenes::makeScene(scene_name, static_cast<unsigned long>(seed));
-  auto ss = adapters::makeSetup(scene);
+bool runPlannerExperiment(const BenchOptions& o, const adapters::StudyProblem& problem, const fs::path& log) {
+  auto ss = problem.makeSetup();
   if (const std::string err = ss->problemError(); !err.empty()) {
-    std::cerr << "ompl_kino_ro bench: skipping " << scene_name << " seed " << seed << ": " << err << "\n";
+    std::cerr << "ompl_kino_ro bench: skipping " << problem.scene_name << " seed " << problem.seed << ": " << err
+              << "\n";
     writeSkipped(fs::path(log).replace_extension(".skipped"), "invalid problem: " + err);
     return false;
   }
-  const std::string name = o.suite + "-" + scene_name + "-seed-" + std::to_string(seed);
-  adapters::KinoBenchmark b(*ss, name);
   const auto& si = ss->getSpaceInformation();
-  auto ro = makeKrrt(si, true, static_cast<unsigned long>(seed));
-  b.addPlanner(ro);
-  b.addPlanner(makeKrrt(si, false, static_cast<unsigned long>(seed)));
-  if (o.suite == "frontend") {
-    // kFMT* with and without RO (the paper's Rows 3-4), same seed as kRRT*.
-    b.addPlanner(makePlanner({"kfmtstar", true, static_cast<unsigned long>(seed)}, si));
-    b.addPlanner(makePlanner({"kfmtstar", false, static_cast<unsigned long>(seed)}, si));
-    // OMPL's own control planners (with our propagator and jerk-ball control sampler), then the
-    // geometric pipelines (RRT*, Informed RRT*, BIT* on positions -> spline -> refiner -> check):
-    // 80 % of the budget for the geometric planner, the rest for the spline, refiner and check.
-    for (const std::string& name : plannerNames()) {
-      if (name == "krrtstar" || name == "kfmtstar" || name == "kastar") continue;
-      auto planner = makePlanner({name}, si);
-      if (planner->params().hasParam("geometric_time"))
-        planner->params().setParam("geometric_time", ::ompl::toString(0.8 * o.time_s));
-      b.addPlanner(planner);
-    }
-  }
-  addCommonParameters(b, o, scene_name, seed, *ss);
-  installScoring(b, *ss);
-  ss->setPlanner(ro);
+  std::vector<::ompl::base::PlannerPtr> planners;
+  for (const adapters::PlannerConfig& row : plannerRows(o)) planners.push_back(row.make(si, problem.seed));
   const double period = o.suite == "convergence" ? o.progress_period_s : 0.05;
-  b.benchmark(ot::Benchmark::Request(o.time_s, 4096.0, 1, period, false, false, false));
-  if (!save(b, log)) throw std::runtime_error("cannot write " + log.string());
+  runBenchmarkLog(o, problem, *ss, planners, o.time_s, period, log);
   if (o.suite == "frontend" && o.kastar_time_s > 0.0) {
     // Same experiment name, own budget: the logs merge in the database.
-    adapters::KinoBenchmark ka(*ss, name);
     auto astar = std::static_pointer_cast<planners::KinodynamicAstar>(makePlanner({"kastar"}, si));
     for (const auto& [name, value] : o.kastar_parameters) astar->setParameter(name, value);  // checked in runBench
-    ka.addPlanner(astar);
-    addCommonParameters(ka, o, scene_name, seed, *ss);
-    installScoring(ka, *ss);
-    ss->setPlanner(astar);
-    ka.benchmark(ot::Benchmark::Request(o.kastar_time_s, 4096.0, 1, 0.05, false, false, false));
     const fs::path ka_log = fs::path(log).replace_extension("").string() + "-kastar.log";
-    if (!save(ka, ka_log)) throw std::runtime_error("cannot write " + ka_log.string());
+    runBenchmarkLog(o, problem, *ss, {astar}, o.kastar_time_s, 0.05, ka_log);
   }
   return true;
 }
 
-/// One experiment of the backend suite: the front-end once, then the refiners on its trajectory.
-bool runBackendExperiment(const BenchOptions& o, const std::string& scene_name, long seed, const fs::path& log) {
-  const scenes::Scene scene = scenes::makeScene(scene_name, static_cast<unsigned long>(seed));
-  auto ss = adapters::makeSetup(scene);
+/// One experiment of the backend suite: the front-end once (a harness trial), then the refiners on
+/// its trajectory.
+bool runBackendExperiment(const BenchOptions& o, const adapters::StudyProblem& problem, const fs::path& log) {
   const fs::path skipped = fs::path(log).replace_extension(".skipped");
-  if (const std::string err = ss->problemError(); !err.empty()) {
-    writeSkipped(skipped, "invalid problem: " + err);
+  const adapters::TrialRun front =
+      adapters::runTrial(problem, plannerConfig("krrtstar", true), {o.time_s}, adapters::GoalCheck::exact_ends);
+  if (!front.record.problem_error.empty()) {
+    writeSkipped(skipped, "invalid problem: " + front.record.problem_error);
     return false;
   }
-  const auto& si = ss->getSpaceInformation();
-  auto front = makeKrrt(si, true, static_cast<unsigned long>(seed));
-  ss->setPlanner(front);
-  const auto t0 = std::chrono::steady_clock::now();
-  const ::ompl::base::PlannerStatus st = ss->solve(o.time_s);
-  const double front_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto path = ss->trajectoryPath();
-  if (st != ::ompl::base::PlannerStatus::EXACT_SOLUTION || !path || !front->statistics().validated) {
+  adapters::KinoSetup& ss = *front.setup;
+  const auto& front_stats = std::static_pointer_cast<planners::KinoRRTstar>(front.planner)->statistics();
+  const auto path = ss.trajectoryPath();
+  // The planner's own final check and the harness's independent one.
+  if (!front.record.exact || !path || !front_stats.validated || !front.record.validated) {
     writeSkipped(skipped, "front-end kRRTstar_RO found no validated exact solution in " + ::ompl::toString(o.time_s) +
-                              " s (" + st.asString() + ")");
+                              " s (" + front.record.status.asString() + ")");
     return false;
   }
   const core::PiecewiseTrajectory input = path->trajectory();
-  const double input_cost_over_rho = dynamics::trajectoryCost(input, ss->rho()) / ss->rho();
-  ss->clear();
+  const double front_first_solution_s = front_stats.first_solution_time_s;
+  ss.clear();
 
-  const std::string name = o.suite + "-" + scene_name + "-seed-" + std::to_string(seed);
-  adapters::KinoBenchmark b(*ss, name);
-  const auto world = ss->world();
-  const auto limits = ss->limits();
-  const double rho = ss->rho();
+  const auto world = ss.world();
+  const auto limits = ss.limits();
+  const double rho = ss.rho();
+  const auto& si = ss.getSpaceInformation();
   // Base1_ref is Base 1 as the paper's table counts it, w = 90 … 100 (docs/reference.md §8.4): its last weight returns
   // the front-end unchanged, which the paper's Base 1 success rates count as a success.
-  std::vector<std::shared_ptr<adapters::RefinerPlanner>> refiners;
-  for (const std::string& refiner : optimization::refinerNames())
-    refiners.push_back(std::make_shared<adapters::RefinerPlanner>(
-        si, optimization::makeRefiner(refiner, world, limits, rho), world, limits, rho));
-  for (auto& r : refiners) {
+  std::vector<::ompl::base::PlannerPtr> refiners;
+  for (const std::string& refiner : optimization::refinerNames()) {
+    auto r = std::make_shared<adapters::RefinerPlanner>(si, optimization::makeRefiner(refiner, world, limits, rho),
+                                                        world, limits, rho);
     r->setInput(input);
-    b.addPlanner(r);
+    refiners.push_back(r);
   }
-  addCommonParameters(b, o, scene_name, seed, *ss);
-  b.addExperimentParameter("front_end_time", "REAL", ::ompl::toString(front_s));
-  b.addExperimentParameter("front_end_first_solution_time", "REAL",
-                           ::ompl::toString(front->statistics().first_solution_time_s));
-  b.addExperimentParameter("front_end_length", "REAL", ::ompl::toString(input.length()));
-  b.addExperimentParameter("front_end_jerk_integral", "REAL", ::ompl::toString(input.jerkIntegral()));
-  b.addExperimentParameter("front_end_cost_over_rho", "REAL", ::ompl::toString(input_cost_over_rho));
-  b.addExperimentParameter("front_end_segments", "INTEGER", std::to_string(input.size()));
-  installScoring(b, *ss);
-  ss->setPlanner(refiners.front());
   // The refiners do not poll the termination condition; they take milliseconds.
-  b.benchmark(ot::Benchmark::Request(std::max(1.0, o.time_s), 4096.0, 1, 0.05, false, false, false));
-  if (!save(b, log)) throw std::runtime_error("cannot write " + log.string());
+  runBenchmarkLog(o, problem, ss, refiners, std::max(1.0, o.time_s), 0.05, log, [&](adapters::KinoBenchmark& b) {
+    b.addExperimentParameter("front_end_time", "REAL", ::ompl::toString(front.record.solve_wall_s));
+    b.addExperimentParameter("front_end_first_solution_time", "REAL", ::ompl::toString(front_first_solution_s));
+    b.addExperimentParameter("front_end_length", "REAL", ::ompl::toString(input.length()));
+    b.addExperimentParameter("front_end_jerk_integral", "REAL", ::ompl::toString(input.jerkIntegral()));
+    b.addExperimentParameter("front_end_cost_over_rho", "REAL", ::ompl::toString(front.record.cost_over_rho));
+    b.addExperimentParameter("front_end_segments", "INTEGER", std::to_string(input.size()));
+  });
   return true;
 }
 
@@ -333,9 +323,9 @@ int runBench(const Args& a) {
   if (!fs::is_directory(o.out)) throw UsageError("cannot create the output folder " + o.out.string());
 
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);  // no per-experiment "Info:" chatter
-  const std::vector<long> seeds = shardSeeds(o);
+  const std::vector<unsigned long> seeds = studyGrid(o).seeds();
   std::printf("bench %s: scenes %zu, seeds", o.suite.c_str(), o.scenes.size());
-  for (long k : seeds) std::printf(" %ld", k);
+  for (const unsigned long k : seeds) std::printf(" %lu", k);
   std::printf(" (shard %ld/%ld), %.3g s per run -> %s\n", o.shard_index, o.shard_count, o.time_s, o.out.c_str());
   std::fflush(stdout);
   int written = 0, skipped = 0, kept = 0;
@@ -343,7 +333,7 @@ int runBench(const Args& a) {
   ProgressReporter progress(progressWanted(a), "bench " + o.suite);
   progress.phase("running the experiments");
   for (const auto& scene : o.scenes) {
-    for (long k : seeds) {
+    for (const unsigned long k : seeds) {
       progress.count(written + skipped, experiments - kept, "experiments done");
       progress.detail(scene + " seed " + std::to_string(k) + " running");
       const fs::path log = o.out / (o.suite + "-" + scene + "-seed-" + std::to_string(k) + ".log");
@@ -355,7 +345,8 @@ int runBench(const Args& a) {
       }
       bool ok = false;
       try {
-        ok = o.suite == "backend" ? runBackendExperiment(o, scene, k, log) : runPlannerExperiment(o, scene, k, log);
+        const adapters::StudyProblem problem = adapters::makeStudyProblem(scene, k);
+        ok = o.suite == "backend" ? runBackendExperiment(o, problem, log) : runPlannerExperiment(o, problem, log);
         progress.clear();
       } catch (const std::exception& e) {  // a log that cannot be written, a failing experiment
         progress.finish();
@@ -367,7 +358,7 @@ int runBench(const Args& a) {
         std::printf("  %s\n", log.filename().c_str());
       } else {
         ++skipped;
-        std::printf("  %s-%s-seed-%ld: skipped\n", o.suite.c_str(), scene.c_str(), k);
+        std::printf("  %s-%s-seed-%lu: skipped\n", o.suite.c_str(), scene.c_str(), k);
       }
       std::fflush(stdout);
     }

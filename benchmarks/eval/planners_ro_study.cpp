@@ -21,12 +21,10 @@
 //                          [--cpu-time] [--ro on|off|both] [--best-known FILE] [--record-best-known FILE]
 //                          [--load-json FILE]
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <exception>
 #include <fstream>
 #include <map>
@@ -38,17 +36,12 @@
 #include <utility>
 #include <vector>
 
-#include "ompl_kino_ro/adapters/kino_setup.h"
-#include "ompl_kino_ro/adapters/time_jerk_objective.h"
-#include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/adapters/planner_study.h"
 #include "ompl_kino_ro/evaluation/best_known_costs.h"
-#include "ompl_kino_ro/evaluation/trajectory_validator.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
-#include "ompl_kino_ro/scenes/scene_generators.h"
 #include "study_statistics.h"
 
 using namespace ompl_kino_ro;
-namespace ob = ompl::base;
 
 namespace {
 
@@ -80,13 +73,6 @@ double costAt(const Trial& tr, double t) {
   return c;
 }
 
-// The planning thread's CPU time (s).
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 using okr_eval::median;
 using okr_eval::medianInterval;
 
@@ -107,46 +93,44 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::World>& world, bool ro, unsigned long seed,
-               double time_s, bool refine, bool cpu_time,
+// One trial through the planner-study harness: kRRT* with RO on or off on the problem, then the
+// KinoRRTstar counters. The harness re-validates every exact solution (limits, FCL at <= 1 ms / 1 mm,
+// both end states, PathControl::check()), as the planner already did.
+Trial runTrial(const adapters::StudyProblem& problem, bool ro, const adapters::RunBudget& budget, bool refine,
                const std::vector<std::pair<std::string, std::string>>& params) {
+  const adapters::PlannerConfig config{
+      ro ? "kRRTstar_RO" : "kRRTstar_noRO", [&](const ompl::control::SpaceInformationPtr& si, unsigned long seed) {
+        auto p = std::make_shared<planners::KinoRRTstar>(si);
+        p->setRegionalOptimization(ro);
+        p->setRefine(refine);
+        p->setSeed(seed);
+        for (const auto& [k, v] : params)
+          if (!p->params().setParam(k, v)) {
+            std::fprintf(stderr, "unknown planner parameter or bad value: %s=%s\n", k.c_str(), v.c_str());
+            std::exit(2);
+          }
+        return p;
+      }};
+  const adapters::TrialRun run = adapters::runTrial(problem, config, budget, adapters::GoalCheck::exact_ends);
+  const adapters::TrialRecord& r = run.record;
   Trial t;
-  t.scene = scene.name;
-  t.seed = seed;
+  t.scene = r.scene;
+  t.seed = r.seed;
   t.ro = ro;
-  auto ss =
-      adapters::makeSetup(world, dynamics::KinoState::atRest(scene.start), dynamics::KinoState::atRest(scene.goal));
-  auto p = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
-  p->setRegionalOptimization(ro);
-  p->setRefine(refine);
-  p->setSeed(seed);
-  for (const auto& [k, v] : params)
-    if (!p->params().setParam(k, v)) {
-      std::fprintf(stderr, "unknown planner parameter or bad value: %s=%s\n", k.c_str(), v.c_str());
-      std::exit(2);
-    }
-  ss->setPlanner(p);
-  const auto t0 = std::chrono::steady_clock::now();
-  ss->setup();  // outside the CPU-time budget, as solve(seconds) does outside the wall-time one
-  const double c0 = threadCpuSeconds();
-  const auto since_start = [&] {
-    return cpu_time ? threadCpuSeconds() - c0
-                    : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-  const double rho = ss->rho();
-  t.rho = rho;
-  ss->getProblemDefinition()->setIntermediateSolutionCallback(
-      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
-        t.improvements.emplace_back(since_start(), cost.value() / rho);
-      });
-  const ob::PlannerStatus st = cpu_time
-                                   ? ss->solve(ob::PlannerTerminationCondition([&] { return since_start() >= time_s; }))
-                                   : ss->solve(time_s);
-  const auto& s = p->statistics();
-  t.exact = st == ob::PlannerStatus::EXACT_SOLUTION;
+  t.rho = r.rho;
+  t.improvements = r.improvements;
+  t.exact = r.exact;
+  t.validated = r.validated;
+  t.final_cost = r.cost_over_rho;
+  if (!r.problem_error.empty()) {
+    t.message = "invalid problem: " + r.problem_error;
+    return t;
+  }
+  const auto& s = std::static_pointer_cast<planners::KinoRRTstar>(run.planner)->statistics();
   // On the CPU clock the first solution's time is the first improvement's.
-  t.first_time_s = cpu_time ? (t.improvements.empty() ? -1.0 : t.improvements.front().first) : s.first_solution_time_s;
-  t.first_cost = s.first_solution_cost / ss->rho();
+  t.first_time_s =
+      budget.cpu_time ? (t.improvements.empty() ? -1.0 : t.improvements.front().first) : s.first_solution_time_s;
+  t.first_cost = s.first_solution_cost / r.rho;
   t.solve_time_s = s.solve_time_s;
   t.guide_time_s = s.guide_time_s;
   t.steer_per_sample = s.steerCallsPerSample();
@@ -162,17 +146,9 @@ Trial runTrial(const scenes::Scene& scene, const std::shared_ptr<collision::Worl
   t.ro_nodes = s.ro_nodes;
   t.ro_path_edges = s.ro_path_edges;
   t.tree_solution = s.first_solution_time_s >= 0;
-  if (!t.exact && t.tree_solution) t.message = "planner's independent check failed: " + s.validation_message;
-  if (t.exact) {
-    // Re-validate here too (the planner already did): limits, FCL at <= 1 ms / 1 mm, ends.
-    auto path = ss->trajectoryPath();
-    const evaluation::TrajectoryValidator v(world, ss->limits());
-    const auto report = v.validate(path->trajectory(), ss->startState(), ss->goalState());
-    const bool path_ok = path->check();
-    t.validated = report.valid && path_ok;
-    t.message = report.valid && !path_ok ? "PathControl::check() failed (re-propagated states)" : report.message;
-    t.final_cost = dynamics::trajectoryCost(path->trajectory(), ss->rho()) / ss->rho();
-  }
+  t.message = r.exact           ? r.message
+              : t.tree_solution ? "planner's independent check failed: " + s.validation_message
+                                : "";
   return t;
 }
 
@@ -375,11 +351,15 @@ int main(int argc, char** argv) try {
     if (!load_path.empty())
       for (const Trial& t : loaded)
         if (t.scene == type && std::find(ro_modes.begin(), ro_modes.end(), t.ro) != ro_modes.end()) rows.push_back(t);
-    for (int k = 0; load_path.empty() && k < trials; ++k) {
-      const unsigned long seed = first_seed + static_cast<unsigned long>(k);
-      const scenes::Scene scene = scenes::makeScene(type, seed, scene_overrides);
-      const auto world = scenes::buildWorld(scene);
-      for (const bool ro : ro_modes) rows.push_back(runTrial(scene, world, ro, seed, time_s, refine, cpu_time, params));
+    if (load_path.empty()) {
+      adapters::StudyGrid grid;
+      grid.scenes = {type};
+      grid.first_seed = first_seed;
+      grid.runs = trials;
+      grid.scene_overrides = scene_overrides;
+      adapters::forEachProblem(grid, [&](const adapters::StudyProblem& problem) {
+        for (const bool ro : ro_modes) rows.push_back(runTrial(problem, ro, {time_s, cpu_time}, refine, params));
+      });
     }
     for (const bool ro : ro_modes) {
       std::vector<double> t1, c1, cf, sps, iters;

@@ -1,11 +1,11 @@
 #pragma once
 // ompl::tools::Benchmark for our control setups, with two additions every benchmark program uses:
 //  - the log's first line carries the real OMPL version ("OMPL version 1.5.2"): Debian's 1.5.2
-//    defines OMPL_VERSION as "" and the database would record the version "OMPL version"
-//;
+//    defines OMPL_VERSION as "" and the database would record the version "OMPL version";
 //  - a post-run event that scores every planner's solution with the same numbers (our own
 //    TrajectoryPath or a native planner's PathControl alike): duration, J, J/ρ, ∫|j|², exact
-//    max |v|/|a|/|j|, min clearance, and the independent validation (trajectory_validator.h).
+//    max |v|/|a|/|j|, min clearance, arc length, and the independent validation, all from the
+//    planner-study harness's scoreSolution() (planner_study.h).
 
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ostream>
@@ -29,9 +29,11 @@ class KinoBenchmark : public ::ompl::tools::Benchmark {
 };
 
 /// Adds the run properties "trajectory duration REAL", "cost J REAL", "cost over rho REAL",
-/// "jerk integral REAL", "max speed REAL", "max acc REAL", "max jerk REAL", "min clearance REAL",
-/// "validated BOOLEAN" (exact solution reaching the goal state and passing the independent check)
-/// for the setup's current solution, if any.
+/// "jerk integral REAL", "max speed REAL", "max acc REAL", "max jerk REAL", "min clearance REAL"
+/// (true robot radius: the safety margin added), "trajectory length REAL" (arc length, m) and
+/// "validated BOOLEAN" (scoreSolution() with GoalCheck::goal_region: an exact solution that passes
+/// the independent check, starts at the start state and ends in the goal region) for the setup's
+/// current solution, if any.
 void scoreRun(const KinoSetup& setup, ::ompl::tools::Benchmark::RunProperties& run);
 
 /// "OMPL version 1.5.2" from OMPL_{MAJOR,MINOR,PATCH}_VERSION.
