@@ -22,11 +22,9 @@
 
 #include "../../tests/optimization/eval_support.h"
 #include "../../tests/optimization/independent_check.h"
-#include "ompl_kino_ro/adapters/kino_setup.h"
-#include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/adapters/planner_study.h"
 #include "ompl_kino_ro/optimization/base3_bspline.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
-#include "ompl_kino_ro/scenes/scene_generators.h"
 
 using namespace ompl_kino_ro;
 
@@ -55,6 +53,16 @@ const std::vector<Variant> kVariants = {
     {"field 0.05 m", [](optimization::Base3Options& o) { o.field_resolution_m = 0.05; }},
     {"no jerk limit (v, a only)", [](optimization::Base3Options&) {}, true},
 };
+
+// The front-end of `bench --suite backend`: kRRT* with RO, without the refiner, the trial seed.
+const adapters::PlannerConfig kFrontEnd{"kRRTstar_RO",
+                                        [](const ompl::control::SpaceInformationPtr& si, unsigned long seed) {
+                                          auto p = std::make_shared<planners::KinoRRTstar>(si);
+                                          p->setRegionalOptimization(true);
+                                          p->setRefine(false);
+                                          p->setSeed(seed);
+                                          return p;
+                                        }};
 
 struct Row {
   std::vector<double> time_ms, evals, jerk, duration_ratio;
@@ -89,22 +97,22 @@ int main(int argc, char** argv) try {
     std::vector<Row> rows(kVariants.size());
     std::vector<double> field_ms, field_fine_ms;
     int inputs = 0;
-    for (long seed = first; seed < first + runs; ++seed) {
-      const scenes::Scene scene = scenes::makeScene(scene_name, static_cast<unsigned long>(seed));
-      auto ss = adapters::makeSetup(scene);
-      if (!ss->problemError().empty()) continue;
-      auto front = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
-      front->setRegionalOptimization(true);
-      front->setRefine(false);
-      front->setSeed(static_cast<unsigned long>(seed));
-      ss->setPlanner(front);
-      const auto st = ss->solve(budget_s);
-      const auto path = ss->trajectoryPath();
-      if (st != ompl::base::PlannerStatus::EXACT_SOLUTION || !path || !front->statistics().validated) continue;
+    adapters::StudyGrid grid;
+    grid.scenes = {scene_name};
+    grid.first_seed = static_cast<unsigned long>(first);
+    grid.runs = runs;
+    adapters::forEachProblem(grid, [&](const adapters::StudyProblem& problem) {
+      const long seed = static_cast<long>(problem.seed);
+      const adapters::TrialRun front =
+          adapters::runTrial(problem, kFrontEnd, {budget_s}, adapters::GoalCheck::exact_ends);
+      if (!front.record.exact || !front.record.validated ||
+          !std::static_pointer_cast<planners::KinoRRTstar>(front.planner)->statistics().validated)
+        return;
       ++inputs;
-      const core::PiecewiseTrajectory in = path->trajectory();
-      const auto world = ss->world();
-      const auto setup_limits = ss->limits();
+      const core::PiecewiseTrajectory in = front.score.trajectory;
+      const auto world = front.setup->world();
+      const auto setup_limits = front.setup->limits();
+      const double rho = front.setup->rho();
       auto limitsOf = [&](const Variant& variant) {
         dynamics::DynamicLimits l = setup_limits;
         if (variant.without_jerk_limit) l.j_max = kUnboundedJerk;
@@ -120,7 +128,7 @@ int main(int argc, char** argv) try {
         }
         optimization::Base3Options o;
         variant.set(o);
-        refiners.push_back(std::make_unique<optimization::Base3Refiner>(world, limitsOf(variant), ss->rho(), o));
+        refiners.push_back(std::make_unique<optimization::Base3Refiner>(world, limitsOf(variant), rho, o));
         const double field_time_ms = 1e3 * refiners.back()->distanceFieldTimeS();
         if (o.field_resolution_m != optimization::Base3Options().field_resolution_m) {
           field_fine_ms.push_back(field_time_ms);
@@ -185,7 +193,7 @@ int main(int argc, char** argv) try {
         row.jerk.push_back(r.trajectory.jerkIntegral());
         row.duration_ratio.push_back(r.trajectory.duration() / in.duration());
       }
-    }
+    });
     const auto fs = okr_test::summarize(field_ms);
     std::printf("\n== %s: %d front-ends (seeds %ld..%ld), distance field build median %.1f ms (mean %.1f)",
                 scene_name.c_str(), inputs, first, first + runs - 1, fs.median, fs.mean);

@@ -18,10 +18,8 @@
 #include <vector>
 
 #include "../../tests/optimization/eval_support.h"
-#include "ompl_kino_ro/adapters/kino_setup.h"
 #include "ompl_kino_ro/optimization/proposed_refiner.h"
-#include "ompl_kino_ro/planners/kino_rrt_star.h"
-#include "ompl_kino_ro/scenes/scene_io.h"
+#include "plan_front_end.h"
 
 using namespace ompl_kino_ro;
 
@@ -63,15 +61,10 @@ int main(int argc, char** argv) try {
     std::vector<double> march_ms, inc_ms, seeded_ms, ratio, iterations;
     for (long i = 0; i < args.integer("trials"); ++i) {
       const unsigned long seed = static_cast<unsigned long>(args.integer("first-seed") + i);
-      const scenes::Scene scene = scenes::loadOrGenerateScene(scene_name, seed);
-      auto ss = adapters::makeSetup(scene, dynamics::KinoState::atRest(scene.start),
-                                    dynamics::KinoState::atRest(scene.goal), adapters::SetupOptions{});
-      auto planner = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
-      planner->setSeed(seed + 1);  // as the CLI
-      ss->setPlanner(planner);
-      ss->solve(args.num("time"));
-      const core::PiecewiseTrajectory front = planner->frontEndTrajectory();
+      const okr_eval::PlannedFrontEnd planned = okr_eval::planFrontEnd(scene_name, seed, args.num("time"));
+      const core::PiecewiseTrajectory& front = planned.front_end;
       if (front.size() < 2) continue;
+      const adapters::KinoSetup* ss = planned.run.setup.get();
       const auto world = ss->world();
       optimization::ProposedRefinerOptions marching, seeded;
       marching.incremental_check = false;
