@@ -16,6 +16,7 @@
 
 #include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 #include "ompl_kino_ro/planners/parameter_table.h"
 
@@ -81,11 +82,11 @@ std::vector<dynamics::KinoState> goalStates(::ompl::base::PlannerInputStates& pi
 /// `limits` shrunk by kLimitMargin (what planned edges must satisfy).
 dynamics::DynamicLimits edgeLimits(const dynamics::DynamicLimits& limits);
 
-/// ρ: `rho_param` if > 0, else the problem's TimeJerkObjective's ρ, else 50. The objective is the
-/// problem's when its ρ matches (control::SST may have installed PathLength into a shared problem:
-/// then a TimeJerkObjective of ρ is made).
+/// ρ: `rho_param` if > 0, else the problem's TimeJerkObjective's ρ, else dynamics::kDefaultRho. The
+/// objective is the problem's when its ρ matches (control::SST may have installed PathLength into a
+/// shared problem: then a TimeJerkObjective of ρ is made).
 struct ResolvedObjective {
-  double rho = 50.0;
+  double rho = dynamics::kDefaultRho;
   std::shared_ptr<adapters::TimeJerkObjective> objective;
 };
 ResolvedObjective resolveObjective(const ::ompl::base::SpaceInformationPtr& si,

@@ -16,13 +16,14 @@
 
 #include "ompl_kino_ro/collision/world.h"
 #include "ompl_kino_ro/core/piecewise_trajectory.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
 #include "ompl_kino_ro/dynamics/triple_integrator.h"
 
 namespace ompl_kino_ro::planners {
 
 struct WaypointSplineOptions {
   dynamics::DynamicLimits limits;
-  double rho = 50.0;
+  double rho = dynamics::kDefaultRho;
   double cruise_speed_fraction = 0.7;  ///< waypoint speed on a straight line, as a share of v_max
   int max_subdivisions = 6;            ///< midpoint halvings of one geometric segment at most
   int max_slowdowns = 4;               ///< halvings of every waypoint speed before stopping at each waypoint
