@@ -32,7 +32,7 @@
 
 #include "../../ompl_kino_ro/plan_budget_schedule.h"
 #include "../../tests/sim/reference_trajectories.h"
-#include "ompl_kino_ro/adapters/kino_setup.h"
+#include "ompl_kino_ro/adapters/planner_study.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/evaluation/trajectory_metrics.h"
 #include "ompl_kino_ro/optimization/clearance_options.h"
@@ -41,7 +41,6 @@
 #include "ompl_kino_ro/sim/simulator.h"
 
 using namespace ompl_kino_ro;
-namespace ob = ompl::base;
 
 namespace {
 
@@ -154,39 +153,41 @@ std::vector<std::string> split(const std::string& s) {
 /// every variant on the returned trajectory.
 Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, double max_plan_time_s,
               double clearance_target_m, const std::vector<Variant>& variants, std::vector<Flight>& flights) {
-  const scenes::Scene scene = scenes::loadOrGenerateScene(scene_name, seed);
+  const adapters::StudyProblem problem =
+      adapters::makeStudyProblem(scenes::loadOrGenerateScene(scene_name, seed), seed);
+  const adapters::PlannerConfig fly_krrt{
+      "kRRTstar_RO", [clearance_target_m](const ompl::control::SpaceInformationPtr& si, unsigned long trial_seed) {
+        auto p = std::make_shared<planners::KinoRRTstar>(si);
+        p->setRegionalOptimization(true);
+        p->setRefine(true);
+        p->setRefineClearance(clearance_target_m);
+        p->setSeed(trial_seed + 1);
+        return p;
+      }};
   Plan plan;
   plan.scene = scene_name;
   plan.seed = seed;
-  std::shared_ptr<adapters::KinoSetup> ss;
-  std::shared_ptr<planners::KinoRRTstar> planner;
+  adapters::TrialRun run;
   for (double budget_s : cli::planTimeBudgets(time_s, max_plan_time_s)) {
-    ss = adapters::makeSetup(scene, dynamics::KinoState::atRest(scene.start), dynamics::KinoState::atRest(scene.goal),
-                             adapters::SetupOptions{});
-    planner = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
-    planner->setRegionalOptimization(true);
-    planner->setRefine(true);
-    planner->setRefineClearance(clearance_target_m);
-    planner->setSeed(seed + 1);
-    ss->setPlanner(planner);
     ++plan.attempts;
     plan.plan_time_s += budget_s;
-    plan.exact = ss->solve(budget_s) == ob::PlannerStatus::EXACT_SOLUTION;
+    run = adapters::runTrial(problem, fly_krrt, {budget_s});
+    plan.exact = run.record.exact;
     if (plan.exact) break;
   }
-  const auto path = ss->trajectoryPath();
-  if (!plan.exact || !path) return plan;
-  const core::PiecewiseTrajectory& traj = path->trajectory();
-  const std::shared_ptr<const collision::World> world = ss->world();
-  const evaluation::TrajectoryMetrics tm = evaluation::computeMetrics(traj, ss->rho(), world);
+  if (!plan.exact || !run.setup->trajectoryPath()) return plan;
+  const core::PiecewiseTrajectory& traj = run.score.trajectory;
+  const std::shared_ptr<const collision::World> world = run.setup->world();
+  const evaluation::TrajectoryMetrics& tm = run.score.metrics;
   plan.min_clearance_m = tm.min_clearance_m;
   plan.max_speed = tm.max_speed;
   plan.max_acc = tm.max_acc;
   plan.max_jerk = tm.max_jerk;
   plan.duration_s = tm.duration_s;
   plan.cost_over_rho = tm.cost_over_rho;
-  plan.refined = planner->statistics().refined;
-  plan.clearance = planner->statistics().clearance;
+  const auto& stats = std::static_pointer_cast<planners::KinoRRTstar>(run.planner)->statistics();
+  plan.refined = stats.refined;
+  plan.clearance = stats.clearance;
   for (const Variant& v : variants) {
     sim::SimOptions o;  // the `fly` defaults
     o.seed = seed;
