@@ -2,9 +2,8 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ScopedState.h>
-#include <time.h>
-
 #include <chrono>
+#include <ctime>
 
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/adapters/triple_integrator_state_space.h"

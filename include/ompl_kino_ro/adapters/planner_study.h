@@ -13,10 +13,13 @@
 //     p->setSeed(seed);
 //     return p;
 //   }};
-//   for (const adapters::StudyProblem& problem : adapters::studyProblems(grid)) {
+//   adapters::forEachProblem(grid, [&](const adapters::StudyProblem& problem) {
 //     const adapters::TrialRun run = adapters::runTrial(problem, krrt, {1.0});
 //     ... run.record.validated, run.record.cost_over_rho, run.record.improvements ...
-//   }
+//   });
+//
+// (the planners layer sits above this one: a configuration builds its planner, the harness does not
+// know the planners).
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/PlannerStatus.h>
