@@ -1,11 +1,12 @@
 // A separate project that links the installed ompl_kino_ro package and uses only its public
 // headers: the steer, the state space and setup factory, KinoRRTstar with its parameter table,
-// the independent validator and a refiner.
+// the independent validator, a refiner and the planner-study harness.
 #include <cmath>
 #include <iostream>
 #include <memory>
 
 #include <ompl_kino_ro/adapters/kino_setup.h>
+#include <ompl_kino_ro/adapters/planner_study.h>
 #include <ompl_kino_ro/adapters/trajectory_path.h>
 #include <ompl_kino_ro/dynamics/bvp_steer.h>
 #include <ompl_kino_ro/evaluation/trajectory_validator.h>
@@ -53,6 +54,14 @@ int main() {
   const optimization::Base3Refiner base3(empty, {}, 50.0);
   const optimization::RefineResult refined = base3.refine(core::PiecewiseTrajectory({r.segment}));
   if (!refined.success || refined.iterations < 1) return fail("Base 3 failed on a straight flight in free space");
+  // The planner-study harness: one trial of the same problem and planner seed, judged independently.
+  const adapters::PlannerConfig krrt{"kRRTstar", [](const ompl::control::SpaceInformationPtr& si, unsigned long seed) {
+                                       auto p = std::make_shared<planners::KinoRRTstar>(si);
+                                       p->setSeed(seed);
+                                       return p;
+                                     }};
+  const adapters::TrialRun trial = adapters::runTrial(adapters::makeStudyProblem("forest", 1), krrt, {1.0});
+  if (trial.record.exact && !trial.record.validated) return fail("harness trial failed the independent check");
   std::cout << "consumer: ok (tau* = " << r.duration << " s, " << path->trajectory().size() << " segments, "
             << refiner->name() << " " << optimization::toString(rr.status) << ", Base 3 " << refined.iterations
             << " evaluations)\n";
