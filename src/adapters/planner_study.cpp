@@ -4,6 +4,8 @@
 #include <ompl/base/ScopedState.h>
 #include <chrono>
 #include <ctime>
+#include <stdexcept>
+#include <string>
 
 #include "ompl_kino_ro/adapters/trajectory_path.h"
 #include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
@@ -34,6 +36,9 @@ std::pair<const oc::PathControl*, core::PiecewiseTrajectory> solutionTrajectory(
 }  // namespace
 
 std::vector<unsigned long> StudyGrid::seeds() const {
+  if (shard_count < 1 || shard_index < 1 || shard_index > shard_count)
+    throw std::invalid_argument("StudyGrid: the shard must be i/n with 1 <= i <= n, got " +
+                                std::to_string(shard_index) + "/" + std::to_string(shard_count));
   std::vector<unsigned long> out;
   for (long k = 0; k < runs; ++k)
     if (k % shard_count == shard_index - 1) out.push_back(first_seed + static_cast<unsigned long>(k));
@@ -106,6 +111,10 @@ SolutionScore scoreSolution(const KinoSetup& setup, GoalCheck goal_check) {
 
 TrialRun runTrial(const StudyProblem& problem, const PlannerConfig& config, const RunBudget& budget,
                   GoalCheck goal_check) {
+  if (!config.make)
+    throw std::invalid_argument("runTrial: planner configuration '" + config.label + "' has no factory");
+  if (!(budget.time_s > 0.0)) throw std::invalid_argument("runTrial: the time budget must be > 0 s");
+  if (!problem.world) throw std::invalid_argument("runTrial: the problem has no world");
   TrialRun out;
   TrialRecord& t = out.record;
   t.scene = problem.scene_name;
@@ -115,6 +124,8 @@ TrialRun runTrial(const StudyProblem& problem, const PlannerConfig& config, cons
   KinoSetup& ss = *out.setup;
   t.rho = ss.rho();
   out.planner = config.make(ss.getSpaceInformation(), problem.seed);
+  if (!out.planner)
+    throw std::invalid_argument("runTrial: planner configuration '" + config.label + "' built no planner");
   ss.setPlanner(out.planner);
   t.problem_error = ss.problemError();
   if (!t.problem_error.empty()) return out;

@@ -97,6 +97,24 @@ TEST(PlannerStudy, ShardsPartitionTheSeeds) {
   EXPECT_EQ(all, (std::multiset<unsigned long>{5, 6, 7, 8, 9, 10, 11}));
   grid.shard_index = 2;
   EXPECT_EQ(grid.seeds(), (std::vector<unsigned long>{6, 9}));
+  grid.shard_index = 4;  // beyond the shard count
+  EXPECT_THROW(grid.seeds(), std::invalid_argument);
+  grid.shard_count = 0;
+  grid.shard_index = 0;
+  EXPECT_THROW(grid.seeds(), std::invalid_argument);
+}
+
+TEST(PlannerStudy, BadConfigurationsAreClearErrors) {
+  const adapters::StudyProblem problem = wallProblem({3, 0, 1.5}, {17, 0, 1.5});
+  EXPECT_THROW(adapters::runTrial(problem, {"no factory", {}}, {1.0}), std::invalid_argument);
+  const adapters::PlannerConfig null_planner{
+      "null", [](const oc::SpaceInformationPtr&, unsigned long) { return ob::PlannerPtr(); }};
+  EXPECT_THROW(adapters::runTrial(problem, null_planner, {1.0}), std::invalid_argument);
+  int calls = 0;
+  unsigned long seed = 0;
+  EXPECT_THROW(adapters::runTrial(problem, scripted(straight({3, 0, 1.5}, {17, 0, 1.5}), &calls, &seed), {0.0}),
+               std::invalid_argument);
+  EXPECT_EQ(calls, 0);
 }
 
 TEST(PlannerStudy, ForEachProblemGeneratesEverySceneAndSeed) {

@@ -48,7 +48,8 @@ struct StudyGrid {
   long shard_index = 1, shard_count = 1;          ///< 1 <= shard_index <= shard_count
   std::map<std::string, double> scene_overrides;  ///< generator parameters (scenes::makeScene)
 
-  /// The trial seeds of this shard, ascending.
+  /// The trial seeds of this shard, ascending. Throws std::invalid_argument unless
+  /// 1 <= shard_index <= shard_count.
   std::vector<unsigned long> seeds() const;
 };
 
@@ -136,7 +137,8 @@ struct TrialRun {
 
 /// Runs `config` on `problem` within `budget`: a fresh setup, the planner built with the problem's
 /// seed, setup() on the budget's clock, solve(), then the independent check (`goal_check`) and the
-/// score.
+/// score. Throws std::invalid_argument for a configuration without a factory or whose factory builds
+/// no planner, a budget <= 0 s, or a problem without a world.
 TrialRun runTrial(const StudyProblem& problem, const PlannerConfig& config, const RunBudget& budget,
                   GoalCheck goal_check = GoalCheck::goal_region);
 
