@@ -246,11 +246,12 @@ def frontend_section(runs, figs, plt, out_dir):
             ax.boxplot(data)
             ax.set_xticks(range(1, len(labels) + 1))
             ax.set_xticklabels(labels, fontsize=7)
-            ax.set_yscale("log")
+            if any(v > 0 for d in data for v in d):  # a log axis needs a positive time (NaN compares False)
+                ax.set_yscale("log")
             ax.set_title(s)
             ax.set_ylabel("time to exact solution (ms)")
         save_figure(plt, fig, figs, out_dir, "frontend_time.png",
-                    "Front-end time to first solution (solved runs; SST: run time)")
+                    "Front-end time to the first exact solution (solved runs; SST: run time)")
     return lines
 
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/test_budget.h"
 #include "bench_support.h"
 #include "cli_runner.h"
 
@@ -42,8 +43,8 @@ std::vector<std::string> logsIn(const fs::path& d) {
 
 TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
   const fs::path d = tempDir("bench_frontend");
-  const CliRun r =
-      run("bench --suite frontend --scenes forest --runs 2 --time 0.2 --kastar-time 20 --out " + d.string());
+  const CliRun r = run("bench --suite frontend --scenes forest --runs 2 --time " + okr_test::budgetArg(0.2) +
+                       " --kastar-time " + okr_test::budgetArg(20) + " --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.output;
   // The kinodynamic A* runs in a second Benchmark of the same experiment (its own budget).
   EXPECT_EQ(logsIn(d), (std::vector<std::string>{"frontend-forest-seed-1-kastar.log", "frontend-forest-seed-1.log",
@@ -105,8 +106,8 @@ TEST(Bench, FrontendWritesLogsDatabaseAndReport) {
 
 TEST(Bench, ShardsCoverEverySeedOnceAndMerge) {
   const fs::path d1 = tempDir("bench_shard1"), d2 = tempDir("bench_shard2"), merged = tempDir("bench_merged");
-  const std::string common =
-      "bench --suite frontend --scenes corridor --runs 3 --time 0.1 --kastar-time 0 --no-report ";
+  const std::string common = "bench --suite frontend --scenes corridor --runs 3 --time " + okr_test::budgetArg(0.1) +
+                             " --kastar-time 0 --no-report ";
   const CliRun r1 = run(common + "--shard 1/2 --out " + d1.string());
   const CliRun r2 = run(common + "--shard 2/2 --out " + d2.string());
   ASSERT_EQ(r1.status, 0) << r1.output;
@@ -128,7 +129,8 @@ TEST(Bench, ShardsCoverEverySeedOnceAndMerge) {
 
 TEST(Bench, BackendRefinesOneFrontEndPerTrial) {
   const fs::path d = tempDir("bench_backend");
-  const CliRun r = run("bench --suite backend --scenes forest --runs 1 --time 1 --out " + d.string());
+  const CliRun r =
+      run("bench --suite backend --scenes forest --runs 1 --time " + okr_test::budgetArg(1) + " --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_EQ(logsIn(d), (std::vector<std::string>{"backend-forest-seed-1.log"})) << r.output;
   const fs::path db = d / "benchmark.db";
@@ -157,7 +159,8 @@ TEST(Bench, BackendRefinesOneFrontEndPerTrial) {
 
 TEST(Bench, ConvergenceRecordsBestCostProgress) {
   const fs::path d = tempDir("bench_convergence");
-  const CliRun r = run("bench --suite convergence --runs 1 --time 0.5 --progress-period 0.05 --out " + d.string());
+  const CliRun r = run("bench --suite convergence --runs 1 --time " + okr_test::budgetArg(0.5) +
+                       " --progress-period 0.05 --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(logsIn(d), (std::vector<std::string>{"convergence-walls-seed-1.log"}));
   const fs::path db = d / "benchmark.db";
@@ -169,10 +172,10 @@ TEST(Bench, ConvergenceRecordsBestCostProgress) {
 
 TEST(Bench, MissingPythonKeepsTheLogs) {
   const fs::path d = tempDir("bench_nopython");
-  const CliRun r =
-      run("bench --suite frontend --scenes forest --runs 1 --time 0.1 --kastar-time 0 --python /nonexistent/python3 "
-          "--out " +
-          d.string());
+  const CliRun r = run("bench --suite frontend --scenes forest --runs 1 --time " + okr_test::budgetArg(0.1) +
+                       " --kastar-time 0 --python /nonexistent/python3 "
+                       "--out " +
+                       d.string());
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("/nonexistent/python3 not found"), std::string::npos) << r.output;
   EXPECT_EQ(logsIn(d).size(), 1u);

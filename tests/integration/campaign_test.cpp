@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "../support/test_budget.h"
 #include "bench_support.h"
 #include "cli_runner.h"
 
@@ -34,7 +35,8 @@ std::string tinyCampaign(const fs::path& out, int runs, const std::string& bin =
                          const std::string& options = "") {
   return kCampaign + " --suite frontend --scenes forest --runs " + std::to_string(runs) +
          " --shards 2 --jobs 2 --progress-every 1 " + options + " --bin '" + bin + "' --out '" + out.string() +
-         "' -- --time 0.1 --kastar-time 0";  // kinodynamic A* off: the campaign's mechanics, fast
+         "' -- --time " + okr_test::budgetArg(0.1) +
+         " --kastar-time 0";  // kinodynamic A* off: the campaign's mechanics, fast
 }
 
 /// How many (seed, planner) pairs of the merged database have `op` runs, e.g. "= 1" or "<> 1".
@@ -121,7 +123,8 @@ TEST(Campaign, RerunResumesTheKilledShardOnly) {
 
 TEST(Campaign, BenchResumeKeepsCompleteLogsAndRunsTheRest) {
   const fs::path d = tempDir("campaign_bench_resume");
-  const std::string cmd = "bench --suite frontend --scenes forest --runs 2 --time 0.1 --no-report --out " + d.string();
+  const std::string cmd = "bench --suite frontend --scenes forest --runs 2 --time " + okr_test::budgetArg(0.1) +
+                          " --no-report --out " + d.string();
   ASSERT_EQ(run(cmd).status, 0);
   const std::string seed1 = readFile(d / "frontend-forest-seed-1.log");
   fs::remove(d / "frontend-forest-seed-2.log");

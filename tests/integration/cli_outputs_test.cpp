@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "../support/test_budget.h"
 #include "cli_runner.h"
 #include "png_reader.h"
 
@@ -87,7 +88,8 @@ TEST(CliPlots, AFlightWithoutASceneIsDrawnToo) {
 TEST(CliPlots, BenchWritesTheReportFigures) {
   SKIP_WITHOUT_MATPLOTLIB();
   const fs::path d = tempDir("cli_plots_bench");
-  const CliRun r = run("bench --suite convergence --scenes walls --runs 1 --time 0.3 --out " + d.string());
+  const CliRun r = run("bench --suite convergence --scenes walls --runs 1 --time " + okr_test::budgetArg(0.3) +
+                       " --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.output;
   expectDrawnPng(d / "convergence.png");
 }
@@ -135,7 +137,7 @@ TEST(CliPlots, ABadPictureNameFailsBeforePlanning) {
 // default when stderr is not a terminal, and none with --progress never; stdout never has them.
 TEST(CliProgress, PlanShowsElapsedAndRemainingOnStderrWhenAsked) {
   const fs::path d = tempDir("cli_progress_plan");
-  const std::string plan = "plan --scene walls --time 2.5 --out " + d.string();
+  const std::string plan = "plan --scene walls --time " + okr_test::budgetArg(2.5) + " --out " + d.string();
   const CliRun always = runSplit(plan + " --progress always", d / "always.err");
   ASSERT_EQ(always.status, 0) << always.output;
   const std::string err = readFile(d / "always.err");
@@ -160,8 +162,8 @@ TEST(CliProgress, PlanShowsElapsedAndRemainingOnStderrWhenAsked) {
 TEST(CliProgress, OnATerminalTheLineIsRewrittenInPlaceAndCleared) {
   if (shell("command -v script").status != 0) GTEST_SKIP() << "util-linux's script (makes a pseudo-terminal) not found";
   const fs::path d = tempDir("cli_progress_tty");
-  const CliRun r = shell("script -qec \"" + std::string(OKR_CLI) + " plan --scene walls --time 2.5 --out " +
-                         d.string() + "\" /dev/null");
+  const CliRun r = shell("script -qec \"" + std::string(OKR_CLI) + " plan --scene walls --time " +
+                         okr_test::budgetArg(2.5) + " --out " + d.string() + "\" /dev/null");
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string rewrite = "\r\033[Kplan: planning, ";
   const std::size_t first = r.output.find(rewrite);
@@ -173,9 +175,9 @@ TEST(CliProgress, OnATerminalTheLineIsRewrittenInPlaceAndCleared) {
 // bench counts its experiments and estimates the time left from the rate so far.
 TEST(CliProgress, BenchCountsExperimentsAndEstimatesTheRest) {
   const fs::path d = tempDir("cli_progress_bench");
-  const CliRun r = runSplit(
-      "bench --suite convergence --scenes walls --runs 2 --time 1.2 --no-report --progress always --out " + d.string(),
-      d / "bench.err");
+  const CliRun r = runSplit("bench --suite convergence --scenes walls --runs 2 --time " + okr_test::budgetArg(1.2) +
+                                " --no-report --progress always --out " + d.string(),
+                            d / "bench.err");
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string err = readFile(d / "bench.err");
   // No estimate before the first experiment ends, then one from its rate.

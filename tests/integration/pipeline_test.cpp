@@ -4,6 +4,7 @@
 // nothing with the library's collision code.
 #include <gtest/gtest.h>
 
+#include "../support/test_budget.h"
 #include "cli_runner.h"
 
 #include <nlohmann/json.hpp>
@@ -161,7 +162,8 @@ TEST(Pipeline, PlanRefineFlyViewOnASmallScene) {
   const fs::path scenePath = writeSmallScene(d);
   const json scene = readJson(scenePath);
 
-  CliRun r = run("plan --scene " + scenePath.string() + " --seed 3 --time 0.5 --out " + (d / "plan").string());
+  CliRun r = run("plan --scene " + scenePath.string() + " --seed 3 --time " + okr_test::budgetArg(0.5) + " --out " +
+                 (d / "plan").string());
   ASSERT_EQ(r.status, 0) << r.output;
   const json plan = readJson(d / "plan" / "result.json");
   for (const char* key : {"status", "planner", "seed", "limits", "rho", "trajectory", "metrics"})
@@ -201,8 +203,8 @@ TEST(Pipeline, PlanWithKinodynamicAstarOnASmallScene) {
   const fs::path d = tempDir("kastar");
   const fs::path scenePath = writeSmallScene(d);
   const json scene = readJson(scenePath);
-  const CliRun r = run("plan --scene " + scenePath.string() +
-                       " --planner kastar --time 20 --set heuristic_weight=2,j_max=10 --out " + (d / "plan").string());
+  const CliRun r = run("plan --scene " + scenePath.string() + " --planner kastar --time " + okr_test::budgetArg(20) +
+                       " --set heuristic_weight=2,j_max=10 --out " + (d / "plan").string());
   ASSERT_EQ(r.status, 0) << r.output;
   const json plan = readJson(d / "plan" / "result.json");
   EXPECT_EQ(plan["planner"], "kastar");
@@ -251,8 +253,8 @@ TEST(Pipeline, PlanWithEveryOtherPlannerWritesAResult) {
   for (const std::string name : {"kfmtstar", "rrt", "sst", "kpiece", "est", "pdst", "geometric-rrtstar",
                                  "geometric-informed-rrtstar", "geometric-bitstar"}) {
     const fs::path out = d / name;
-    const CliRun r =
-        run("plan --scene " + scenePath.string() + " --planner " + name + " --time 0.3 --out " + out.string());
+    const CliRun r = run("plan --scene " + scenePath.string() + " --planner " + name + " --time " +
+                         okr_test::budgetArg(0.3) + " --out " + out.string());
     ASSERT_EQ(r.status, 0) << name << ": " << r.output;
     const json plan = readJson(out / "result.json");
     EXPECT_EQ(plan["planner"], name);
@@ -287,7 +289,8 @@ TEST(Pipeline, PlanWithEveryOtherPlannerWritesAResult) {
 TEST(Pipeline, FlyWithoutTrajectoryPlansFirst) {
   const fs::path d = tempDir("fly_plans");
   const fs::path scenePath = writeSmallScene(d);
-  const CliRun r = run("fly --scene " + scenePath.string() + " --time 0.5 --out " + (d / "out").string());
+  const CliRun r = run("fly --scene " + scenePath.string() + " --time " + okr_test::budgetArg(0.5) + " --out " +
+                       (d / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(d / "out" / "plan" / "result.json"));
   EXPECT_TRUE(fs::exists(d / "out" / "summary.json"));
@@ -299,8 +302,8 @@ TEST(Pipeline, FlyWithoutTrajectoryPlansFirst) {
 TEST(Pipeline, FlyPlansAgainUntilThePlanIsExact) {
   const fs::path d = tempDir("fly_replans");
   const fs::path scenePath = writeSmallScene(d);
-  const CliRun r =
-      run("fly --scene " + scenePath.string() + " --time 0.001 --max-plan-time 4 --out " + (d / "out").string());
+  const CliRun r = run("fly --scene " + scenePath.string() + " --time 0.001 --max-plan-time " + okr_test::budgetArg(4) +
+                       " --out " + (d / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(readJson(d / "out" / "plan" / "result.json")["status"], "exact");
   const json attempts = readJson(d / "out" / "summary.json")["plan_attempts"];
@@ -322,8 +325,8 @@ TEST(Pipeline, FlyWithoutAnExactPlanWithinTheCapIsAClearErrorAndNoFlight) {
   std::ofstream(d / "scene.json") << R"({"bounds":{"min":[-5,-5,0],"max":[5,5,3]},"resolution":0.1,
     "robot_radius":0.3,"start":[-4,0,1],"goal":[3.5,0,1.5],"seed":1,"generator":{"name":"manual","parameters":{}},
     "obstacles":[{"type":"box","center":[2,0,1.5],"size":[0.4,10,3],"yaw":0}]})";
-  const CliRun r = run("fly --scene " + (d / "scene.json").string() + " --time 0.05 --max-plan-time 0.2 --out " +
-                       (d / "out").string());
+  const CliRun r = run("fly --scene " + (d / "scene.json").string() + " --time " + okr_test::budgetArg(0.05) +
+                       " --max-plan-time " + okr_test::budgetArg(0.2) + " --out " + (d / "out").string());
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("no exact plan in 2 attempts"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(d / "out" / "plan" / "result.json"));
@@ -345,7 +348,8 @@ TEST(Pipeline, InvalidProblemsGetAClearErrorAndStatus) {
        {Case{"--start 0,0,1", "invalid_start", "collision"}, Case{"--goal 9,0,1", "invalid_goal", "outside"},
         Case{"--start 20,0,1", "invalid_start", "outside"}}) {
     const fs::path out = d / c.status;
-    const CliRun r = run("plan --scene " + scenePath.string() + " " + c.args + " --time 0.2 --out " + out.string());
+    const CliRun r = run("plan --scene " + scenePath.string() + " " + c.args + " --time " + okr_test::budgetArg(0.2) +
+                         " --out " + out.string());
     EXPECT_NE(r.status, 0) << c.args;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one-line message: " << r.output;
@@ -363,7 +367,7 @@ TEST(Pipeline, InvalidProblemsGetAClearErrorAndStatus) {
 TEST(Pipeline, PlanParamSetsPlannerParametersAndRejectsBadOnes) {
   const fs::path d = tempDir("plan_param");
   const fs::path scenePath = writeSmallScene(d);
-  const std::string plan = "plan --scene " + scenePath.string() + " --seed 2 --time 0.3 ";
+  const std::string plan = "plan --scene " + scenePath.string() + " --seed 2 --time " + okr_test::budgetArg(0.3) + " ";
   CliRun r = run(plan + "--param max_near_candidates=45 --param=regional_optimization=0 --param rewire=1 --out " +
                  (d / "ok").string());
   ASSERT_EQ(r.status, 0) << r.output;
@@ -392,8 +396,8 @@ TEST(Pipeline, PlanWithSafetyMarginKeepsTheMarginInTheForest) {
   const fs::path d = tempDir("margin_forest");
   ASSERT_EQ(run("scene --type forest --seed 1 --out " + (d / "forest.json").string()).status, 0);
   const json scene = readJson(d / "forest.json");
-  const CliRun r = run("plan --scene " + (d / "forest.json").string() + " --seed 1 --margin 0.1 --time 0.5 --out " +
-                       (d / "plan").string());
+  const CliRun r = run("plan --scene " + (d / "forest.json").string() + " --seed 1 --margin 0.1 --time " +
+                       okr_test::budgetArg(0.5) + " --out " + (d / "plan").string());
   ASSERT_EQ(r.status, 0) << r.output;
   const json plan = readJson(d / "plan" / "result.json");
   ASSERT_EQ(plan["status"], "exact") << r.output;
@@ -437,8 +441,8 @@ TEST(Pipeline, MarginThatInvalidatesTheStartIsAClearError) {
   // 0.05 m from the sphere (centre (-2.5,-2.5,1.5), radius 0.5) for the robot radius 0.3: free,
   // but within a 0.1 m margin.
   const std::string start = " --start -1.65,-2.5,1.5";
-  const CliRun r =
-      run("plan --scene " + scenePath.string() + start + " --margin 0.1 --time 0.2 --out " + (d / "margin").string());
+  const CliRun r = run("plan --scene " + scenePath.string() + start + " --margin 0.1 --time " +
+                       okr_test::budgetArg(0.2) + " --out " + (d / "margin").string());
   EXPECT_NE(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("start"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("safety margin 0.1 m"), std::string::npos) << r.output;
@@ -448,14 +452,16 @@ TEST(Pipeline, MarginThatInvalidatesTheStartIsAClearError) {
   EXPECT_EQ(res["status"], "invalid_start");
   EXPECT_DOUBLE_EQ(res["safety_margin_m"].get<double>(), 0.1);
   // Without the margin the same start is a valid problem.
-  const CliRun ok = run("plan --scene " + scenePath.string() + start + " --time 0.2 --out " + (d / "none").string());
+  const CliRun ok = run("plan --scene " + scenePath.string() + start + " --time " + okr_test::budgetArg(0.2) +
+                        " --out " + (d / "none").string());
   EXPECT_EQ(ok.status, 0) << ok.output;
 }
 
 TEST(Pipeline, FlyPassesTheMarginToItsPlan) {
   const fs::path d = tempDir("margin_fly");
   const fs::path scenePath = writeSmallScene(d);
-  const CliRun r = run("fly --scene " + scenePath.string() + " --margin 0.1 --time 0.3 --out " + (d / "out").string());
+  const CliRun r = run("fly --scene " + scenePath.string() + " --margin 0.1 --time " + okr_test::budgetArg(0.3) +
+                       " --out " + (d / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
   const json plan = readJson(d / "out" / "plan" / "result.json");
   EXPECT_DOUBLE_EQ(plan["safety_margin_m"].get<double>(), 0.1);
@@ -471,7 +477,8 @@ TEST(Pipeline, FlyPassesTheMarginToItsPlan) {
 TEST(Pipeline, FlyDefaultsToTheAutoMargin) {
   const fs::path d = tempDir("margin_auto");
   const fs::path scenePath = writeSmallScene(d);
-  const CliRun r = run("fly --scene " + scenePath.string() + " --time 0.3 --out " + (d / "out").string());
+  const CliRun r = run("fly --scene " + scenePath.string() + " --time " + okr_test::budgetArg(0.3) + " --out " +
+                       (d / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
   const json plan = readJson(d / "out" / "plan" / "result.json");
   ASSERT_EQ(plan["status"], "exact") << r.output;
@@ -525,7 +532,8 @@ TEST(Pipeline, MalformedSceneFilesNameTheFileAndTheProblem) {
 TEST(Pipeline, ViewSkipsFloorAndCeilingSlabsInTheTopView) {
   const fs::path d = tempDir("view_slabs");
   ASSERT_EQ(run("scene --type walls --seed 1 --set floor_ceiling=1 --out " + (d / "scene.json").string()).status, 0);
-  const CliRun r = run("plan --scene " + (d / "scene.json").string() + " --time 0.2 --out " + d.string());
+  const CliRun r = run("plan --scene " + (d / "scene.json").string() + " --time " + okr_test::budgetArg(0.2) +
+                       " --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_EQ(run("view " + d.string()).status, 0);
   const json scene = readJson(d / "scene.json");

@@ -10,6 +10,9 @@
 // together, so the promise they check is the same one in a scaled run.
 #pragma once
 
+#include <cstdio>
+#include <string>
+
 #ifndef OKR_TEST_TIME_SCALE
 #define OKR_TEST_TIME_SCALE 1.0
 #endif
@@ -21,5 +24,12 @@ constexpr double kTimeScale = OKR_TEST_TIME_SCALE;
 
 /// The wall-clock budget a test gives its planner: `seconds`, scaled in a sanitizer build.
 constexpr double budgetS(double seconds) { return seconds * kTimeScale; }
+
+/// The same budget as a command-line value (`plan --time`, `bench --kastar-time`, ...).
+inline std::string budgetArg(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", budgetS(seconds));
+  return text;
+}
 
 }  // namespace okr_test
