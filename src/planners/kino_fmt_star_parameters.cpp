@@ -59,6 +59,10 @@ Table makeTable() {
           row<int>(
               "max_near_candidates", [](Options& o) -> int& { return o.max_near_candidates; }, "5:5:200",
               "neighbourhood candidates that get a steer call per query at most (smallest lower bound first)"),
+          row<double>(
+              "goal_shot_distance", [](Options& o) -> double& { return o.goal_shot_distance_m; }, "0.:1.:1000.",
+              "a goal within this distance (m) of a newly connected state gets a direct edge try from it (the "
+              "authors' kFMT*: 10 m); 0 = goals are reached only through the neighbourhoods"),
           row<bool>(
               "time_enlargement", [](Options& o) -> bool& { return o.time_enlargement; }, "0,1",
               "re-solve an edge at longer durations when the optimal one violates a limit (paper §III-A)", kSetup),

@@ -1,12 +1,13 @@
-// KinoFMTstar: the batches (samples from KinoRRTstar's guide-biased sampler) and the lazy dynamic
-// programming over the cost-bounded neighbourhoods, with regional optimization of the lazily
-// checked colliding edge; then the independent check and what reaches the ProblemDefinition.
+// KinoFMTstar: the solve loop, its batches of samples from KinoRRTstar's guide-biased sampler (the
+// dynamic programming over them is in kino_fmt_star_batch.cpp), then the independent check and
+// what reaches the ProblemDefinition.
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/util/Console.h>
 #include <algorithm>
 #include <cmath>
 
+#include "core/thread_cpu_time.h"
 #include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
 #include "ompl_kino_ro/evaluation/trajectory_validator.h"
 #include "ompl_kino_ro/planners/kino_fmt_star.h"
@@ -14,7 +15,6 @@
 #include "planners/guide_path.h"
 #include "planners/guide_sampler.h"
 #include "planners/kino_fmt_star_batch.h"
-#include "planners/near_sets.h"
 #include "planners/planner_support.h"
 
 namespace ompl_kino_ro::planners {
@@ -40,10 +40,13 @@ ob::PlannerStatus KinoFMTstar::solve(const ob::PlannerTerminationCondition& ptc)
       }
       n = std::min<std::size_t>(n, options_.max_samples - stats_.samples);
     }
+    const double sampling_start_s = core::threadCpuSeconds();
     drawSamples(n, ptc);
+    stats_.sample_time_s += core::threadCpuSeconds() - sampling_start_s;
     if (ptc()) break;
     ++stats_.batches;
     batches_count_ = stats_.batches;
+    growBatch();
     solved = runBatch(ptc);
     OMPL_INFORM("%s: batch %lu over %zu samples: %s (%zu states connected, closest %.2f from the goal)",
                 getName().c_str(), stats_.batches, samples_.size(), solved ? "reached the goal" : "no solution",
@@ -54,6 +57,7 @@ ob::PlannerStatus KinoFMTstar::solve(const ob::PlannerTerminationCondition& ptc)
   stats_.steer_calls = c.steer_calls;
   stats_.ro_calls = c.ro_calls;
   stats_.ro_successes = c.ro_successes;
+  if (batch_) stats_.tree_size = batch_->tree.size();
   return finish();
 }
 
@@ -130,142 +134,6 @@ void KinoFMTstar::drawSamples(std::size_t n, const ob::PlannerTerminationConditi
       ++stats_.sample_failures;
   }
   samples_count_ = stats_.samples;
-}
-
-bool KinoFMTstar::runBatch(const ob::PlannerTerminationCondition& ptc) {
-  freeBatch();
-  const double R = rho_ * options_.near_cost_bound_s;
-  const double radius_m = edge_limits_.v_max * options_.near_cost_bound_s;
-  batch_ = std::make_unique<Batch>(world_->bounds(), std::max(0.5, radius_m / 4));
-  Batch& b = *batch_;
-  using Mark = Batch::Mark;
-  b.ro_calls_at_start = connector_->counters().ro_calls;
-  const auto addVertex = [&b](const dynamics::KinoState& x, bool start, bool goal) {
-    Batch::Vertex v;
-    v.x = x;
-    v.start = start;
-    v.goal = goal;
-    b.index.insert(x.p, static_cast<std::uint32_t>(b.vertices.size()));
-    b.vertices.push_back(std::move(v));
-  };
-  for (const dynamics::KinoState& s : starts_) addVertex(s, true, false);
-  for (const dynamics::KinoState& s : samples_) addVertex(s, false, false);
-  for (const dynamics::KinoState& g : goals_) addVertex(g, false, true);
-
-  const auto withState = [this, &b](TreeNode* n) {
-    n->state = si_->allocState();
-    adapters::fromKinoState(n->x, n->state);
-    double d = std::numeric_limits<double>::infinity();
-    pdef_->getGoal()->isSatisfied(n->state, &d);
-    if (d < b.closest_distance) {
-      b.closest_distance = d;
-      b.closest = n;
-    }
-  };
-  for (std::uint32_t id = 0; id < starts_.size(); ++id) {
-    Batch::Vertex& v = b.vertices[id];
-    v.node = b.tree.addRoot(v.x);
-    withState(v.node);
-    v.mark = Mark::kOpen;
-    b.open.push({0.0, id});
-  }
-
-  struct Candidate {
-    std::uint32_t id;
-    double bound;
-  };
-  const auto by_bound = [](const Candidate& a, const Candidate& c) { return a.bound < c.bound; };
-  const auto K = static_cast<std::size_t>(options_.max_near_candidates);
-  std::vector<Candidate> candidates;
-  // The states near `center` (forward: reached from it; backward: reaching it) that pass `keep`,
-  // the K with the smallest lower bound, with J* <= ρR.
-  const auto near = [&](std::uint32_t center, bool forward, const auto& keep) {
-    const dynamics::KinoState& c = b.vertices[center].x;
-    candidates.clear();
-    b.index.forEachNear(c.p, radius_m, [&](std::uint32_t id) {
-      if (id == center || !keep(b.vertices[id])) return;
-      const dynamics::KinoState& o = b.vertices[id].x;
-      const double lb =
-          forward ? edgeCostLowerBound(c, o, edge_limits_, rho_) : edgeCostLowerBound(o, c, edge_limits_, rho_);
-      if (lb <= R) candidates.push_back({id, lb});
-    });
-    keepSmallest(candidates, K, by_bound);
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& c) { return a.id < c.id; });
-    std::vector<Batch::Neighbour> out;
-    for (const Candidate& cand : candidates) {
-      const dynamics::KinoState& o = b.vertices[cand.id].x;
-      const double J = forward ? connector_->steerCost(c, o) : connector_->steerCost(o, c);
-      if (J <= R) out.push_back({cand.id, J});
-    }
-    return out;
-  };
-
-  const bool ro = options_.regional.enabled && connector_->regionalAvailable();
-  std::vector<std::uint32_t> opened;
-  while (!b.open.empty()) {
-    if (ptc()) return false;
-    const auto [cost_z, z] = b.open.top();
-    b.open.pop();
-    Batch::Vertex& vz = b.vertices[z];
-    if (vz.goal) {
-      b.goal = vz.node;
-      stats_.first_solution_time_s = elapsed();
-      return true;
-    }
-    ++stats_.expansions;
-    const std::vector<Batch::Neighbour> forward =
-        near(z, true, [](const Batch::Vertex& v) { return v.mark == Mark::kUnvisited && !v.start; });
-    opened.clear();
-    for (const Batch::Neighbour& fx : forward) {
-      Batch::Vertex& vx = b.vertices[fx.id];
-      if (!vx.backward_ready) {
-        vx.backward = near(fx.id, false, [](const Batch::Vertex& v) { return !v.goal; });
-        vx.backward_ready = true;
-      }
-      // The open parent of least cost-to-come + J*; z itself is one (it may be beyond x's K candidates).
-      std::uint32_t best = z;
-      double best_total = cost_z + fx.cost;
-      for (const Batch::Neighbour& y : vx.backward) {
-        const Batch::Vertex& vy = b.vertices[y.id];
-        if (vy.mark != Mark::kOpen) continue;
-        const double total = vy.node->cost + y.cost;
-        if (total < best_total) {
-          best_total = total;
-          best = y.id;
-        }
-      }
-      // The lazy check of that one edge; on a collision, with RO on, its regional optimization.
-      ++stats_.edge_checks;
-      TreeNode* parent = b.vertices[best].node;
-      Edge e;
-      core::PolySegment colliding;
-      const ConnectOutcome o = connector_->connect(parent->x, vx.x, e, ro ? &colliding : nullptr);
-      bool connected = o == ConnectOutcome::kFeasible;
-      // The paper's NeedOptimize gates (as kRRT*'s ChooseParent): one re-emerging interval, 2-5 m, <= 0.5 s.
-      static const optimization::NeedOptimizeOptions gates;
-      if (!connected && o == ConnectOutcome::kCollision && ro && connector_->eligible(colliding, gates, intervals_)) {
-        const unsigned long calls = connector_->counters().ro_calls - b.ro_calls_at_start;
-        if (calls < static_cast<unsigned long>(options_.regional.max_calls_per_batch))
-          connected = connector_->regionalConnect(colliding, intervals_, e);
-        else
-          ++stats_.ro_skipped_budget;
-        ro_calls_ = connector_->counters().ro_calls;
-        ro_successes_ = connector_->counters().ro_successes;
-      }
-      if (!connected) continue;
-      vx.node = b.tree.add(vx.x, parent, std::move(e), vx.goal);
-      withState(vx.node);
-      vx.mark = Mark::kOpenNew;
-      opened.push_back(fx.id);
-    }
-    vz.mark = Mark::kClosed;
-    // FMT*: the states opened by this expansion join the open set after it.
-    for (std::uint32_t id : opened) {
-      b.vertices[id].mark = Mark::kOpen;
-      b.open.push({b.vertices[id].node->cost, id});
-    }
-  }
-  return false;
 }
 
 ob::PlannerStatus KinoFMTstar::finish() {

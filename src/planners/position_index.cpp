@@ -33,6 +33,17 @@ void PositionIndex::insert(const Eigen::Vector3d& p, std::uint32_t id) {
   ++size_;
 }
 
+bool PositionIndex::erase(const Eigen::Vector3d& p, std::uint32_t id) {
+  const Eigen::Vector3i c = cellOf(p);
+  std::vector<std::uint32_t>& cell = cells_[index(c.x(), c.y(), c.z())];
+  const auto it = std::find(cell.begin(), cell.end(), id);
+  if (it == cell.end()) return false;
+  *it = cell.back();  // the order within a cell is not kept
+  cell.pop_back();
+  --size_;
+  return true;
+}
+
 void PositionIndex::clear() {
   for (auto& c : cells_) c.clear();
   size_ = 0;

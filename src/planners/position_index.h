@@ -17,6 +17,8 @@ class PositionIndex {
   PositionIndex(const collision::Bounds& bounds, double cell_size);
 
   void insert(const Eigen::Vector3d& p, std::uint32_t id);
+  /// Removes `id`, inserted at `p`; false if it is not there. Costs a scan of its cell.
+  bool erase(const Eigen::Vector3d& p, std::uint32_t id);
   void clear();
   std::size_t size() const { return size_; }
 

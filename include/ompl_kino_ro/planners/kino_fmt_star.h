@@ -58,21 +58,29 @@ namespace ompl_kino_ro::planners {
 
 class EdgeConnector;
 class KinoTree;
+struct Edge;
+struct TreeNode;
 
 class KinoFMTstar : public ::ompl::base::Planner {
  public:
   /// What the last solve() did (read after it returns).
   struct Statistics {
-    unsigned long batches = 0;           ///< batches run (a failed batch is followed by a larger one)
-    unsigned long samples = 0;           ///< samples drawn, all batches
-    unsigned long sample_failures = 0;   ///< draws whose positions all collided (sampler max_tries)
-    unsigned long expansions = 0;        ///< open states taken, all batches
-    unsigned long edge_checks = 0;       ///< lazy edge checks (one per considered state and expansion)
-    unsigned long steer_cost_calls = 0;  ///< J*-only steer calls
-    unsigned long steer_calls = 0;       ///< full steer calls
+    unsigned long batches = 0;              ///< batches run (a failed batch is followed by a larger one)
+    unsigned long samples = 0;              ///< samples drawn, all batches
+    unsigned long sample_failures = 0;      ///< draws whose positions all collided (sampler max_tries)
+    unsigned long expansions = 0;           ///< open states taken, all batches
+    unsigned long edge_checks = 0;          ///< lazy edge checks (one per considered state and expansion)
+    unsigned long edge_checks_skipped = 0;  ///< the edge had failed before (a batch grown from a failed one)
+    unsigned long goal_shots = 0;           ///< direct goal edges tried (goal_shot_distance)
+    unsigned long steer_cost_calls = 0;     ///< J*-only steer calls
+    unsigned long steer_calls = 0;          ///< full steer calls
     unsigned long ro_calls = 0, ro_successes = 0;
     unsigned long ro_skipped_budget = 0;  ///< colliding edges not optimized because the batch's RO budget was spent
     double guide_time_s = 0.0;            ///< included in the planning time
+    /// Where the CPU time of the solving thread went (s): neighbourhood queries (J* steers
+    /// included), lazy edge checks (steer, limits, collision), regional optimization, sampling.
+    double near_time_s = 0.0, check_time_s = 0.0, ro_time_s = 0.0, sample_time_s = 0.0;
+    std::size_t tree_size = 0;            ///< connected states when the search ended
     double first_solution_time_s = -1.0;  ///< when a batch reached the goal (before its check); -1 if never
     double solution_cost = 0.0;           ///< J of the returned solution (exact or approximate)
     bool validated = false;               ///< the returned exact solution passed the independent check
@@ -130,8 +138,25 @@ class KinoFMTstar : public ::ompl::base::Planner {
   void drawSamples(std::size_t n, const ::ompl::base::PlannerTerminationCondition& ptc);
   /// The batch size: the option, or the automatic size from the guide's length.
   std::size_t batchSize() const;
-  /// One run of the dynamic programming over every sample drawn so far; true if it reached a goal.
+  /// Adds the samples drawn since the last call to the batch (the first call builds it: starts,
+  /// goals, the roots); after a failed batch the tree is kept and its states are opened again.
+  void growBatch();
+  /// The dynamic programming until a goal is taken from the open set (true) or it runs empty.
   bool runBatch(const ::ompl::base::PlannerTerminationCondition& ptc);
+  /// The states `center` reaches (forward) or that reach it (backward) with J* <= ρR: the
+  /// max_near_candidates with the smallest lower bound, plus every goal within the bound
+  /// (forward: only unvisited states and unreached goals; backward: no goals).
+  template <class Out>
+  void nearStates(std::uint32_t center, bool forward, Out& out);
+  /// The lazy check of parent -> child (limits, collision; on a collision, with RO on, its regional
+  /// optimization within the batch's call budget); a failure is remembered and not checked again.
+  bool tryEdge(std::uint32_t parent, std::uint32_t child, Edge& e);
+  /// Gives a new tree node its OMPL state and notes it if it is the closest to the goal so far.
+  void noteConnected(TreeNode* node);
+  /// Connects `child` under `parent` (a goal already connected moves to the cheaper parent).
+  void attach(std::uint32_t child, std::uint32_t parent, Edge e);
+  /// The authors' direct shot: a goal within goal_shot_distance of a new state tries its edge.
+  void tryGoalShots(std::uint32_t from);
   ::ompl::base::PlannerStatus finish();
   void freeBatch();
   double elapsed() const;

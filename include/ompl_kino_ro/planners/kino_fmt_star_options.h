@@ -54,6 +54,9 @@ struct KinoFMTstarOptions {
   /// each state is reached by one lazy check per expansion of a neighbour, not by a stream of samples.
   int max_near_candidates = 60;
   bool time_enlargement = true;
+  /// A goal within this distance (m) of a newly connected state gets a direct edge try from it, as
+  /// in the authors' kFMT* (10 m); 0 = goals only through the neighbourhoods.
+  double goal_shot_distance_m = 10.0;
   unsigned long seed = 0;  ///< 0 = drawn from OMPL's RNG
   bool guide = true;       ///< compute a guide path to bias the sampler
   GuideOptions guide_path;
