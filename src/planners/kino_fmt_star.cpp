@@ -104,6 +104,8 @@ void KinoFMTstar::getPlannerData(ob::PlannerData& data) const {
   data.properties["samples INTEGER"] = std::to_string(stats_.samples);
   data.properties["expansions INTEGER"] = std::to_string(stats_.expansions);
   data.properties["edge checks INTEGER"] = std::to_string(stats_.edge_checks);
+  data.properties["edge checks skipped INTEGER"] = std::to_string(stats_.edge_checks_skipped);
+  data.properties["goal shots INTEGER"] = std::to_string(stats_.goal_shots);
   data.properties["ro calls INTEGER"] = std::to_string(stats_.ro_calls);
   data.properties["ro successes INTEGER"] = std::to_string(stats_.ro_successes);
   data.properties["ro skipped by budget INTEGER"] = std::to_string(stats_.ro_skipped_budget);

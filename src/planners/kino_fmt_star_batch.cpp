@@ -117,20 +117,17 @@ void KinoFMTstar::nearStates(std::uint32_t center, bool forward, Out& out) {
   const auto by_bound = [](const Batch::Candidate& a, const Batch::Candidate& o) { return a.bound < o.bound; };
   std::vector<Batch::Candidate>& cand = b.candidates;
   // Growing boxes: a state outside the box of half-width r is farther than r, so its lower bound is
-  // at least ρ r / v_max; once the K-th smallest bound inside is below that, the K smallest of all
-  // are inside (the same K as one query over the whole radius, at a fraction of the states).
+  // above ρ r / v_max; once K states inside have a bound at most that, the K smallest of all are
+  // among them (the same K as one query over the whole radius, at a fraction of the states).
   for (double r = std::min(radius_m, kFirstQueryFraction * radius_m);; r = std::min(radius_m, 2 * r)) {
+    const double cutoff = std::min(R, rho_ * r / edge_limits_.v_max);
     cand.clear();
     (forward ? b.unvisited : b.index).forEachNear(c.p, r, [&](std::uint32_t id) {
       if (id == center) return;
       const double lb = bound(b.vertices[id].x);
-      if (lb <= R) cand.push_back({id, lb});
+      if (lb <= cutoff) cand.push_back({id, lb});
     });
-    if (cand.size() > K) {
-      std::nth_element(cand.begin(), cand.begin() + static_cast<std::ptrdiff_t>(K - 1), cand.end(), by_bound);
-      if (cand[K - 1].bound <= rho_ * r / edge_limits_.v_max) break;
-    }
-    if (r >= radius_m) break;
+    if (cand.size() >= K || r >= radius_m) break;
   }
   keepSmallest(cand, K, by_bound);
   // A goal is always a candidate: it is usually at rest among samples at cruise speed, whose bounds

@@ -46,9 +46,9 @@ Table makeTable() {
               "regional optimizer calls per batch at most (a count: the same budget in deterministic mode)"),
           row<int>(
               "batch_size", [](Options& o) -> int& { return o.batch.size; }, "0:100:1000000",
-              "samples of the first batch; when the dynamic programming finds no solution the sample set is "
-              "doubled and it runs again (the planner stays complete); 0 = batch_samples_per_meter × the "
-              "guide's length, clamped to [200, 2000]"),
+              "samples of the first batch; when the dynamic programming finds no solution the batch grows by "
+              "as many samples as drawn so far, keeping its tree (the planner stays complete); 0 = "
+              "batch_samples_per_meter × the guide's length, clamped to [200, 2000]"),
           row<double>(
               "batch_samples_per_meter", [](Options& o) -> double& { return o.batch.samples_per_meter; },
               "0.1:0.5:100.", "density of the automatic batch size along the guide (samples per m)"),

@@ -30,8 +30,8 @@ ob::PlannerStatus KinoFMTstar::solve(const ob::PlannerTerminationCondition& ptc)
   if (!initialize(ptc, status)) return status;
   bool solved = false;
   while (!solved && !ptc()) {
-    // The first batch has batchSize() samples; each failed batch doubles the sample set, so the
-    // re-runs over all samples cost at most about twice the last one.
+    // The first batch has batchSize() samples; each failed batch grows by as many as drawn so far
+    // (its tree is kept), so few growths reach any density.
     std::size_t n = samples_.empty() ? batchSize() : std::max(batchSize(), samples_.size());
     if (options_.max_samples > 0) {
       if (stats_.samples >= options_.max_samples) {

@@ -83,9 +83,9 @@ std::string caseName(const ::testing::TestParamInfo<Case>& info) {
 class KinoFMTstarOracle : public ::testing::TestWithParam<Case> {};
 
 // An exact answer solves the problem by the oracle's account. Anything else must be reported
-// honestly: an approximate answer is not marked validated and starts at the start. On forest and
-// walls the sample budget suffices (`must_solve`); on cave and corridor (narrow holes through thick
-// walls) kFMT* may run out of it, which the benchmark measures (docs/baselines.md).
+// honestly: an approximate answer is not marked validated and starts at the start. On these seeds
+// the sample budget suffices (`must_solve`; before the goal was exempt from the neighbourhood cap and
+// failed batches grew, cave and corridor did not solve within it).
 TEST_P(KinoFMTstarOracle, ExactTrajectorySolvesTheProblemOrFailsHonestly) {
   const Case c = GetParam();
   const SceneFile file(c.scene, c.seed);
@@ -117,8 +117,8 @@ TEST_P(KinoFMTstarOracle, ExactTrajectorySolvesTheProblemOrFailsHonestly) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, KinoFMTstarOracle,
                          ::testing::Values(Case{"forest", 1, true, true}, Case{"forest", 2, false, true},
-                                           Case{"cave", 1, true, false}, Case{"cave", 2, false, false},
-                                           Case{"corridor", 1, true, false}, Case{"corridor", 2, false, false},
+                                           Case{"cave", 1, true, true}, Case{"cave", 2, false, true},
+                                           Case{"corridor", 1, true, true}, Case{"corridor", 2, false, true},
                                            Case{"walls", 1, true, true}, Case{"walls", 2, false, true}),
                          caseName);
 
@@ -159,6 +159,34 @@ TEST(KinoFMTstar, ExactSolutionsKeepTheProblemsLimits) {
                                          oracle::fromLibrary(ss->goalState()));
   EXPECT_TRUE(r.within_limits) << "max |v| = " << r.max_speed << " m/s (" << r.message << ")";
   EXPECT_TRUE(r.valid) << r.message;
+}
+
+// A failed batch grows instead of starting over: with a first batch far too small, later batches
+// keep the tree (the edges that failed are not checked again) and the oracle accepts the result;
+// the planner data stay a tree from the start (the goal may have moved to a cheaper parent).
+TEST(KinoFMTstar, AFailedBatchGrowsAndKeepsItsTree) {
+  const SceneFile file("forest", 6);
+  auto ss = adapters::makeSetup(scenes::loadSceneJson(file.path));
+  auto p = std::make_shared<planners::KinoFMTstar>(ss->getSpaceInformation());
+  p->setSeed(6);
+  p->setDeterministic(true);
+  p->setMaxSamples(6000);
+  p->setBatchSize(50);
+  ss->setPlanner(p);
+  ASSERT_EQ(ss->solve(kWallCapS), ob::PlannerStatus::EXACT_SOLUTION);
+  const auto& s = p->statistics();
+  EXPECT_GE(s.batches, 3u);
+  EXPECT_GT(s.edge_checks_skipped, 0u);
+  EXPECT_LE(s.tree_size, s.samples + 2);
+  const oracle::Report r = oracle::check(file.path, oracle::fromLibrary(ss->trajectoryPath()->trajectory()),
+                                         oracle::fromLibrary(adapters::SetupOptions{}.limits),
+                                         oracle::fromLibrary(ss->startState()), oracle::fromLibrary(ss->goalState()));
+  EXPECT_TRUE(r.valid) << r.message;
+  ob::PlannerData data(ss->getSpaceInformation());
+  p->getPlannerData(data);
+  EXPECT_EQ(data.numStartVertices(), 1u);
+  EXPECT_EQ(data.numEdges() + 1, data.numVertices());
+  EXPECT_EQ(data.numVertices(), s.tree_size);
 }
 
 // A seed and a sample budget give the same trajectory twice.

@@ -11,19 +11,20 @@
 // cost(y) + J*(y -> x) is found, and only that one edge is checked (lazily: limits with time
 // enlargement, then continuous collision). A free edge opens x with y as parent. A colliding one is,
 // with RO on, handed to the regional optimizer (within a per-batch call budget); a successful
-// optimized edge opens x too. Then z is closed. The batch succeeds when a goal state is taken from
+// optimized edge opens x too. A state opened within goal_shot_distance of a goal tries the goal edge
+// directly (the authors' shot). Then z is closed. The batch succeeds when a goal state is taken from
 // the open set (its cost is then the least of any path in the batch's graph, up to the lazy
-// checks); it fails when the open set runs empty. A failed batch is followed by a new one with as
-// many more samples as drawn so far (all kept, the dynamic programming run again), so the planner stays
-// probabilistically complete; it stops at the first solution, at max_samples or when the
-// termination condition fires.
+// checks); it fails when the open set runs empty. A failed batch grows by as many more samples as
+// drawn so far: the tree is kept, its states are opened again, edges that failed are not checked
+// again; so the planner stays probabilistically complete. It stops at the first solution, at
+// max_samples or when the termination condition fires.
 //
 // The solution is reported exact only after the independent check (evaluation/trajectory_validator.h,
 // against the problem's limits and its start and goal states); without one, the path to the
 // connected state closest to the goal is reported as approximate.
 //
-// Neighbourhoods are computed lazily and cached per batch: a state's forward neighbours when it is
-// taken from the open set, its backward neighbours the first time it is considered.
+// Neighbourhoods are computed lazily: a state's forward neighbours (over the unvisited states) when
+// it is taken from the open set, its backward neighbours (cached) the first time it is considered.
 //
 // @par External documentation
 // H. Ye, T. Liu, C. Xu, F. Gao, "Integrating Fast Regional Optimization into Sampling-based

@@ -12,7 +12,7 @@ namespace ompl_kino_ro::planners {
 
 /// The batch of samples the dynamic programming runs over, and how it grows when it fails.
 struct SampleBatchOptions {
-  /// Samples of the first batch (each failed batch doubles the sample set); 0 = samples_per_meter ×
+  /// Samples of the first batch (each failed batch grows by as many as drawn so far); 0 = samples_per_meter ×
   /// the guide's length, clamped to [min_auto_size, max_auto_size].
   int size = 0;
   double samples_per_meter = 3.0;  ///< the automatic size's density along the guide (the authors' code: 3)
