@@ -2,8 +2,8 @@
 // RO on and off within a time budget (wall or, with --cpu, CPU time of the solving thread). Prints
 // per trial and per scene: success (exact, which the planner reports only after the independent
 // check; re-checked here with evaluation::TrajectoryValidator), time to the solution (wall and
-// CPU), cost/ρ, batches, samples, and where the time went (neighbourhoods, edge checks, RO,
-// sampling). Planner parameters can be overridden with --set name=value. A program, not a test.
+// CPU), cost/ρ, batches, samples, and where the solve's (wall) time went (neighbourhoods, edge
+// checks, RO, sampling). Planner parameters can be overridden with --set name=value. A program, not a test.
 //
 //   eval_planners_kfmt_study [--trials 20] [--first-seed 1] [--time 1] [--cpu]
 //                            [--scenes forest,cave,corridor,walls] [--ro on,off] [--set name=value]...
@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
       const bool ro = mode == "on";
       std::vector<double> wall_ms, cpu_ms, cost, batches;
       int solved = 0, rechecked = 0;
-      double near_s = 0, check_s = 0, ro_s = 0, sample_s = 0, total_cpu_s = 0;
+      double near_s = 0, check_s = 0, ro_s = 0, sample_s = 0, total_s = 0;
       for (long k = 0; k < trials; ++k) {
         const auto seed = static_cast<unsigned long>(first_seed + k);
         const Trial t = runTrial(scene, seed, ro, time_s, cpu_budget, params);
@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
         check_s += s.check_time_s;
         ro_s += s.ro_time_s;
         sample_s += s.sample_time_s;
-        total_cpu_s += t.cpu_s;
+        total_s += t.wall_s;
         if (t.exact) {
           ++solved;
           rechecked += t.rechecked;
@@ -200,8 +200,7 @@ int main(int argc, char** argv) {
           "%3.0f / %3.0f %% |",
           scene.c_str(), mode.c_str(), solved, trials, 100.0 * solved / n, rechecked, median(wall_ms), median(cpu_ms),
           cpu_ms.empty() ? NAN : *std::max_element(cpu_ms.begin(), cpu_ms.end()), median(cost), median(batches),
-          100 * near_s / total_cpu_s, 100 * check_s / total_cpu_s, 100 * ro_s / total_cpu_s,
-          100 * sample_s / total_cpu_s);
+          100 * near_s / total_s, 100 * check_s / total_s, 100 * ro_s / total_s, 100 * sample_s / total_s);
       summary.push_back(line);
     }
   }

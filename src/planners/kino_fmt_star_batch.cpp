@@ -2,9 +2,9 @@
 // regional optimization of the lazily checked colliding edge, and the growth of a failed batch.
 #include <ompl/base/ProblemDefinition.h>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
-#include "core/thread_cpu_time.h"
 #include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
 #include "ompl_kino_ro/optimization/need_optimize.h"
 #include "ompl_kino_ro/planners/kino_fmt_star.h"
@@ -26,17 +26,19 @@ constexpr double kMinCellSize_m = 0.5;
 // smallest lower bounds are known (docs/planner.md § kFMT*).
 constexpr double kFirstQueryFraction = 0.125;
 
-/// Adds the CPU time of its scope to `total_s` (the time shares in the statistics).
-class CpuTimer {
+/// Adds the time of its scope to `total_s` (the time shares in the statistics). The steady clock,
+/// not the thread's CPU clock: that one is a system call, which in the hot loops cost a tenth of the
+/// planning time on the paravirtualized test machine.
+class ScopeTimer {
  public:
-  explicit CpuTimer(double& total_s) : total_s_(total_s), start_s_(core::threadCpuSeconds()) {}
-  ~CpuTimer() { total_s_ += core::threadCpuSeconds() - start_s_; }
-  CpuTimer(const CpuTimer&) = delete;
-  CpuTimer& operator=(const CpuTimer&) = delete;
+  explicit ScopeTimer(double& total_s) : total_s_(total_s), start_(std::chrono::steady_clock::now()) {}
+  ~ScopeTimer() { total_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopeTimer(const ScopeTimer&) = delete;
+  ScopeTimer& operator=(const ScopeTimer&) = delete;
 
  private:
   double& total_s_;
-  double start_s_;
+  std::chrono::steady_clock::time_point start_;
 };
 }  // namespace
 
@@ -104,7 +106,7 @@ void KinoFMTstar::noteConnected(TreeNode* n) {
 
 template <class Out>
 void KinoFMTstar::nearStates(std::uint32_t center, bool forward, Out& out) {
-  const CpuTimer timer(stats_.near_time_s);
+  const ScopeTimer timer(stats_.near_time_s);
   using Mark = Batch::Mark;
   Batch& b = *batch_;
   const double R = rho_ * options_.near_cost_bound_s;
@@ -158,7 +160,7 @@ bool KinoFMTstar::tryEdge(std::uint32_t parent, std::uint32_t child, Edge& e) {
   core::PolySegment colliding;
   ConnectOutcome o;
   {
-    const CpuTimer timer(stats_.check_time_s);
+    const ScopeTimer timer(stats_.check_time_s);
     o = connector_->connect(b.vertices[parent].x, b.vertices[child].x, e, ro ? &colliding : nullptr);
   }
   bool connected = o == ConnectOutcome::kFeasible;
@@ -167,7 +169,7 @@ bool KinoFMTstar::tryEdge(std::uint32_t parent, std::uint32_t child, Edge& e) {
   if (!connected && o == ConnectOutcome::kCollision && ro && connector_->eligible(colliding, gates, intervals_)) {
     const unsigned long calls = connector_->counters().ro_calls - b.ro_calls_at_start;
     if (calls < static_cast<unsigned long>(options_.regional.max_calls_per_batch)) {
-      const CpuTimer timer(stats_.ro_time_s);
+      const ScopeTimer timer(stats_.ro_time_s);
       connected = connector_->regionalConnect(colliding, intervals_, e);
     } else {
       ++stats_.ro_skipped_budget;

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/thread_cpu_time.h"
 #include "ompl_kino_ro/adapters/triple_integrator_state_space.h"
 #include "ompl_kino_ro/evaluation/trajectory_validator.h"
 #include "ompl_kino_ro/planners/kino_fmt_star.h"
@@ -40,9 +39,9 @@ ob::PlannerStatus KinoFMTstar::solve(const ob::PlannerTerminationCondition& ptc)
       }
       n = std::min<std::size_t>(n, options_.max_samples - stats_.samples);
     }
-    const double sampling_start_s = core::threadCpuSeconds();
+    const auto sampling_start = Clock::now();
     drawSamples(n, ptc);
-    stats_.sample_time_s += core::threadCpuSeconds() - sampling_start_s;
+    stats_.sample_time_s += std::chrono::duration<double>(Clock::now() - sampling_start).count();
     if (ptc()) break;
     ++stats_.batches;
     batches_count_ = stats_.batches;

@@ -78,8 +78,8 @@ class KinoFMTstar : public ::ompl::base::Planner {
     unsigned long ro_calls = 0, ro_successes = 0;
     unsigned long ro_skipped_budget = 0;  ///< colliding edges not optimized because the batch's RO budget was spent
     double guide_time_s = 0.0;            ///< included in the planning time
-    /// Where the CPU time of the solving thread went (s): neighbourhood queries (J* steers
-    /// included), lazy edge checks (steer, limits, collision), regional optimization, sampling.
+    /// Where the solve's time went (s, steady clock): neighbourhood queries (J* steers included),
+    /// lazy edge checks (steer, limits, collision), regional optimization, sampling.
     double near_time_s = 0.0, check_time_s = 0.0, ro_time_s = 0.0, sample_time_s = 0.0;
     std::size_t tree_size = 0;            ///< connected states when the search ended
     double first_solution_time_s = -1.0;  ///< when a batch reached the goal (before its check); -1 if never
