@@ -174,7 +174,7 @@ TEST(KinoFMTstar, AFailedBatchGrowsAndKeepsItsTree) {
   p->setMaxSamples(6000);
   p->setBatchSize(50);
   ss->setPlanner(p);
-  ASSERT_EQ(ss->solve(kWallCapS), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss->solve(okr_test::budgetS(kWallCapS)), ob::PlannerStatus::EXACT_SOLUTION);
   const auto& s = p->statistics();
   EXPECT_GE(s.batches, 3u);
   EXPECT_GT(s.edge_checks_skipped, 0u);
