@@ -1,5 +1,6 @@
 // KinoRRTstar: parameters, setup, clear and planner data. The search loop is in
-// kino_rrt_star_search.cpp, checking, publishing and the refine step in kino_rrt_star_solutions.cpp.
+// kino_rrt_star_search.cpp, shortcutting of the best solution in kino_rrt_star_shortcut.cpp,
+// checking, publishing and the refine step in kino_rrt_star_solutions.cpp.
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
 #include "ompl_kino_ro/dynamics/trajectory_cost.h"
 
@@ -23,6 +24,7 @@
 #include "planners/planner_support.h"
 #include "planners/position_index.h"
 #include "planners/solution_sampler.h"
+#include "planners/solution_shortcut.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -191,6 +193,8 @@ void KinoRRTstar::getPlannerData(ob::PlannerData& data) const {
   data.properties["ro edges INTEGER"] = std::to_string(stats_.ro_edges);
   data.properties["ro path edges INTEGER"] = std::to_string(stats_.ro_path_edges);
   data.properties["improvements INTEGER"] = std::to_string(stats_.improvements);
+  data.properties["shortcut attempts INTEGER"] = std::to_string(stats_.shortcut_attempts);
+  data.properties["shortcut successes INTEGER"] = std::to_string(stats_.shortcut_successes);
 }
 
 bool KinoRRTstar::treeIsConsistent() const {

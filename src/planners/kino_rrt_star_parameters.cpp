@@ -229,6 +229,19 @@ Table makeTable() {
               "informed_max_speedup", [](Options& o) -> double& { return o.solution_sampler.max_speedup; }, "1.:0.1:4.",
               "informed samples: the best trajectory's state at t is sped up by λ, log-uniform in [1, this] "
               "(v·λ, a·λ², then clamped to the limits), before the noise"),
+          row<double>(
+              "shortcut_fraction", [](Options& o) -> double& { return o.shortcut.fraction; }, "0.:0.05:0.95",
+              "once a solution exists, this share of the iterations (count-based: deterministic) is a shortcut "
+              "attempt instead of a sample: two states on the best trajectory joined by the optimal steer, "
+              "spliced into the tree when feasible and cheaper than the stretch it replaces; 0 = off"),
+          row<double>(
+              "shortcut_min_span", [](Options& o) -> double& { return o.shortcut.min_span_s; }, "0.01:0.1:100.",
+              "shortest stretch of the best trajectory a shortcut replaces (s); the span is log-uniform between "
+              "this and the trajectory's duration"),
+          row<double>(
+              "shortcut_node_snap", [](Options& o) -> double& { return o.shortcut.node_snap_probability; }, "0.:0.1:1.",
+              "probability that a shortcut end is the nearest tree node of the path (else an interior state of "
+              "a path edge, which splits the edge)"),
           row<int>(
               "max_tree_size", [](Options& o) -> int& { return o.max_tree_size; }, "1000:1000:1000000",
               "stop growing the tree at this many nodes (memory bound)"),

@@ -27,6 +27,7 @@ void copyCovered(const KinoRRTstarOptions& from, KinoRRTstarOptions& to) {
   to.near_log_factor = from.near_log_factor;
   to.rewire_goal = from.rewire_goal;
   to.solution_sampler = from.solution_sampler;
+  to.shortcut = from.shortcut;
   to.time_enlargement = from.time_enlargement;
   to.rewire = from.rewire;
   const bool enabled = to.regional.enabled;
@@ -44,9 +45,11 @@ KinoRRTstarOptions paperPreset() {
   o.sampler.heading_sigma = 0.3;
   o.sampler.frontier_fraction = 0.0;  // no frontier window
   // None of the convergence additions (docs/planner.md § Convergence): their speed prior only, no
-  // informed full-state samples, no log-growing near sets (balls instead), no goal retry on rewire.
+  // informed full-state samples, no shortcutting, no log-growing near sets (balls instead), no
+  // goal retry on rewire.
   o.sampler.fast_speed_fraction = 0.0;
   o.solution_sampler.fraction = 0.0;
+  o.shortcut.fraction = 0.0;
   o.near_log_factor = 0.0;
   o.rewire_goal = false;
   o.near_cost_bound_s = kPaperNearCostBoundS;

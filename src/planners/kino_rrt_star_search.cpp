@@ -22,6 +22,7 @@
 #include "planners/regional_attempts.h"
 #include "planners/ro_budget.h"
 #include "planners/solution_sampler.h"
+#include "planners/solution_shortcut.h"
 
 namespace ompl_kino_ro::planners {
 
@@ -42,6 +43,10 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
   while (searchBudgetLeft(ptc)) {
     ++stats_.iterations;
     iterations_ = stats_.iterations;
+    if (shortcutDue()) {
+      shortcutBestSolution();
+      continue;
+    }
     dynamics::KinoState x;
     if (!sampleState(x)) continue;
     // Informed rejection: a sample that cannot lie on a better solution.
@@ -135,6 +140,8 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
   sampler_ = std::make_unique<GuideSampler>(world_, edge_limits_, guide_path_, options_.sampler);
   for (const TreeNode& n : tree_->nodes()) sampler_->setProgress(sampler_->progressOf(n.x.p));
   solution_sampler_ = std::make_unique<SolutionSampler>(world_, edge_limits_, options_.solution_sampler);
+  shortcutter_ = std::make_unique<SolutionShortcutter>(world_, options_.shortcut);
+  shortcut_credit_ = 0.0;
   sampled_solution_cost_ = std::numeric_limits<double>::infinity();
   followBestSolution();
   initialized_ = true;

@@ -58,6 +58,7 @@ class GuideSampler;
 class KinoTree;
 class PositionIndex;
 class SolutionSampler;
+class SolutionShortcutter;
 struct Edge;
 struct TreeNode;
 enum class RegionalAttempt : int;
@@ -73,19 +74,21 @@ class KinoRRTstar : public ::ompl::base::Planner {
     unsigned long steer_calls = 0;                ///< full steer calls (coefficients, then limits and collision)
     // Regional optimization (RO), per solve: ro_path_edges <= ro_edges <= pieces × ro_successes,
     // ro_nodes <= ro_edges, ro_successes <= ro_calls.
-    unsigned long ro_eligible = 0;        ///< colliding edges that passed the gates (NeedOptimize)
-    unsigned long ro_calls = 0;           ///< optimizer runs (ChooseParent and goal edges)
-    unsigned long ro_successes = 0;       ///< runs that gave an edge passing every test of a direct edge
-    unsigned long ro_goal_calls = 0;      ///< of ro_calls, on goal edges
-    unsigned long ro_goal_successes = 0;  ///< goal edges attached through RO
-    unsigned long ro_nodes = 0;           ///< nodes created with an RO edge (junction nodes included)
-    unsigned long ro_edges = 0;           ///< RO edges attached to the tree (ro_nodes + goal re-attachments)
-    unsigned long ro_path_edges = 0;      ///< RO edges on the returned tree solution (front end)
-    unsigned long ro_qp_solves = 0;       ///< QP solves inside the regional optimizer
-    unsigned long ro_skipped_budget = 0;  ///< eligible RO candidates not tried because the RO budget was spent
-    double ro_time_s = 0.0;               ///< wall time inside regionalConnect()
-    unsigned long improvements = 0;       ///< solutions published (each passed the independent check)
-    double guide_time_s = 0.0;            ///< included in the planning time
+    unsigned long ro_eligible = 0;         ///< colliding edges that passed the gates (NeedOptimize)
+    unsigned long ro_calls = 0;            ///< optimizer runs (ChooseParent and goal edges)
+    unsigned long ro_successes = 0;        ///< runs that gave an edge passing every test of a direct edge
+    unsigned long ro_goal_calls = 0;       ///< of ro_calls, on goal edges
+    unsigned long ro_goal_successes = 0;   ///< goal edges attached through RO
+    unsigned long ro_nodes = 0;            ///< nodes created with an RO edge (junction nodes included)
+    unsigned long ro_edges = 0;            ///< RO edges attached to the tree (ro_nodes + goal re-attachments)
+    unsigned long ro_path_edges = 0;       ///< RO edges on the returned tree solution (front end)
+    unsigned long ro_qp_solves = 0;        ///< QP solves inside the regional optimizer
+    unsigned long ro_skipped_budget = 0;   ///< eligible RO candidates not tried because the RO budget was spent
+    double ro_time_s = 0.0;                ///< wall time inside regionalConnect()
+    unsigned long improvements = 0;        ///< solutions published (each passed the independent check)
+    unsigned long shortcut_attempts = 0;   ///< iterations spent on shortcutting the best solution
+    unsigned long shortcut_successes = 0;  ///< shortcuts spliced into the tree (each made the best solution cheaper)
+    double guide_time_s = 0.0;             ///< included in the planning time
     /// When the tree first reached the goal (before its independent check), from the start of
     /// solve(); -1 if never. The search time of the first solution.
     double first_solution_time_s = -1.0;
@@ -250,6 +253,12 @@ class KinoRRTstar : public ::ompl::base::Planner {
   bool sampleState(dynamics::KinoState& x);
   /// After an improvement: the solution sampler follows the new best trajectory.
   void followBestSolution();
+  /// Whether this iteration is a shortcut attempt (count-based share shortcut.fraction of the
+  /// iterations once a solution exists).
+  bool shortcutDue();
+  /// One shortcut attempt on the best solution (solution_shortcut.h); splices a success into the
+  /// tree, then publishes the improvement.
+  void shortcutBestSolution();
   /// K(n) of the near sets for the current tree size.
   std::size_t nearCandidates() const;
   TreeNode* chooseParent(const dynamics::KinoState& x, double upper);
@@ -311,6 +320,8 @@ class KinoRRTstar : public ::ompl::base::Planner {
   std::unique_ptr<GuideSampler> sampler_;
   std::unique_ptr<SolutionSampler> solution_sampler_;
   double sampled_solution_cost_ = std::numeric_limits<double>::infinity();  // the solution solution_sampler_ holds
+  std::unique_ptr<SolutionShortcutter> shortcutter_;
+  double shortcut_credit_ = 0.0;  // accumulated share of iterations owed to shortcutting
   std::unique_ptr<KinoTree> tree_;
   std::vector<TreeNode*> roots_;
   std::vector<GoalTarget> goals_;

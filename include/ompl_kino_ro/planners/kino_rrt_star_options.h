@@ -53,6 +53,19 @@ struct SolutionSamplerOptions {
   int max_tries = 20;
 };
 
+/// Kinodynamic shortcutting of the best solution once one exists (src/planners/solution_shortcut.h):
+/// two states on the best trajectory joined by the optimal steer, spliced into the tree if the
+/// edge is feasible and cheaper than the stretch it replaces.
+struct SolutionShortcutOptions {
+  /// Share of the iterations spent on one shortcut attempt instead of a sample once a solution
+  /// exists, in [0, 1): count-based (every 1/fraction-th iteration), so deterministic runs stay
+  /// deterministic; 0 = off.
+  double fraction = 0.2;
+  double min_span_s = 0.5;  ///< shortest stretch of the path a shortcut replaces (s)
+  double node_snap_probability =
+      0.5;  ///< each end is the nearest path node (else an interior state) with this probability
+};
+
 /// Regional optimization of colliding edges (paper Alg. 2, Alg. 3).
 struct RegionalEdgeOptions {
   /// kRRT*-w/ (true) or kRRT*-w/o (false). Off by default: in the issue 10 study RO raised
@@ -121,6 +134,7 @@ struct KinoRRTstarOptions {
   GuideOptions guide_path;
   GuideSamplerOptions sampler;
   SolutionSamplerOptions solution_sampler;
+  SolutionShortcutOptions shortcut;
   int max_tree_size = 200000;  ///< node cap (memory bound)
   BudgetOptions budget;
   /// > 0: near sets are the authors' fixed Euclidean balls of this radius (m) around the state

@@ -1,0 +1,119 @@
+// Kinodynamic shortcutting of the best solution (src/planners/solution_shortcut.h): edge pieces
+// that reproduce the edge they come from, shortcuts that are feasible (checked by the independent
+// validator) and cheaper than the stretch they replace, and the planner splicing them into a
+// consistent tree whose returned solution still passes the independent check.
+#include <gtest/gtest.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <random>
+
+#include "../adapters/adapters_test_util.h"
+#include "ompl_kino_ro/adapters/kino_setup.h"
+#include "ompl_kino_ro/dynamics/trajectory_cost.h"
+#include "ompl_kino_ro/evaluation/trajectory_validator.h"
+#include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "ompl_kino_ro/scenes/scene_generators.h"
+#include "planners/edge_connector.h"
+#include "planners/kino_tree.h"
+#include "planners/solution_shortcut.h"
+
+namespace ob = ompl::base;
+using namespace ompl_kino_ro;
+
+namespace {
+
+constexpr double kRho = 50.0;
+
+planners::EdgeOptions edgeOptions() {
+  return {dynamics::DynamicLimits{}, kRho, true, optimization::RegionalOptimizerOptions{}};
+}
+
+planners::Edge edgeBetween(planners::EdgeConnector& c, const dynamics::KinoState& a, const dynamics::KinoState& b) {
+  planners::Edge e;
+  EXPECT_EQ(c.connect(a, b, e), planners::ConnectOutcome::kFeasible);
+  return e;
+}
+
+}  // namespace
+
+TEST(SolutionShortcut, EdgePiecesReproduceTheEdgeAndSplitItsCost) {
+  planners::EdgeConnector c(okr_test::emptyWorld(), edgeOptions(), false);
+  core::PiecewiseTrajectory t =
+      edgeBetween(c, dynamics::KinoState::atRest({2, 0, 1}), {{6, 1, 1.5}, {2, 0.5, 0}, {0, 0, 0}}).trajectory;
+  t.append(edgeBetween(c, {{6, 1, 1.5}, {2, 0.5, 0}, {0, 0, 0}}, dynamics::KinoState::atRest({12, -1, 2})).trajectory);
+  const double D = t.duration(), a = 0.3 * D, b = 0.8 * D;  // one cut in each segment
+  const core::PiecewiseTrajectory p0 = planners::subTrajectory(t, 0, a), p1 = planners::subTrajectory(t, a, b),
+                                  p2 = planners::subTrajectory(t, b, D);
+  EXPECT_NEAR(p0.duration() + p1.duration() + p2.duration(), D, 1e-12);
+  EXPECT_EQ(p1.size(), 2u);  // the middle piece spans the junction
+  EXPECT_NEAR(
+      dynamics::trajectoryCost(p0, kRho) + dynamics::trajectoryCost(p1, kRho) + dynamics::trajectoryCost(p2, kRho),
+      dynamics::trajectoryCost(t, kRho), 1e-8 * dynamics::trajectoryCost(t, kRho));
+  for (double s = 0; s <= D; s += D / 97) {
+    const core::PiecewiseTrajectory& piece = s < a ? p0 : s < b ? p1 : p2;
+    const double local = s < a ? s : s < b ? s - a : s - b;
+    EXPECT_LT((piece.position(local) - t.position(s)).norm(), 1e-9) << s;
+    EXPECT_LT((piece.velocity(local) - t.velocity(s)).norm(), 1e-9) << s;
+    EXPECT_LT((piece.acceleration(local) - t.acceleration(s)).norm(), 1e-9) << s;
+  }
+}
+
+// A path that stops half-way (start -> rest at 10 m -> goal at 20 m): every shortcut found must be a
+// feasible edge between the two chosen path states that is cheaper than the path between them, and
+// some must be found.
+TEST(SolutionShortcut, ProposalsAreFeasibleAndCheaperThanTheStretchTheyReplace) {
+  auto world = okr_test::emptyWorld();
+  planners::EdgeConnector c(world, edgeOptions(), false);
+  planners::KinoTree tree;
+  const dynamics::KinoState s0 = dynamics::KinoState::atRest({1, 0, 1}), s1 = dynamics::KinoState::atRest({10, 3, 1.5}),
+                            s2 = dynamics::KinoState::atRest({19, 0, 2});
+  planners::TreeNode* root = tree.addRoot(s0);
+  planners::TreeNode* mid = tree.add(s1, root, edgeBetween(c, s0, s1));
+  planners::TreeNode* goal = tree.add(s2, mid, edgeBetween(c, s1, s2), true);
+  const evaluation::TrajectoryValidator validator(world, dynamics::DynamicLimits{});
+
+  planners::SolutionShortcutter shortcutter(world, planners::SolutionShortcutOptions{});
+  std::mt19937_64 rng(3);
+  int found = 0, interior_ends = 0;
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    planners::Shortcut s;
+    if (!shortcutter.propose(goal, c, kRho, rng, s)) continue;
+    ++found;
+    interior_ends += (s.from.at_node ? 0 : 1) + (s.to.at_node ? 0 : 1);
+    const auto report = validator.validate(s.edge.trajectory, s.from.x, s.to.x);
+    EXPECT_TRUE(report.valid) << report.message;
+    EXPECT_NEAR(s.edge.cost, dynamics::trajectoryCost(s.edge.trajectory, kRho), 1e-9 * s.edge.cost);
+    EXPECT_LT(s.edge.cost, s.to.cost - s.from.cost);
+    // The cost-to-come of an interior point is its parent's plus the edge's head.
+    if (!s.to.at_node)
+      EXPECT_NEAR(s.to.cost,
+                  s.to.child->parent->cost +
+                      dynamics::trajectoryCost(planners::subTrajectory(s.to.child->edge.trajectory, 0, s.to.t), kRho),
+                  1e-9 * s.to.cost);
+  }
+  EXPECT_GT(found, 10);
+  EXPECT_GT(interior_ends, 0);
+}
+
+// In the planner: a share of the iterations shortcuts, some succeed, the tree stays consistent, and
+// the returned solution passes the independent check.
+TEST(SolutionShortcut, PlannerSplicesShortcutsIntoAConsistentTree) {
+  auto ss = adapters::makeSetup(scenes::makeScene("walls", 1));
+  auto p = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
+  p->setSeed(1);
+  p->setDeterministic(true);
+  p->setMaxIterations(3000);
+  p->setParameter("shortcut_fraction", "0.25");
+  ss->setPlanner(p);
+  ASSERT_EQ(ss->solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
+  const planners::KinoRRTstar::Statistics& st = p->statistics();
+  EXPECT_GT(st.shortcut_attempts, 0u);
+  EXPECT_LE(st.shortcut_attempts, static_cast<unsigned long>(0.25 * static_cast<double>(st.iterations)) + 1);
+  EXPECT_GT(st.shortcut_successes, 0u);
+  EXPECT_TRUE(p->treeIsConsistent());
+  const evaluation::TrajectoryValidator v(ss->world(), ss->limits());
+  const auto report = v.validate(p->solutionTrajectory(), ss->startState(), ss->goalState());
+  EXPECT_TRUE(report.valid) << report.message;
+  EXPECT_LE(dynamics::trajectoryCost(p->solutionTrajectory(), 50.0), st.first_solution_cost * (1 + 1e-9));
+}
