@@ -57,7 +57,9 @@ ConnectOutcome EdgeConnector::connect(const dynamics::KinoState& a, const dynami
     return ConnectOutcome::kCollision;
   }
   out.trajectory = core::PiecewiseTrajectory({r.segment});
-  out.cost = r.cost;
+  // The trajectory's own J, not the steer's closed form: on edges of a few ms the two differ by
+  // ~1e-5 relative, and a tree cost must be what its edges' trajectories cost.
+  out.cost = dynamics::trajectoryCost(out.trajectory, options_.rho);
   out.regional = false;
   return ConnectOutcome::kFeasible;
 }

@@ -54,10 +54,12 @@ PathPoint SolutionShortcutter::pointAt(double time, bool snap, double rho) const
     p.t = at_end ? T : 0.0;
     p.x = p.child->x;
     p.cost = p.child->cost;
+    p.time = at_end ? edge_start + T : edge_start;
     return p;
   }
   p.child = child;
   p.t = local;
+  p.time = edge_start + local;
   const core::PiecewiseTrajectory& e = child->edge.trajectory;
   const auto [k, tau] = e.locate(local);
   p.x = dynamics::stateAt(e.segments()[k], tau);
@@ -83,7 +85,9 @@ bool SolutionShortcutter::propose(TreeNode* goal, EdgeConnector& connector, doub
   const double t1 = u_start * (D - span), t2 = t1 + span;
   out.from = pointAt(t1, u_snap_from < options_.node_snap_probability, rho);
   out.to = pointAt(t2, u_snap_to < options_.node_snap_probability, rho);
-  const double stretch = out.to.cost - out.from.cost;  // > 0 only if `to` lies after `from`
+  // Snapping may have moved the ends closer (or swapped them).
+  if (!(out.to.time - out.from.time >= options_.min_span_s)) return false;
+  const double stretch = out.to.cost - out.from.cost;
   if (!(stretch > 0)) return false;
   const double limit = stretch * (1 - kMinRelativeGain);
   if (!(connector.steerCost(out.from.x, out.to.x) < limit)) return false;

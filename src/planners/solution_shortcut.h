@@ -46,11 +46,13 @@ struct PathPoint {
   TreeNode* child = nullptr;
   double t = 0.0;
   bool at_node = false;  ///< the state is `child` itself (t = T); no edge split needed
+  double time = 0.0;     ///< global time on the path (s)
   dynamics::KinoState x;
   double cost = 0.0;
 };
 
-/// A feasible edge from one path point to a later one, cheaper than the path between them.
+/// A feasible edge from one path point to a later one (at least min_span_s later), cheaper than
+/// the path between them.
 struct Shortcut {
   PathPoint from, to;
   Edge edge;

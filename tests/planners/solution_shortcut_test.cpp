@@ -86,11 +86,12 @@ TEST(SolutionShortcut, ProposalsAreFeasibleAndCheaperThanTheStretchTheyReplace) 
     EXPECT_NEAR(s.edge.cost, dynamics::trajectoryCost(s.edge.trajectory, kRho), 1e-9 * s.edge.cost);
     EXPECT_LT(s.edge.cost, s.to.cost - s.from.cost);
     // The cost-to-come of an interior point is its parent's plus the edge's head.
-    if (!s.to.at_node)
+    if (!s.to.at_node) {
       EXPECT_NEAR(s.to.cost,
                   s.to.child->parent->cost +
                       dynamics::trajectoryCost(planners::subTrajectory(s.to.child->edge.trajectory, 0, s.to.t), kRho),
                   1e-9 * s.to.cost);
+    }
   }
   EXPECT_GT(found, 10);
   EXPECT_GT(interior_ends, 0);
