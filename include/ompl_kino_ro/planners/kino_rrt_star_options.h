@@ -60,7 +60,7 @@ struct SolutionShortcutOptions {
   /// Share of the iterations spent on one shortcut attempt instead of a sample once a solution
   /// exists, in [0, 1): count-based (every 1/fraction-th iteration), so deterministic runs stay
   /// deterministic; 0 = off.
-  double fraction = 0.2;
+  double fraction = 0.3;
   double min_span_s = 0.5;  ///< shortest stretch of the path a shortcut replaces (s)
   double node_snap_probability =
       0.5;  ///< each end is the nearest path node (else an interior state) with this probability
