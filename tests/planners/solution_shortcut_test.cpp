@@ -97,24 +97,37 @@ TEST(SolutionShortcut, ProposalsAreFeasibleAndCheaperThanTheStretchTheyReplace) 
   EXPECT_GT(interior_ends, 0);
 }
 
-// In the planner: a share of the iterations shortcuts, some succeed, the tree stays consistent, and
-// the returned solution passes the independent check.
+// In the planner: a share of the iterations shortcuts, some succeed, the tree stays consistent, the
+// returned solution passes the independent check, and a second planner with the same seed and
+// iteration budget returns the same trajectory bit for bit (the share is count-based).
 TEST(SolutionShortcut, PlannerSplicesShortcutsIntoAConsistentTree) {
-  auto ss = adapters::makeSetup(scenes::makeScene("walls", 1));
-  auto p = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
-  p->setSeed(1);
-  p->setDeterministic(true);
-  p->setMaxIterations(3000);
-  p->setParameter("shortcut_fraction", "0.25");
-  ss->setPlanner(p);
-  ASSERT_EQ(ss->solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
-  const planners::KinoRRTstar::Statistics& st = p->statistics();
-  EXPECT_GT(st.shortcut_attempts, 0u);
-  EXPECT_LE(st.shortcut_attempts, static_cast<unsigned long>(0.25 * static_cast<double>(st.iterations)) + 1);
-  EXPECT_GT(st.shortcut_successes, 0u);
-  EXPECT_TRUE(p->treeIsConsistent());
-  const evaluation::TrajectoryValidator v(ss->world(), ss->limits());
-  const auto report = v.validate(p->solutionTrajectory(), ss->startState(), ss->goalState());
-  EXPECT_TRUE(report.valid) << report.message;
-  EXPECT_LE(dynamics::trajectoryCost(p->solutionTrajectory(), 50.0), st.first_solution_cost * (1 + 1e-9));
+  const scenes::Scene scene = scenes::makeScene("walls", 1);
+  std::vector<core::PiecewiseTrajectory> results;
+  for (int run = 0; run < 2; ++run) {
+    auto ss = adapters::makeSetup(scene);
+    auto p = std::make_shared<planners::KinoRRTstar>(ss->getSpaceInformation());
+    p->setSeed(1);
+    p->setDeterministic(true);
+    p->setMaxIterations(3000);
+    p->setParameter("shortcut_fraction", "0.25");
+    ss->setPlanner(p);
+    ASSERT_EQ(ss->solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
+    const planners::KinoRRTstar::Statistics& st = p->statistics();
+    EXPECT_GT(st.shortcut_attempts, 0u);
+    EXPECT_LE(st.shortcut_attempts, static_cast<unsigned long>(0.25 * static_cast<double>(st.iterations)) + 1);
+    EXPECT_GT(st.shortcut_successes, 0u);
+    EXPECT_TRUE(p->treeIsConsistent());
+    const evaluation::TrajectoryValidator v(ss->world(), ss->limits());
+    const auto report = v.validate(p->solutionTrajectory(), ss->startState(), ss->goalState());
+    EXPECT_TRUE(report.valid) << report.message;
+    EXPECT_LE(dynamics::trajectoryCost(p->solutionTrajectory(), 50.0), st.first_solution_cost * (1 + 1e-9));
+    results.push_back(p->solutionTrajectory());
+  }
+  const auto& a = results[0].segments();
+  const auto& b = results[1].segments();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].duration, b[i].duration) << i;
+    EXPECT_TRUE(a[i].coeffs == b[i].coeffs) << i;
+  }
 }
