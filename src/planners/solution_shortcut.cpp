@@ -14,8 +14,10 @@ namespace {
 constexpr double kMinRelativeGain = 1e-6;
 // Times this close (s) to a node count as the node (no zero-length edge piece).
 constexpr double kTimeEpsilonS = 1e-9;
-// A shortcut edge keeps this many collision-checker resolutions of clearance (solution_shortcut.h).
-constexpr double kClearanceSteps = 2.0;
+// The clearance (m) a shortcut edge keeps (solution_shortcut.h): well above the checker's
+// resolution, and enough that the back-end refiners still find room around a taut path (with 2 mm
+// the paper's refiner failed on 2 of 5 forest front ends of `bench --suite backend`).
+constexpr double kMinClearanceM = 0.05;
 }  // namespace
 
 core::PiecewiseTrajectory subTrajectory(const core::PiecewiseTrajectory& t, double t0, double t1) {
@@ -93,8 +95,8 @@ bool SolutionShortcutter::propose(TreeNode* goal, EdgeConnector& connector, doub
   if (!(connector.steerCost(out.from.x, out.to.x) < limit)) return false;
   if (connector.connect(out.from.x, out.to.x, out.edge) != ConnectOutcome::kFeasible) return false;
   if (!(out.edge.cost < limit)) return false;
-  // minClearance() is at most min_step_m above the true minimum: twice that leaves >= min_step_m.
-  return checker_.minClearance(out.edge.trajectory) >= kClearanceSteps * checker_.options().min_step_m;
+  // minClearance() is at most min_step_m (1 mm) above the true minimum.
+  return checker_.minClearance(out.edge.trajectory) >= kMinClearanceM + checker_.options().min_step_m;
 }
 
 }  // namespace ompl_kino_ro::planners
