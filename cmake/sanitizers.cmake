@@ -21,7 +21,7 @@ set(_okr_ubsan -fsanitize=undefined -fsanitize=float-cast-overflow -fno-sanitize
 string(TOLOWER "${OKR_SANITIZE}" _okr_sanitize)
 set(OKR_SANITIZER_FLAGS "")
 # How much longer the tests' wall-clock planner budgets are in this build (tests/support/test_budget.h):
-# the instrumented planners run slower (measured: ASan + UBSan about 2-4x, TSan 5-15x).
+# the instrumented planners run slower (typically ASan + UBSan 2-4x, TSan 5-15x).
 set(OKR_TEST_TIME_SCALE 1)
 if(OKR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -1,6 +1,6 @@
 // Wall-clock budgets of tests that run a planner for a fixed time (`solve(seconds)`, `plan --time`).
 //
-// A sanitizer build runs the planners several times slower (AddressSanitizer about 2-4x,
+// A sanitizer build runs the planners several times slower (AddressSanitizer typically 2-4x,
 // ThreadSanitizer 5-15x), so the same wall-clock budget buys far fewer iterations and a test that
 // checks *what* a planner finds would fail for want of time, not for a wrong answer. The sanitizer
 // builds therefore compile the tests with OKR_TEST_TIME_SCALE > 1 (cmake/sanitizers.cmake); the
