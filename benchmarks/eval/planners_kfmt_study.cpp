@@ -1,7 +1,7 @@
 // The kFMT* study (issue 11): seeded trials per scene (default start and goal), one solve each with
 // RO on and off within a time budget (wall or, with --cpu, CPU time of the solving thread). Prints
 // per trial and per scene: success (exact, which the planner reports only after the independent
-// check; re-checked here with evaluation::TrajectoryValidator), time to the solution (wall and
+// check; re-checked here by the planner-study harness), time to the solution (wall and
 // CPU), cost/ρ, batches, samples, and where the solve's (wall) time went (neighbourhoods, edge
 // checks, RO, sampling). Planner parameters can be overridden with --set name=value. A program, not a test.
 //
@@ -20,11 +20,8 @@
 #include <vector>
 
 #include "core/thread_cpu_time.h"
-#include "ompl_kino_ro/adapters/kino_setup.h"
-#include "ompl_kino_ro/adapters/trajectory_path.h"
-#include "ompl_kino_ro/evaluation/trajectory_validator.h"
+#include "ompl_kino_ro/adapters/planner_study.h"
 #include "ompl_kino_ro/planners/kino_fmt_star.h"
-#include "ompl_kino_ro/scenes/scene_generators.h"
 
 #include <ompl/util/Console.h>
 
@@ -54,34 +51,34 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
+// One trial through the planner-study harness (adapters::runTrial): the harness builds the problem,
+// solves within the budget and checks the solution independently (exact ends); this adds the CPU time
+// of the trial and kFMT*'s own statistics.
 Trial runTrial(const std::string& scene_name, unsigned long seed, bool ro, double time_s, bool cpu_budget,
                const std::vector<std::pair<std::string, std::string>>& params) {
+  const adapters::PlannerConfig config{
+      "kFMTstar", [&](const ompl::control::SpaceInformationPtr& si, unsigned long planner_seed) {
+        auto p = std::make_shared<planners::KinoFMTstar>(si);
+        p->setSeed(planner_seed);
+        p->setRegionalOptimization(ro);
+        for (const auto& [k, v] : params)
+          if (!p->params().setParam(k, v)) {
+            std::fprintf(stderr, "unknown planner parameter or bad value: %s=%s\n", k.c_str(), v.c_str());
+            std::exit(2);
+          }
+        return p;
+      }};
+  const adapters::StudyProblem problem = adapters::makeStudyProblem(scene_name, seed);
+  const double cpu0 = core::threadCpuSeconds();  // setup, solve and the harness's check; not the world build
+  const adapters::TrialRun run =
+      adapters::runTrial(problem, config, {time_s, cpu_budget}, adapters::GoalCheck::exact_ends);
   Trial t;
-  const scenes::Scene scene = scenes::makeScene(scene_name, seed);
-  auto ss = adapters::makeSetup(scene);
-  auto p = std::make_shared<planners::KinoFMTstar>(ss->getSpaceInformation());
-  p->setSeed(seed);
-  p->setRegionalOptimization(ro);
-  for (const auto& [k, v] : params)
-    if (!p->params().setParam(k, v)) {
-      std::fprintf(stderr, "unknown planner parameter or bad value: %s=%s\n", k.c_str(), v.c_str());
-      std::exit(2);
-    }
-  ss->setPlanner(p);
-  const double cpu0 = core::threadCpuSeconds();
-  const ob::PlannerStatus st =
-      cpu_budget ? ss->solve(ob::PlannerTerminationCondition([&] { return core::threadCpuSeconds() - cpu0 > time_s; }))
-                 : ss->solve(time_s);
   t.cpu_s = core::threadCpuSeconds() - cpu0;
-  t.stats = p->statistics();
+  t.stats = std::static_pointer_cast<planners::KinoFMTstar>(run.planner)->statistics();
   t.wall_s = t.stats.solve_time_s;
-  t.exact = st == ob::PlannerStatus::EXACT_SOLUTION;
-  if (auto path = ss->trajectoryPath(); path && t.exact) {
-    const auto& traj = path->trajectory();
-    t.cost = dynamics::trajectoryCost(traj, ss->rho()) / ss->rho();
-    const evaluation::TrajectoryValidator v(ss->world(), ss->limits());
-    t.rechecked = v.validate(traj, ss->startState(), ss->goalState()).valid;
-  }
+  t.exact = run.record.exact;
+  t.rechecked = run.record.validated;
+  if (t.rechecked) t.cost = run.record.cost_over_rho;
   return t;
 }
 
