@@ -122,11 +122,12 @@ def load_runs(conn, suite):
         return []
     rcols = sorted(columns(conn, "runs"))
     sel = ", ".join(f"r.\"{c}\"" for c in rcols)
-    q = (f"SELECT e.scene, e.scene_seed, e.rho, p.name, {sel} FROM runs r JOIN experiments e ON r.experimentid = e.id "
+    q = (f"SELECT e.scene, e.scene_seed, e.rho, e.timelimit, p.name, {sel} FROM runs r "
+         f"JOIN experiments e ON r.experimentid = e.id "
          f"JOIN plannerConfigs p ON r.plannerid = p.id WHERE e.suite = ?")
     out = []
     for row in conn.execute(q, (suite,)):
-        d = dict(zip(["scene", "seed", "rho", "planner"] + rcols, row))
+        d = dict(zip(["scene", "seed", "rho", "budget_s", "planner"] + rcols, row))
         d["planner"] = d["planner"].replace("control_", "", 1).replace("geometric_", "", 1)
         out.append(d)
     return out
@@ -172,6 +173,13 @@ def frontend_section(runs, figs, plt, out_dir):
              "re-validation (exact limits, FCL every 1 ms, end states). Length, duration, cost/ρ (= paper "
              "Cost/100) and ∫|j|² are means over validated runs. Approximate = OMPL approximate solution (the goal "
              "region not reached; the goal distance is OMPL's `solution difference` in the state metric).", ""]
+    budgets = {}
+    for r in runs:
+        budgets.setdefault(r["planner"], set()).add(r.get("budget_s"))
+    lines += ["Budgets (the experiment's time limit per run, wall clock; planner parameters such as kA\\*'s "
+              "`max_cpu_time` are in each log's planner configuration): " + "; ".join(
+        f"{p} {', '.join(fmt(b, 1) + ' s' for b in sorted(x for x in bs if x is not None))}"
+        for p, bs in sorted(budgets.items())) + ".", ""]
     hdr = ("| scene | method | n | time to exact median ms | time to exact mean ms | search median ms | exact % "
            "| validated % | length m | duration s | cost/ρ | ∫\\|j\\|² | min clearance m "
            "| approximate % (mean goal distance) |")
