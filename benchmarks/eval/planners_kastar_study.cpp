@@ -32,6 +32,8 @@
 #include "ompl_kino_ro/evaluation/trajectory_validator.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/scenes/scene_generators.h"
+#include "study_options.h"
+#include "study_statistics.h"
 
 #include <ompl/util/Console.h>
 
@@ -60,20 +62,8 @@ struct Trial {
   Eigen::Vector3d end = Eigen::Vector3d::Constant(NAN);  ///< where the returned trajectory ends
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
+using okr_eval::median;
+using okr_eval::splitList;
 
 Trial runTrial(const std::string& scene_name, unsigned long seed, double time_s, bool cpu_budget,
                const std::vector<std::pair<std::string, std::string>>& params,
@@ -84,11 +74,7 @@ Trial runTrial(const std::string& scene_name, unsigned long seed, double time_s,
   const scenes::Scene scene = scenes::makeScene(scene_name, seed, scene_overrides);
   auto ss = adapters::makeSetup(scene);
   auto p = std::make_shared<planners::KinodynamicAstar>(ss->getSpaceInformation());
-  for (const auto& [k, v] : params)
-    if (!p->params().setParam(k, v)) {
-      std::fprintf(stderr, "unknown planner parameter or bad value: %s=%s\n", k.c_str(), v.c_str());
-      std::exit(2);
-    }
+  okr_eval::applyPlannerParams(*p, params);
   ss->setPlanner(p);
   const double cpu0 = core::threadCpuSeconds();
   // --cpu: the budget is CPU time of this thread (the planner polls the condition from it), so a
@@ -151,15 +137,12 @@ int main(int argc, char** argv) {
     } else if (a == "--time") {
       time_s = std::atof(next().c_str());
     } else if (a == "--scenes") {
-      scenes = split(next());
+      scenes = splitList(next());
     } else if (a == "--set") {
-      const std::string kv = next();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) {
+      if (!okr_eval::addNameValue(next(), params)) {
         std::fprintf(stderr, "--set expects name=value\n");
         return 2;
       }
-      params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else if (a == "--scene-set") {
       const std::string kv = next();
       const auto eq = kv.find('=');

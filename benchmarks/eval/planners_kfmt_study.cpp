@@ -22,6 +22,8 @@
 #include "core/thread_cpu_time.h"
 #include "ompl_kino_ro/adapters/planner_study.h"
 #include "ompl_kino_ro/planners/kino_fmt_star.h"
+#include "study_options.h"
+#include "study_statistics.h"
 
 #include <ompl/util/Console.h>
 
@@ -36,38 +38,22 @@ struct Trial {
   planners::KinoFMTstar::Statistics stats;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
+using okr_eval::median;
+using okr_eval::splitList;
 
 // One trial through the planner-study harness (adapters::runTrial): the harness builds the problem,
 // solves within the budget and checks the solution independently (exact ends); this adds the CPU time
 // of the trial and kFMT*'s own statistics.
 Trial runTrial(const std::string& scene_name, unsigned long seed, bool ro, double time_s, bool cpu_budget,
-               const std::vector<std::pair<std::string, std::string>>& params) {
-  const adapters::PlannerConfig config{
-      "kFMTstar", [&](const ompl::control::SpaceInformationPtr& si, unsigned long planner_seed) {
-        auto p = std::make_shared<planners::KinoFMTstar>(si);
-        p->setSeed(planner_seed);
-        p->setRegionalOptimization(ro);
-        for (const auto& [k, v] : params)
-          if (!p->params().setParam(k, v)) {
-            std::fprintf(stderr, "unknown planner parameter or bad value: %s=%s\n", k.c_str(), v.c_str());
-            std::exit(2);
-          }
-        return p;
-      }};
+               const okr_eval::NameValues& params) {
+  const adapters::PlannerConfig config{"kFMTstar",
+                                       [&](const ompl::control::SpaceInformationPtr& si, unsigned long planner_seed) {
+                                         auto p = std::make_shared<planners::KinoFMTstar>(si);
+                                         p->setSeed(planner_seed);
+                                         p->setRegionalOptimization(ro);
+                                         okr_eval::applyPlannerParams(*p, params);
+                                         return p;
+                                       }};
   const adapters::StudyProblem problem = adapters::makeStudyProblem(scene_name, seed);
   const double cpu0 = core::threadCpuSeconds();  // setup, solve and the harness's check; not the world build
   const adapters::TrialRun run =
@@ -89,7 +75,7 @@ int main(int argc, char** argv) {
   double time_s = 1.0;
   bool cpu_budget = false, quiet = false;
   std::vector<std::string> scenes = {"forest", "cave", "corridor", "walls"}, ro_modes = {"on", "off"};
-  std::vector<std::pair<std::string, std::string>> params;
+  okr_eval::NameValues params;
   std::string json_file;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -107,17 +93,14 @@ int main(int argc, char** argv) {
     } else if (a == "--time") {
       time_s = std::atof(next().c_str());
     } else if (a == "--scenes") {
-      scenes = split(next());
+      scenes = splitList(next());
     } else if (a == "--ro") {
-      ro_modes = split(next());
+      ro_modes = splitList(next());
     } else if (a == "--set") {
-      const std::string kv = next();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) {
+      if (!okr_eval::addNameValue(next(), params)) {
         std::fprintf(stderr, "--set expects name=value\n");
         return 2;
       }
-      params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else if (a == "--json") {
       json_file = next();
     } else if (a == "--cpu") {

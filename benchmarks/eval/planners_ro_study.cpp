@@ -39,6 +39,7 @@
 #include "ompl_kino_ro/adapters/planner_study.h"
 #include "ompl_kino_ro/evaluation/best_known_costs.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "study_options.h"
 #include "study_statistics.h"
 
 using namespace ompl_kino_ro;
@@ -98,19 +99,15 @@ std::vector<std::string> split(const std::string& s) {
 // both end states, PathControl::check()), as the planner already did.
 Trial runTrial(const adapters::StudyProblem& problem, bool ro, const adapters::RunBudget& budget, bool refine,
                const std::vector<std::pair<std::string, std::string>>& params) {
-  const adapters::PlannerConfig config{
-      ro ? "kRRTstar_RO" : "kRRTstar_noRO", [&](const ompl::control::SpaceInformationPtr& si, unsigned long seed) {
-        auto p = std::make_shared<planners::KinoRRTstar>(si);
-        p->setRegionalOptimization(ro);
-        p->setRefine(refine);
-        p->setSeed(seed);
-        for (const auto& [k, v] : params)
-          if (!p->params().setParam(k, v)) {
-            std::fprintf(stderr, "unknown planner parameter or bad value: %s=%s\n", k.c_str(), v.c_str());
-            std::exit(2);
-          }
-        return p;
-      }};
+  const adapters::PlannerConfig config{ro ? "kRRTstar_RO" : "kRRTstar_noRO",
+                                       [&](const ompl::control::SpaceInformationPtr& si, unsigned long seed) {
+                                         auto p = std::make_shared<planners::KinoRRTstar>(si);
+                                         p->setRegionalOptimization(ro);
+                                         p->setRefine(refine);
+                                         p->setSeed(seed);
+                                         okr_eval::applyPlannerParams(*p, params);
+                                         return p;
+                                       }};
   const adapters::TrialRun run = adapters::runTrial(problem, config, budget, adapters::GoalCheck::exact_ends);
   const adapters::TrialRecord& r = run.record;
   Trial t;
@@ -298,13 +295,10 @@ int main(int argc, char** argv) try {
     else if (a == "--cpu-time")
       cpu_time = true;
     else if (a == "--set") {
-      const std::string kv = next();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) {
+      if (!okr_eval::addNameValue(next(), params)) {
         std::fprintf(stderr, "--set expects name=value\n");
         return 2;
       }
-      params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else if (a == "--scene-set") {
       const std::string kv = next();
       const auto eq = kv.find('=');
