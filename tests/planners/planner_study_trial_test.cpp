@@ -60,7 +60,9 @@ TEST_P(PlannerStudyTrial, SameSeedSameRecordAndTheOracleAgrees) {
   ASSERT_FALSE(a.record.improvements.empty());
   EXPECT_LE(a.record.cost_over_rho, a.record.improvements.front().second * (1 + 1e-9));
 
-  const std::string path = std::string(OKR_BINARY_DIR) + "/planner_study_trial_" + c.scene + ".json";
+  // One file per test case: ctest runs the cases of a scene in parallel processes.
+  const std::string path =
+      std::string(OKR_BINARY_DIR) + "/planner_study_trial_" + c.scene + (c.ro ? "_ro" : "_noro") + ".json";
   scenes::saveSceneJson(problem.scene, path);
   const oracle::Report r =
       oracle::check(path, oracle::fromLibrary(a.score.trajectory), oracle::fromLibrary(a.setup->limits()),
