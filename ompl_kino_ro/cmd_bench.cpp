@@ -3,13 +3,14 @@
 //   ompl_kino_ro bench --suite frontend|backend|convergence [--runs N] [--shard i/n] --out DIR
 //                      [--time S] [--scenes a,b] [--first-seed K] [--progress-period S]
 //                      [--no-report] [--resume] [--python PATH] [--report-script FILE] [--statistics FILE]
-//                      [--kastar-time S] [--kastar-set name=value[,name=value...]]
+//                      [--rows all|paper|extra] [--kastar-time S] [--kastar-set name=value[,name=value...]]
 //
 // Every trial seed k in [K, K + N) whose (k - K) % n == i - 1 is one experiment ("<suite>-<scene>-seed-<k>",
 // one run per planner) on the scene generated with seed k, written to DIR/<experiment>.log (the
 // frontend suite's kinodynamic A* runs in a second Benchmark of the same name with its own budget,
 // --kastar-time, default 30 s, 0 = skip it, and its parameters from --kastar-set:
-// DIR/<experiment>-kastar.log). Then the
+// DIR/<experiment>-kastar.log; --rows picks the other rows: with --rows extra the log is
+// DIR/<experiment>-extra.log, so runs of the two row sets with different --runs share a folder). Then the
 // report step (scripts/bench_report.py) builds DIR/benchmark.db with ompl_benchmark_statistics from
 // every DIR/*.log and writes DIR/report.md and its figures. Logs and .skipped files are written to a
 // temporary name and renamed, so one that exists is complete: --resume keeps them and runs only the rest.
@@ -53,6 +54,7 @@ struct BenchOptions {
   long first_seed = 1;
   double time_s = 1.0;
   double progress_period_s = 0.05;
+  std::string rows = "all";     ///< frontend: all, paper (Rows 1-4) or extra (OMPL's planners, geometric)
   double kastar_time_s = 30.0;  ///< frontend: kinodynamic A*'s budget (it runs until it finishes); 0 = not run
   std::vector<std::pair<std::string, std::string>> kastar_parameters;  ///< frontend: --kastar-set
   std::vector<std::string> scenes;
@@ -143,11 +145,15 @@ void writeSkipped(const fs::path& file, const std::string& why) {
 /// The planner rows of the frontend or convergence suite, in the log's order (the first is the
 /// setup's planner).
 std::vector<adapters::PlannerConfig> plannerRows(const BenchOptions& o) {
-  std::vector<adapters::PlannerConfig> rows = {plannerConfig("krrtstar", true), plannerConfig("krrtstar", false)};
-  if (o.suite != "frontend") return rows;
-  // kFMT* with and without RO (the paper's Rows 3-4), same seed as kRRT*.
-  rows.push_back(plannerConfig("kfmtstar", true));
-  rows.push_back(plannerConfig("kfmtstar", false));
+  std::vector<adapters::PlannerConfig> rows;
+  if (o.suite != "frontend" || o.rows != "extra") {
+    rows = {plannerConfig("krrtstar", true), plannerConfig("krrtstar", false)};
+    if (o.suite != "frontend") return rows;
+    // kFMT* with and without RO (the paper's Rows 3-4), same seed as kRRT*.
+    rows.push_back(plannerConfig("kfmtstar", true));
+    rows.push_back(plannerConfig("kfmtstar", false));
+    if (o.rows == "paper") return rows;
+  }
   // OMPL's own control planners (with our propagator and jerk-ball control sampler), then the
   // geometric pipelines (RRT*, Informed RRT*, BIT* on positions -> spline -> refiner -> check):
   // 80 % of the budget for the geometric planner, the rest for the spline, refiner and check.
@@ -304,6 +310,10 @@ int runBench(const Args& a) {
   o.progress_period_s = a.getDouble("progress-period", 0.05);
   if (!(o.progress_period_s >= 0.001) || o.progress_period_s > o.time_s)
     throw UsageError("--progress-period must be in [0.001, --time] seconds");
+  o.rows = a.get("rows", o.rows);
+  if (o.rows != "all" && o.rows != "paper" && o.rows != "extra")
+    throw UsageError("unknown --rows '" + o.rows + "' (all, paper or extra)");
+  if (o.rows != "all" && o.suite != "frontend") throw UsageError("--rows applies to the frontend suite only");
   o.kastar_time_s = a.getDouble("kastar-time", o.kastar_time_s);
   if (!(o.kastar_time_s >= 0.0) || o.kastar_time_s > 3600.0)
     throw UsageError("--kastar-time must be in [0, 3600] seconds");
@@ -336,7 +346,9 @@ int runBench(const Args& a) {
     for (const unsigned long k : seeds) {
       progress.count(written + skipped, experiments - kept, "experiments done");
       progress.detail(scene + " seed " + std::to_string(k) + " running");
-      const fs::path log = o.out / (o.suite + "-" + scene + "-seed-" + std::to_string(k) + ".log");
+      // --rows extra writes its own file name, so its logs and the paper rows' can share a folder.
+      const std::string tag = o.rows == "extra" ? "-extra" : "";
+      const fs::path log = o.out / (o.suite + "-" + scene + "-seed-" + std::to_string(k) + tag + ".log");
       if (a.has("resume") && (fs::exists(log) || fs::exists(fs::path(log).replace_extension(".skipped")))) {
         ++kept;
         progress.clear();
@@ -381,6 +393,9 @@ const Registrar kRegistrar{
       {"time", "S", "time budget per run, in (0, 3600] s (default 1; 10 for convergence)"},
       {"scenes", "a,b,...", "scenes (default forest,cave,corridor; walls for convergence)"},
       {"progress-period", "S", "best-cost sampling period of the convergence suite, s (default 0.05)"},
+      {"rows", "all|paper|extra",
+       "frontend: the planner rows: all (default), paper (kRRT* and kFMT* with and without RO, the paper's Rows 1-4) "
+       "or extra (OMPL's control planners and the geometric pipelines); kA* is set by --kastar-time"},
       {"kastar-time", "S",
        "frontend: kinodynamic A*'s budget per trial, in [0, 3600] s; it runs until it finishes (default 30; 0 = "
        "not run)"},

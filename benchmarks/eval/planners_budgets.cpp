@@ -5,8 +5,10 @@
 // 99th percentile and worst, and the worst finish time (after the search loop: refine + last
 // check), and the process CPU time spent after the condition first answered true (the overrun
 // without the machine's load: on a loaded machine the wall overrun also holds the time the
-// process waited for a core). The promise (docs/planner.md § Budgets and determinism): overrun <= 10 ms. Also the
-// time of a sample in RO QP solves (a measurement for the RO budget's price; measure it without
+// process waited for a core), and per run the longest stretch between two polls of the condition
+// (from the first poll on: what bounds the time from the deadline to the planner noticing it). The promise
+// (docs/planner.md § Budgets and determinism): overrun <= 10 ms. Also the time of a sample in RO QP solves (a
+// measurement for the RO budget's price; measure it without
 // --refine). A program, not a unit test: timing depends on the machine and its load.
 // `--planner` picks one of ours: krrtstar (default), kfmtstar, kastar, or the geometric pipeline
 // (geometric-rrtstar); `--no-ro` and `--refine` apply to kRRT* (and `--no-ro` to kFMT*).
@@ -131,8 +133,9 @@ double quantile(std::vector<double> v, double q) {
 int main(int argc, char** argv) try {
   const Args args = parse(argc, argv);
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  std::vector<double> overrun, finish, cpu_overrun, detection;
-  double worst = -1.0, qp_per_sample_sum = 0.0;
+  std::vector<double> overrun, finish, cpu_overrun, detection, poll_gap;
+  double worst = -1.0, worst_gap = 0.0, qp_per_sample_sum = 0.0;
+  std::string worst_gap_scene;
   int worst_run = -1, exact = 0, ro_samples = 0;
   std::string worst_scene;
   for (int run = 0; run < args.runs; ++run) {
@@ -153,9 +156,12 @@ int main(int argc, char** argv) try {
     // The condition notes the process CPU time when it first answers true: the CPU time spent
     // after that is the work the planner did past its deadline, whatever the machine's load (the
     // time from the deadline to that first check is printed apart).
-    double cpu_at_fire = -1.0, at_fire = -1.0;
+    double cpu_at_fire = -1.0, at_fire = -1.0, last_poll = -1.0, longest_gap = 0.0;
     const ob::PlannerTerminationCondition ptc([&] {
-      const bool fired = now() - t0 >= args.time_s;
+      const double t = now();
+      if (last_poll >= 0) longest_gap = std::max(longest_gap, t - last_poll);
+      last_poll = t;
+      const bool fired = t - t0 >= args.time_s;
       if (fired && cpu_at_fire < 0) {
         cpu_at_fire = processCpuSeconds();
         at_fire = now() - t0;
@@ -166,6 +172,11 @@ int main(int argc, char** argv) try {
     const double wall = now() - t0;
     const double cpu_after = cpu_at_fire < 0 ? 0.0 : processCpuSeconds() - cpu_at_fire;
     cpu_overrun.push_back(cpu_after);
+    poll_gap.push_back(longest_gap);
+    if (longest_gap > worst_gap) {
+      worst_gap = longest_gap;
+      worst_gap_scene = type + " seed " + std::to_string(seed);
+    }
     if (at_fire >= 0) detection.push_back(at_fire - args.time_s);
     exact += st == ob::PlannerStatus::EXACT_SOLUTION;
     overrun.push_back(wall - args.time_s);
@@ -199,6 +210,8 @@ int main(int argc, char** argv) try {
     std::printf("  from the deadline to the first check that saw it (ms): median %.2f, p99 %.2f, worst %.2f\n",
                 1e3 * quantile(detection, 0.5), 1e3 * quantile(detection, 0.99),
                 1e3 * *std::max_element(detection.begin(), detection.end()));
+  std::printf("  longest stretch between two polls of the condition (ms): median %.2f, p99 %.2f, worst %.2f (%s)\n",
+              1e3 * quantile(poll_gap, 0.5), 1e3 * quantile(poll_gap, 0.99), 1e3 * worst_gap, worst_gap_scene.c_str());
   std::printf("  CPU time after the condition fired (ms): median %.2f, p99 %.2f, worst %.2f\n",
               1e3 * quantile(cpu_overrun, 0.5), 1e3 * quantile(cpu_overrun, 0.99),
               1e3 * *std::max_element(cpu_overrun.begin(), cpu_overrun.end()));

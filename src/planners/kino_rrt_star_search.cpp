@@ -37,6 +37,11 @@ constexpr double kBallBackwardShare = 0.25, kBallForwardShare = 0.75;
 ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
   solve_start_ = Clock::now();
+  ptc_ = &ptc;
+  const struct ForgetCondition {
+    const ob::PlannerTerminationCondition*& ptc;
+    ~ForgetCondition() { ptc = nullptr; }
+  } forget{ptc_};
   ob::PlannerStatus status;
   if (!initialize(ptc, status)) return status;
 
@@ -61,7 +66,7 @@ ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc)
     }
     TreeNode* node = chooseParent(x, upper);
     if (!node) {
-      ++stats_.samples_without_parent;
+      if (!stopRequested()) ++stats_.samples_without_parent;
       continue;
     }
     tryConnectGoal(node);
@@ -264,6 +269,7 @@ TreeNode* KinoRRTstar::chooseParent(const dynamics::KinoState& x, double upper) 
   ro_list_.clear();
   for (const Candidate& c : candidates_) {
     if (!(c.bound < best_total)) break;
+    if (stopRequested()) return nullptr;  // the sample is dropped, the tree unchanged
     if (!ball && c.steer > R) continue;
     Edge e;
     core::PolySegment seg;
@@ -322,6 +328,7 @@ TreeNode* KinoRRTstar::insertJunctionNodes(TreeNode* parent, Edge& edge) {
 RegionalAttempt KinoRRTstar::tryRegional(const core::PolySegment& colliding,
                                          const optimization::NeedOptimizeOptions& gates, Edge& out) {
   if (!connector_->eligible(colliding, gates, intervals_)) return RegionalAttempt::kIneligible;
+  if (stopRequested()) return RegionalAttempt::kOverBudget;  // the search's own budget is spent
   const EdgeCounters& c = connector_->counters();
   if (!roBudgetAllows(options_.regional, roBudgetOnWorkClock(),
                       {stats_.ro_time_s, elapsed(), c.ro_calls, c.ro_successes, stats_.iterations})) {
@@ -407,6 +414,7 @@ void KinoRRTstar::rewire(TreeNode* node) {
     }
   }
   for (const Candidate& c : candidates_) {
+    if (stopRequested()) break;  // every rewiring done so far is complete
     TreeNode* n = c.node;
     const double J = connector_->steerCost(node->x, n->x);
     if ((!ball && !(J <= R)) || !(node->cost + J < n->cost)) continue;

@@ -44,6 +44,8 @@ bool KinoRRTstar::searchBudgetLeft(const ob::PlannerTerminationCondition& ptc) {
   return !ptc;
 }
 
+bool KinoRRTstar::stopRequested() const { return ptc_ && (*ptc_)(); }
+
 TreeNode* KinoRRTstar::bestGoal() const {
   TreeNode* best = nullptr;
   for (const GoalTarget& g : goals_)

@@ -29,8 +29,6 @@ constexpr double kJerkRounding = 1e-12;
 constexpr int kMaxRepeats = 4;
 // Phase bounds: w_{k+1} = 1 + (w_k - 1) * this, down to the final w.
 constexpr double kWeightDecay = 0.5;
-// Expanded nodes reserved up front (~80 bytes each), so early growth does not copy.
-constexpr std::size_t kInitialNodeCapacity = 1u << 16;
 // The geodesic field's grid is bounded (4 bytes + 2 per cell).
 constexpr std::size_t kMaxFieldCells = 20'000'000;
 // Guidance: a cell that may be narrower than the robot counts this many times its length, so the
@@ -105,7 +103,6 @@ bool KinodynamicAstar::initialize(const ob::PlannerTerminationCondition& ptc, ob
                                                           kDoubtfulPenalty, kMaxFieldCells));
   for (const auto& f : s->fields) stats_.guidance_time_s += f->buildTimeSeconds();
   s->scratch = si_->allocState();
-  s->nodes.reserve(kInitialNodeCapacity);
   s->roots = s->nodes.size();
   search_ = std::move(s);
   startPhase(std::max(options_.bound.initial_weight, options_.bound.heuristic_weight));
@@ -173,17 +170,31 @@ void KinodynamicAstar::runSearch(const ob::PlannerTerminationCondition& ptc) {
     const CellEntry* cell = s.cells.find(s.cells.cellOf(x.p, x.v, e.level));
     return !cell || cell->closed || e.g > cell->best_g;
   };
+  const auto stop = [&] { return ptc() || cpuBudgetSpent(); };
+  using OpenStatus = FocalOpenSet::Status;
   for (;;) {
-    if (s.iterations++ % kPollPeriod == 0 && (ptc || cpuBudgetSpent())) {
+    if (s.iterations++ % kPollPeriod == 0 && stop()) {
       stats_.interrupted = true;
       break;
     }
     // A phase ends when nothing open can lead to a solution cheaper than incumbent / w (or
-    // nothing is open); the next one runs with a smaller bound, down to w.
+    // nothing is open); the next one runs with a smaller bound, down to w. Discarding the dead
+    // entries this takes polls the condition too (it can take tens of ms after a phase change).
     const double w = s.open.weight();
     FocalEntry top;
-    const bool proven = std::isfinite(s.incumbent.cost) && !(w * s.open.fMin(dead) < s.incumbent.cost);
-    if (proven || !s.open.pop(dead, top)) {
+    bool proven = false;
+    OpenStatus open = OpenStatus::kReady;
+    if (std::isfinite(s.incumbent.cost)) {
+      double f_min = 0.0;
+      open = s.open.fMin(dead, stop, f_min);
+      proven = open != OpenStatus::kStopped && !(w * f_min < s.incumbent.cost);
+    }
+    if (open != OpenStatus::kStopped && !proven) open = s.open.pop(dead, stop, top);
+    if (open == OpenStatus::kStopped) {
+      stats_.interrupted = true;
+      break;
+    }
+    if (proven || open == OpenStatus::kEmpty) {
       if (!std::isfinite(s.incumbent.cost)) {  // exhausted without a solution
         stats_.exhausted = true;
         s.done = true;

@@ -3,6 +3,7 @@
 // primitives, the goals and the incumbent solution.
 
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -70,7 +71,7 @@ struct KinodynamicAstar::Search {
         cells(closed_set.position_cell_m, closed_set.velocity_cell_mps) {}
 
   std::vector<JerkPrimitive> primitives;
-  std::vector<Node> nodes;
+  std::deque<Node> nodes;  ///< a deque: growing never copies the nodes
   FocalOpenSet open;
   std::vector<Child> children;  ///< scratch of expand()
   EdgeConnector connector;      ///< the one-shot goal edges

@@ -127,6 +127,40 @@ TEST(Bench, ShardsCoverEverySeedOnceAndMerge) {
   EXPECT_TRUE(fs::exists(merged / "report.md"));
 }
 
+TEST(Bench, RowsSplitThePaperRowsFromTheExtraRowsIntoOneDatabase) {
+  const fs::path d = tempDir("bench_rows");
+  const std::string common = "bench --suite frontend --scenes forest --time " + okr_test::budgetArg(0.1) +
+                             " --kastar-time 0 --no-report --out " + d.string() + " ";
+  const CliRun paper = run(common + "--rows paper --runs 2");
+  const CliRun extra = run(common + "--rows extra --runs 1");
+  ASSERT_EQ(paper.status, 0) << paper.output;
+  ASSERT_EQ(extra.status, 0) << extra.output;
+  EXPECT_EQ(logsIn(d), (std::vector<std::string>{"frontend-forest-seed-1-extra.log", "frontend-forest-seed-1.log",
+                                                 "frontend-forest-seed-2.log"}));
+  const CliRun m =
+      shell("/usr/bin/python3 '" + std::string(OKR_SOURCE_DIR) + "/scripts/bench_report.py' '" + d.string() + "'");
+  ASSERT_EQ(m.status, 0) << m.output;
+  const fs::path db = d / "benchmark.db";
+  const auto plannersOf = [&db](const std::string& log_seed, const std::string& rows) {
+    return query(db,
+                 "SELECT GROUP_CONCAT(name) FROM (SELECT DISTINCT p.name FROM runs r JOIN plannerConfigs p ON "
+                 "r.plannerid = p.id JOIN experiments e ON r.experimentid = e.id WHERE e.scene_seed = " +
+                     log_seed + " AND " + rows + " ORDER BY p.name)");
+  };
+  const std::string paper_rows =
+      "p.name IN ('control_kRRTstar_RO', 'control_kRRTstar_noRO', 'control_kFMTstar_RO', "
+      "'control_kFMTstar_noRO')";
+  EXPECT_EQ(plannersOf("2", "1"),
+            "control_kFMTstar_RO,control_kFMTstar_noRO,control_kRRTstar_RO,control_kRRTstar_noRO");
+  EXPECT_EQ(plannersOf("1", paper_rows),
+            "control_kFMTstar_RO,control_kFMTstar_noRO,control_kRRTstar_RO,control_kRRTstar_noRO");
+  EXPECT_EQ(plannersOf("1", "NOT " + paper_rows),
+            "control_EST,control_KPIECE1,control_PDST,control_RRT,control_SST,control_pipeline_BITstar,"
+            "control_pipeline_InformedRRTstar,control_pipeline_RRTstar");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runs"), "16");  // 2 x 4 paper rows + 8 extra rows
+  EXPECT_TRUE(fs::exists(d / "report.md"));
+}
+
 TEST(Bench, BackendRefinesOneFrontEndPerTrial) {
   const fs::path d = tempDir("bench_backend");
   const CliRun r =
@@ -184,11 +218,12 @@ TEST(Bench, MissingPythonKeepsTheLogs) {
 
 TEST(Bench, BadArgumentsAreUsageErrors) {
   const fs::path d = tempDir("bench_bad");
-  for (const char* bad : {"--suite nope", "--suite frontend --shard 0/2", "--suite frontend --shard 3/2",
-                          "--suite frontend --shard x/y", "--suite frontend --shard 1", "--suite frontend --runs 0",
-                          "--suite frontend --runs -3", "--suite frontend --scenes moon", "--suite frontend --time 0",
-                          "--runs 2", "--suite frontend --bogus 1", "--suite frontend --kastar-time -1",
-                          "--suite frontend --kastar-set heuristic_weight=0", "--suite frontend --kastar-set nope=1"}) {
+  for (const char* bad :
+       {"--suite nope", "--suite frontend --shard 0/2", "--suite frontend --shard 3/2", "--suite frontend --shard x/y",
+        "--suite frontend --shard 1", "--suite frontend --runs 0", "--suite frontend --runs -3",
+        "--suite frontend --scenes moon", "--suite frontend --time 0", "--runs 2", "--suite frontend --bogus 1",
+        "--suite frontend --kastar-time -1", "--suite frontend --kastar-set heuristic_weight=0",
+        "--suite frontend --kastar-set nope=1", "--suite frontend --rows some", "--suite backend --rows paper"}) {
     const CliRun r = run(std::string("bench ") + bad + " --out " + d.string());
     EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
     EXPECT_EQ(r.output.rfind("ompl_kino_ro bench: ", 0), 0u) << bad << ": " << r.output;

@@ -290,6 +290,9 @@ class KinoRRTstar : public ::ompl::base::Planner {
   /// The RO budget runs on the work clock (ro_budget_clock = work, or deterministic mode).
   bool roBudgetOnWorkClock() const;
   bool searchBudgetLeft(const ::ompl::base::PlannerTerminationCondition& ptc);
+  /// The running solve()'s termination condition answers true. Polled within a sample (each
+  /// candidate edge, each RO attempt, each rewiring), so the deadline ends a long sample early.
+  bool stopRequested() const;
 
   /// Sets one option through the parameter table (range check), then marks what it invalidates.
   template <class T>
@@ -334,6 +337,7 @@ class KinoRRTstar : public ::ompl::base::Planner {
   dynamics::KinoState checked_start_, checked_goal_;  // the end states checked_ was checked against
   core::PiecewiseTrajectory front_end_, solution_;
   Clock::time_point solve_start_;
+  const ::ompl::base::PlannerTerminationCondition* ptc_ = nullptr;  // while solve() runs
   Statistics stats_;
   std::vector<Candidate> candidates_;                     // scratch
   std::vector<RoCandidate> ro_list_;                      // scratch
