@@ -14,7 +14,7 @@
 //
 //   eval_sim_flight_study [--trials 20] [--first-seed 1] [--time 1.0] [--max-plan-time 8]
 //                         [--scenes forest,cave,corridor,walls] [--margin auto|0] [--json FILE] [--check]
-//                         [--ablation] [--slalom]
+//                         [--ablation] [--slalom] [--per-plan]
 #include <ompl/util/Console.h>
 
 #include <algorithm>
@@ -34,6 +34,7 @@
 #include "../../tests/sim/reference_trajectories.h"
 #include "ompl_kino_ro/adapters/planner_study.h"
 #include "ompl_kino_ro/adapters/trajectory_path.h"
+#include "ompl_kino_ro/collision/trajectory_checker.h"
 #include "ompl_kino_ro/evaluation/trajectory_metrics.h"
 #include "ompl_kino_ro/optimization/clearance_options.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
@@ -129,6 +130,8 @@ struct Plan {
   double min_clearance_m = 0, max_speed = 0, max_acc = 0, max_jerk = 0, duration_s = 0, cost_over_rho = 0;
   bool refined = false;
   optimization::ClearanceReport clearance;  ///< the refiner's clearance step
+  double front_end_min_clearance_m = 0.0;   ///< the front-end (tree) trajectory's, before the refiner
+  double front_end_cost_over_rho = 0.0;
 };
 
 double median(std::vector<double> v) {
@@ -188,6 +191,10 @@ Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, 
   const auto& stats = std::static_pointer_cast<planners::KinoRRTstar>(run.planner)->statistics();
   plan.refined = stats.refined;
   plan.clearance = stats.clearance;
+  const core::PiecewiseTrajectory& front_end =
+      std::static_pointer_cast<planners::KinoRRTstar>(run.planner)->frontEndTrajectory();
+  plan.front_end_min_clearance_m = collision::TrajectoryChecker(world).minClearance(front_end);
+  plan.front_end_cost_over_rho = stats.front_end_cost / run.setup->rho();
   for (const Variant& v : variants) {
     sim::SimOptions o;  // the `fly` defaults
     o.seed = seed;
@@ -216,13 +223,38 @@ void flySlalom(const std::vector<Variant>& variants) {
   }
 }
 
+/// --per-plan: where each plan's clearance goes, in mm: the front-end's, the refined trajectory's
+/// (the clearance step's start), the step's result, the returned plan's, and the default and the
+/// wind + noise flights' min clearance with their max tracking error.
+void printMarginChain(const std::vector<Plan>& plans, const std::vector<Flight>& flights) {
+  const auto flight = [&](const Plan& p, const char* variant) -> const Flight* {
+    for (const Flight& f : flights)
+      if (f.scene == p.scene && f.seed == p.seed && f.variant == variant) return &f;
+    return nullptr;
+  };
+  constexpr double kMm = 1e3;
+  std::printf("\nmargin chain per plan (mm; J/rho of the front-end and of the plan)\n");
+  std::printf("%-9s %4s %9s %9s %9s %9s %9s %8s %9s %8s %8s %8s %6s\n", "scene", "seed", "front_end", "refined",
+              "stepped", "planned", "flown", "max_err", "wind_flown", "wind_err", "J_front", "J_plan", "rounds");
+  for (const Plan& p : plans) {
+    if (!p.exact) continue;
+    const Flight* d = flight(p, "default");
+    const Flight* w = flight(p, "wind 3 m/s + 1 cm noise");
+    std::printf("%-9s %4lu %9.2f %9.2f %9.2f %9.2f %9.2f %8.2f %9.2f %8.2f %8.3f %8.3f %6d\n", p.scene.c_str(), p.seed,
+                kMm * p.front_end_min_clearance_m, kMm * p.clearance.min_clearance_before_m,
+                kMm * p.clearance.min_clearance_after_m, kMm * p.min_clearance_m, d ? kMm * d->min_clearance_m : NAN,
+                d ? kMm * d->max_m : NAN, w ? kMm * w->min_clearance_m : NAN, w ? kMm * w->max_m : NAN,
+                p.front_end_cost_over_rho, p.cost_over_rho, p.clearance.rounds);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
   int trials = 20;
   double time_s = 1.0, max_plan_time_s = 8.0;  // fly's defaults (--time, --max-plan-time)
   unsigned long first_seed = 1;
-  bool check = false, ablation = false, slalom = false;
+  bool check = false, ablation = false, slalom = false, per_plan = false;
   std::string json_path, scenes_arg = "forest,cave,corridor,walls", margin = "auto";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -250,11 +282,13 @@ int main(int argc, char** argv) try {
       ablation = true;
     else if (a == "--slalom")
       slalom = true;
+    else if (a == "--per-plan")
+      per_plan = true;
     else
       throw std::invalid_argument(
           "usage: " + std::string(argv[0]) +
           " [--trials N] [--first-seed K] [--time S] [--max-plan-time S] [--scenes a,b] [--margin auto|0] "
-          "[--json FILE] [--check] [--ablation] [--slalom]");
+          "[--json FILE] [--check] [--ablation] [--slalom] [--per-plan]");
   }
   if (margin != "auto" && margin != "0") throw std::invalid_argument("--margin must be auto or 0");
   const double clearance_target_m = margin == "auto" ? optimization::ClearanceOptions::kAutoMarginCapM : 0.0;
@@ -347,6 +381,7 @@ int main(int argc, char** argv) try {
       }
     }
   }
+  if (per_plan) printMarginChain(plans, flights);
   if (check && flights.empty()) {
     std::printf("CHECK FAILED: no planned trajectory to fly\n");
     ok = false;
@@ -368,6 +403,8 @@ int main(int argc, char** argv) try {
                               {"duration_s", p.duration_s},
                               {"cost_over_rho", p.cost_over_rho},
                               {"refined", p.refined},
+                              {"front_end_min_clearance_m", p.front_end_min_clearance_m},
+                              {"front_end_cost_over_rho", p.front_end_cost_over_rho},
                               {"clearance_step",
                                {{"attempted", p.clearance.attempted},
                                 {"improved", p.clearance.improved},

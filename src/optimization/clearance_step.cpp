@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -24,10 +25,16 @@ constexpr double kMinNormalGradient = 1e-3;
 // Speeds (m/s) below this give no tangent (the trajectory is at rest there).
 constexpr double kMinTangentSpeedMps = 1e-6;
 constexpr double kPi = 3.14159265358979323846;
+// The shifted places keep this distance (m) from the scene's bounds faces (the robot's centre must
+// stay inside them, and World::clearance does not see them): a shift never asks to go closer.
+constexpr double kBoundsInsetM = 0.02;
 // An iterate is taken only when it shortens the total shortfall by more than this (m).
 constexpr double kMinGainM = 1e-4;
 // The step gives up when a round would ask for less than this fraction of the shift.
 constexpr double kMinShiftFraction = 0.1;
+// Resolution (m) of the least clearance the acceptance test compares (TrajectoryChecker::
+// minClearance is at most this above the true minimum): the step's promise holds to it.
+constexpr double kAcceptResolutionM = 1e-4;
 
 struct ShortSample {
   int index = 0;  ///< sample index (time = index · sample_dt_s, clipped to the duration)
@@ -44,10 +51,19 @@ struct ClearanceProfile {
   double min_local_target_m = 0.0;
 };
 
-/// An iterate is better when its total shortfall is smaller and its least sample clearance is not
-/// lower by more than the ascent's resolution (a gain elsewhere never pays for getting closer).
-bool better(const ClearanceProfile& a, const ClearanceProfile& b) {
-  return a.total_shortfall_m < b.total_shortfall_m - kMinGainM && a.min_clearance_m >= b.min_clearance_m - kMinStepM;
+/// An iterate is better when its total shortfall is smaller and its least clearance (the fine
+/// checker's, continuous) is not below the step's input's, nor lower than the last taken iterate's
+/// by more than the ascent's resolution (a gain elsewhere never pays for getting closer).
+bool better(const ClearanceProfile& a, double a_min_clearance_m, const ClearanceProfile& b, double b_min_clearance_m,
+            double input_min_clearance_m) {
+  return a.total_shortfall_m < b.total_shortfall_m - kMinGainM &&
+         a_min_clearance_m >= std::max(input_min_clearance_m, b_min_clearance_m - kMinStepM);
+}
+
+/// q clamped into the bounds shrunk by kBoundsInsetM.
+Eigen::Vector3d insideInset(const collision::Bounds& b, const Eigen::Vector3d& q) {
+  return q.cwiseMax(b.min + Eigen::Vector3d::Constant(kBoundsInsetM))
+      .cwiseMin(b.max - Eigen::Vector3d::Constant(kBoundsInsetM));
 }
 
 double sampleTime(int index, double dt_s, double duration_s) { return std::min(duration_s, index * dt_s); }
@@ -88,8 +104,8 @@ ClearanceProfile profileOf(const core::PiecewiseTrajectory& traj, const collisio
 /// resemblance weight λr (to traj) and collision weight λc, gain = (λr + λc) / λc puts the QP's
 /// pointwise equilibrium at traj + δ; the smoothness term keeps it a little short, which the next
 /// round corrects.
-int addShiftPoints(const core::PiecewiseTrajectory& traj, const ClearanceProfile& prof, const ClearanceOptions& o,
-                   double fraction, SplineQP& qp) {
+int addShiftPoints(const core::PiecewiseTrajectory& traj, const ClearanceProfile& prof, const collision::Bounds& bounds,
+                   const ClearanceOptions& o, double fraction, SplineQP& qp) {
   const double dt = o.sample_dt_s, T = traj.duration();
   const int reach = static_cast<int>(std::ceil(o.taper_s / dt));
   std::vector<double> weight(static_cast<std::size_t>(prof.samples), 0.0);
@@ -103,22 +119,23 @@ int addShiftPoints(const core::PiecewiseTrajectory& traj, const ClearanceProfile
       shift[static_cast<std::size_t>(j)] += taper * s.shift;
     }
   }
-  for (int j = 0; j < prof.samples; ++j) {
-    // The start and end states are fixed: the shift fades in and out over taper_s from each end, or
-    // the QP would bend the first and last pieces sharply (over the jerk limit).
-    const double t = sampleTime(j, dt, T), from_end = std::min(1.0, std::min(t, T - t) / o.taper_s);
-    const double envelope = 0.5 * (1.0 - std::cos(kPi * from_end));
-    shift[static_cast<std::size_t>(j)] *= envelope / std::max(1.0, weight[static_cast<std::size_t>(j)]);
-  }
   const QPWeights& w = qp.weights();
   const double gain = fraction * (w.resemblance + w.collision) / w.collision;
   std::vector<AttractingPoint> tuples;
   int points = 0;
   for (int j = 0; j < prof.samples; ++j) {
-    if (!(weight[static_cast<std::size_t>(j)] > 0.0)) continue;
-    const double t = sampleTime(j, dt, T);
-    appendWindowOverPieces(traj.position(t) + gain * shift[static_cast<std::size_t>(j)], t - 0.5 * dt, t + 0.5 * dt,
-                           qp.durations(), tuples);
+    // The start and end states are fixed: the shift fades in and out over taper_s from each end, or
+    // the QP would bend the first and last pieces sharply (over the jerk limit).
+    const double t = sampleTime(j, dt, T), from_end = std::min(1.0, std::min(t, T - t) / o.taper_s);
+    const double envelope = 0.5 * (1.0 - std::cos(kPi * from_end));
+    const std::size_t k = static_cast<std::size_t>(j);
+    const Eigen::Vector3d p = traj.position(t);
+    const Eigen::Vector3d shifted = p + gain * envelope / std::max(1.0, weight[k]) * shift[k];
+    // Kept inside the bounds: a part that runs along a face (where the QP's smoothing alone can
+    // carry it out by a millimetre) is held at the inset too.
+    const Eigen::Vector3d q = shifted + envelope * (insideInset(bounds, shifted) - shifted);
+    if (!(weight[k] > 0.0) && q == p) continue;
+    appendWindowOverPieces(q, t - 0.5 * dt, t + 0.5 * dt, qp.durations(), tuples);
     ++points;
   }
   for (const AttractingPoint& ap : tuples) qp.addAttractingPoint(ap);
@@ -136,6 +153,8 @@ void ClearanceOptions::validate() const {
     if (!(v > 0.0) || !std::isfinite(v))
       throw std::invalid_argument(
           "ClearanceOptions: sample_dt_s, tolerance_m, taper_s and max_piece_s must be finite and > 0");
+  if (!(enlarge_factor > 1.0) || !std::isfinite(enlarge_factor) || max_enlargements < 0)
+    throw std::invalid_argument("ClearanceOptions: enlarge_factor must be finite and > 1, max_enlargements >= 0");
   if (!(max_cost_increase >= 0.0) || !std::isfinite(max_cost_increase))
     throw std::invalid_argument("ClearanceOptions: max_cost_increase must be finite and >= 0");
   weights.validate();
@@ -155,7 +174,8 @@ ClearanceTarget localClearanceTarget(const collision::World& world, const Eigen:
     const double len = d.norm();
     if (!(len > kMinNormalGradient)) break;
     d /= len;
-    const Eigen::Vector3d q = best.position + step * d;
+    // Projected onto the bounds' inset box: along a face the ascent slides on it.
+    const Eigen::Vector3d q = insideInset(world.bounds(), best.position + step * d);
     Eigen::Vector3d g;
     const double c = world.clearance(q, &g);
     if (c > best.clearance_m && (q - p).norm() <= 2.0 * target_m) {
@@ -183,13 +203,20 @@ ClearanceReport improveClearance(core::PiecewiseTrajectory& trajectory, const Cl
                                  const ClearanceOptions& o) {
   const collision::TrajectoryChecker& checker = *in.checker;
   const collision::World& world = checker.world();
+  // The acceptance test's checker: the same world (not owned: it outlives the call), a finer
+  // resolution of minClearance() than the repair's checker.
+  collision::TrajectoryCheckOptions fine_options = checker.options();
+  fine_options.min_step_m = std::min(fine_options.min_step_m, kAcceptResolutionM);
+  const collision::TrajectoryChecker fine(
+      std::shared_ptr<const collision::World>(std::shared_ptr<const collision::World>(), &world), fine_options);
   ClearanceReport report;
   report.attempted = true;
   report.cost_before = dynamics::trajectoryCost(trajectory, in.rho);
-  report.min_clearance_before_m = checker.minClearance(trajectory);
+  report.min_clearance_before_m = fine.minClearance(trajectory);
   const double max_cost = (1.0 + o.max_cost_increase) * report.cost_before;
 
   ClearanceProfile profile = profileOf(trajectory, world, o);
+  double current_min_m = report.min_clearance_before_m;
   // Short pieces give the QP the freedom to move one part sideways without the rest.
   core::PiecewiseTrajectory current = subdivided(trajectory, o.max_piece_s), candidate;
   SplineQP qp;
@@ -200,11 +227,14 @@ ClearanceReport improveClearance(core::PiecewiseTrajectory& trajectory, const Cl
     // Each round stays like the last accepted iterate, shifted where it is short.
     qp.reset(current);
     qp.setWeights(o.weights);
-    report.points += addShiftPoints(current, profile, o, fraction, qp);
+    report.points += addShiftPoints(current, profile, world.bounds(), o, fraction, qp);
     ++report.rounds;
     SolveLoopOptions loop = in.loop;
     loop.max_iterations = std::min(solves_left, o.max_solves_per_round);
-    loop.max_enlargements = 0;  // over the limits: ask for less shift rather than slow down
+    // A taut trajectory is at its limits: a shift that lengthens it a little takes a little more
+    // time (a fine enlargement, not the refiner's 11 % steps).
+    loop.enlarge_factor = o.enlarge_factor;
+    loop.max_enlargements = o.max_enlargements;
     const SolveLoopResult r = solveUntilFeasible(
         qp, checker, in.limits, loop, candidate,
         [&](const core::PiecewiseTrajectory& traj, const std::vector<collision::CollisionInterval>& intervals,
@@ -219,18 +249,21 @@ ClearanceReport improveClearance(core::PiecewiseTrajectory& trajectory, const Cl
       continue;
     }
     const ClearanceProfile next = profileOf(candidate, world, o);
-    if (!better(next, profile)) {
+    const double next_min_m = fine.minClearance(candidate);
+    if (!better(next, next_min_m, profile, current_min_m, report.min_clearance_before_m)) {
       fraction *= 0.5;
       continue;
     }
     current = candidate;
     profile = next;
+    current_min_m = next_min_m;
     trajectory = current;
     report.improved = true;
+    fraction = std::min(1.0, 2.0 * fraction);  // it worked: ask for more again
   }
   report.min_local_target_m = profile.min_local_target_m;
   report.cost_after = report.improved ? dynamics::trajectoryCost(trajectory, in.rho) : report.cost_before;
-  report.min_clearance_after_m = report.improved ? checker.minClearance(trajectory) : report.min_clearance_before_m;
+  report.min_clearance_after_m = current_min_m;
   return report;
 }
 

@@ -30,6 +30,11 @@ struct ClearanceOptions {
   /// over a bump of half-width W needs a jerk of about (d / 2)(π / W)³ and adds about
   /// (d / 2)² (π / W)⁶ W / 2 to J: wide bumps are cheap (d = 0.075 m, W = 0.8 s: 2.3 m/s³, J/ρ + 0.04 at ρ = 50).
   double taper_s = 0.8;
+  /// Time enlargement within a round (the solve loop's, every duration times enlarge_factor) while
+  /// an iterate is collision-free but over the limits, at most max_enlargements times: a taut
+  /// trajectory runs at its speed limit, and a sideways shift lengthens it a little.
+  double enlarge_factor = 1.01;
+  int max_enlargements = 4;
   /// An iterate whose cost J exceeds the starting trajectory's by more than this fraction is not taken.
   double max_cost_increase = 0.25;
   /// The step re-solves on the trajectory split into pieces of at most this duration (s): one piece
