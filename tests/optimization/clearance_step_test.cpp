@@ -1,6 +1,7 @@
 // The refiner's clearance step (optimization/clearance_step.h): a grazing pass through a 0.75 m slot
 // is moved to the slot's middle, a grazing pass by a lone sphere gets the full target, the step never
-// returns a colliding or over-limit trajectory, and it is off by default. The clearances are checked
+// returns a colliding or over-limit trajectory nor one with less clearance than its input, it keeps
+// the robot inside the scene's bounds, and it is off by default. The clearances are checked
 // with an analytic distance to the test's own boxes and sphere (no code shared with the world), the
 // trajectories with the independent check (FCL at every millisecond, exact derivative maxima).
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -50,9 +52,9 @@ std::shared_ptr<const collision::World> worldOf(const std::vector<Box>& boxes,
   return std::make_shared<const collision::World>(bounds, obstacles, wo);
 }
 
-// A straight pass along +y at x = x0, z = 1, 2 m/s, from y = -4 to 4, in `pieces` equal segments.
-core::PiecewiseTrajectory straightPass(double x0, int pieces = 4) {
-  const double speed = 2.0, length = 8.0, T = length / speed / pieces;
+// A straight pass along +y at x = x0, height z, `speed` m/s, from y = -4 to 4, in `pieces` equal segments.
+core::PiecewiseTrajectory straightPass(double x0, int pieces = 4, double speed = 2.0, double z = 1.0) {
+  const double length = 8.0, T = length / speed / pieces;
   core::PiecewiseTrajectory t;
   for (int k = 0; k < pieces; ++k) {
     core::PolySegment s;
@@ -60,7 +62,7 @@ core::PiecewiseTrajectory straightPass(double x0, int pieces = 4) {
     s.coeffs(0, 0) = x0;
     s.coeffs(1, 0) = -0.5 * length + k * T * speed;
     s.coeffs(1, 1) = speed;
-    s.coeffs(2, 0) = 1.0;
+    s.coeffs(2, 0) = z;
     t.append(s);
   }
   return t;
@@ -175,6 +177,83 @@ TEST(ClearanceStep, LocalTargetIsTheSlotMiddleOrTheTarget) {
   EXPECT_LT(near_sphere.position.x(), -0.09);
 }
 
+// Vertical trees (cylinders) as (x, y, radius): the clearance of p is its horizontal distance to
+// the axis minus both radii (the trees are taller than anything the tests fly near).
+struct Tree {
+  double x, y, radius;
+};
+constexpr double kTreeHeightM = 10.0;
+
+double analyticTreeClearance(const core::PiecewiseTrajectory& t, const std::vector<Tree>& trees, double dt_s) {
+  double best = INFINITY;
+  for (double s = 0.0; s <= t.duration(); s += dt_s) {
+    const Eigen::Vector3d p = t.position(s);
+    for (const Tree& tr : trees)
+      best = std::min(best, std::hypot(p.x() - tr.x, p.y() - tr.y) - tr.radius - kRobotRadiusM);
+  }
+  return best;
+}
+
+TEST(ClearanceStep, NeverReturnsLessClearanceThanItsInput) {
+  // Fast straight passes (4-6.9 m/s; the clearance samples 8-14 cm apart) through seeded random
+  // stands of thin trees, one of them grazed (0-10 mm): whatever the step makes of them, the returned trajectory's
+  // least clearance (the analytic one, every 0.5 ms) is not below the input's, beyond the step's 0.1 mm resolution.
+  constexpr double kDtS = 5e-4, kToleranceM = 2e-4;  // resolution + the sampling's overestimate
+  // 32 cases of 5 thin trees: the step before its continuous acceptance test lost clearance on 2.
+  constexpr int kTrials = 32, kTrees = 4;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  int improved = 0, cases = 0;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const double speed = 4.0 + 2.9 * u01(rng);
+    std::vector<Tree> trees;
+    const double side = u01(rng) < 0.5 ? -1.0 : 1.0, r0 = 0.05 + 0.2 * u01(rng);
+    trees.push_back({side * (kRobotRadiusM + r0 + 0.01 * u01(rng)), -2.0 + 4.0 * u01(rng), r0});
+    for (int k = 0; k < kTrees; ++k) {
+      const double r = 0.05 + 0.2 * u01(rng), gap = 0.002 + 0.3 * u01(rng);
+      trees.push_back({(u01(rng) < 0.5 ? -1.0 : 1.0) * (kRobotRadiusM + r + gap), -3.0 + 6.0 * u01(rng), r});
+    }
+    std::vector<collision::Obstacle> obstacles;
+    for (const Tree& tr : trees)
+      obstacles.push_back(collision::Obstacle::cylinder({tr.x, tr.y, 1.0}, tr.radius, kTreeHeightM));
+    const auto world = worldOf({}, obstacles);
+    const core::PiecewiseTrajectory input = straightPass(0.0, 4, speed);
+    const double before = analyticTreeClearance(input, trees, kDtS);
+    ASSERT_GT(before, 0.0);
+    const collision::TrajectoryChecker checker(world);
+    optimization::ClearanceOptions o;
+    o.target_margin_m = 0.15;
+    optimization::ClearanceStepInput in{&checker, dynamics::DynamicLimits{}, kRho, {}, 0.2, 0.02};
+    core::PiecewiseTrajectory out = input;
+    const optimization::ClearanceReport report = optimization::improveClearance(out, in, o);
+    ++cases;
+    improved += report.improved ? 1 : 0;
+    EXPECT_GE(analyticTreeClearance(out, trees, kDtS), before - kToleranceM)
+        << "trial " << trial << " at " << speed << " m/s";
+    EXPECT_GE(report.min_clearance_after_m, report.min_clearance_before_m) << "trial " << trial;
+    EXPECT_TRUE(okr_test::independentCheck(*world, out, dynamics::DynamicLimits{}).ok()) << "trial " << trial;
+  }
+  EXPECT_GT(improved, cases / 2);  // the step does something on most of them
+}
+
+TEST(ClearanceStep, AlongABoundsFaceTheShiftSlidesOnIt) {
+  // A pass 1 mm below the ceiling (bounds z <= 3) past a sphere below and beside it: the way out is
+  // up and sideways, but the robot's centre must stay inside the bounds, so the shift slides along
+  // the ceiling. The step must neither leave the bounds nor give up.
+  const double z = 3.0 - 0.001;
+  const Eigen::Vector3d centre(0.4, 0.0, z - std::sqrt(0.6 * 0.6 - 0.4 * 0.4));  // 0.6 m from the pass
+  const double radius = 0.6 - kRobotRadiusM - 0.01;                              // 10 mm of clearance
+  const auto world = worldOf({}, {collision::Obstacle::sphere(centre, radius)});
+  const core::PiecewiseTrajectory input = straightPass(0.0, 4, 4.0, z);
+  ASSERT_NEAR(analyticMinClearance(input, {}, {{centre, radius}}), 0.01, 1e-6);
+  const optimization::RefineResult r = refineWithTarget(world, input, 0.15);
+  ASSERT_TRUE(r.success);
+  EXPECT_TRUE(r.clearance.improved);
+  EXPECT_TRUE(okr_test::independentCheck(*world, r.trajectory, dynamics::DynamicLimits{}).ok());
+  for (double s = 0.0; s <= r.trajectory.duration(); s += 1e-3) ASSERT_LE(r.trajectory.position(s).z(), 3.0);
+  EXPECT_GT(analyticMinClearance(r.trajectory, {}, {{centre, radius}}), 0.1);
+}
+
 TEST(ClearanceStep, SubdividedKeepsTheCurve) {
   const core::PiecewiseTrajectory t = straightPass(0.1, 2);
   const core::PiecewiseTrajectory s = optimization::subdivided(t, 0.25);
@@ -196,6 +275,12 @@ TEST(ClearanceStep, OptionsAreValidated) {
   EXPECT_THROW(o.validate(), std::invalid_argument);
   o = {};
   o.weights.collision = 0.0;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o = {};
+  o.enlarge_factor = 1.0;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o = {};
+  o.max_enlargements = -1;
   EXPECT_THROW(o.validate(), std::invalid_argument);
   o = {};
   o.max_cost_increase = INFINITY;
