@@ -132,7 +132,23 @@ struct Plan {
   optimization::ClearanceReport clearance;  ///< the refiner's clearance step
   double front_end_min_clearance_m = 0.0;   ///< the front-end (tree) trajectory's, before the refiner
   double front_end_cost_over_rho = 0.0;
+  core::PiecewiseTrajectory front_end;  ///< for --json (replay: `ompl_kino_ro refine --trajectory`)
 };
+
+/// The result.json trajectory layout (docs/result-format.md), which `ompl_kino_ro refine` reads.
+nlohmann::json segmentsJson(const core::PiecewiseTrajectory& t) {
+  nlohmann::json segs = nlohmann::json::array();
+  for (const core::PolySegment& s : t.segments()) {
+    nlohmann::json c = nlohmann::json::array();
+    for (int k = 0; k < 3; ++k) {
+      nlohmann::json row = nlohmann::json::array();
+      for (int i = 0; i < 6; ++i) row.push_back(s.coeffs(k, i));
+      c.push_back(row);
+    }
+    segs.push_back({{"duration", s.duration}, {"coefficients", c}});
+  }
+  return {{"segments", segs}};
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
@@ -194,6 +210,7 @@ Plan runTrial(const std::string& scene_name, unsigned long seed, double time_s, 
   const core::PiecewiseTrajectory& front_end =
       std::static_pointer_cast<planners::KinoRRTstar>(run.planner)->frontEndTrajectory();
   plan.front_end_min_clearance_m = collision::TrajectoryChecker(world).minClearance(front_end);
+  plan.front_end = front_end;
   plan.front_end_cost_over_rho = stats.front_end_cost / run.setup->rho();
   for (const Variant& v : variants) {
     sim::SimOptions o;  // the `fly` defaults
@@ -405,6 +422,7 @@ int main(int argc, char** argv) try {
                               {"refined", p.refined},
                               {"front_end_min_clearance_m", p.front_end_min_clearance_m},
                               {"front_end_cost_over_rho", p.front_end_cost_over_rho},
+                              {"front_end_trajectory", segmentsJson(p.front_end)},
                               {"clearance_step",
                                {{"attempted", p.clearance.attempted},
                                 {"improved", p.clearance.improved},

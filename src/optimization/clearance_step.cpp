@@ -20,6 +20,9 @@ namespace {
 constexpr double kMaxStepM = 0.05;
 constexpr double kMinStepM = 1e-3;
 constexpr int kMaxAscentSteps = 60;
+// A blended shift that would bring its sample closer to an obstacle is halved at most this often,
+// then dropped (the sample held in place).
+constexpr int kMaxShiftHalvings = 4;
 // A gradient whose part normal to the tangent is shorter than this has no sideways direction.
 constexpr double kMinNormalGradient = 1e-3;
 // Speeds (m/s) below this give no tangent (the trajectory is at rest there).
@@ -40,6 +43,7 @@ struct ShortSample {
   int index = 0;  ///< sample index (time = index · sample_dt_s, clipped to the duration)
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();  ///< target position - trajectory position (m)
   double shortfall_m = 0.0;                         ///< target clearance - clearance there
+  double clearance_m = 0.0;                         ///< clearance there
 };
 
 struct ClearanceProfile {
@@ -91,36 +95,44 @@ ClearanceProfile profileOf(const core::PiecewiseTrajectory& traj, const collisio
     if (shortfall <= o.tolerance_m) continue;
     prof.worst_shortfall_m = std::max(prof.worst_shortfall_m, shortfall);
     prof.total_shortfall_m += shortfall;
-    prof.short_samples.push_back({i, target.position - p, shortfall});
+    prof.short_samples.push_back({i, target.position - p, shortfall, c});
   }
   return prof;
 }
 
 /// One round's points on a QP whose reference is `traj`: the shift field δ(t) blends the short
-/// samples' shifts δ_i with raised-cosine weights τ_i(t) of half-width taper_s,
-/// δ(t) = Σ τ_i δ_i / max(1, Σ τ_i) (the shift itself inside a run of short samples, tapering to 0
-/// beyond it), faded in and out at the trajectory's ends, and one point per sample at
-/// traj(t) + gain δ(t) over that sample's time step. With
-/// resemblance weight λr (to traj) and collision weight λc, gain = (λr + λc) / λc puts the QP's
-/// pointwise equilibrium at traj + δ; the smoothness term keeps it a little short, which the next
-/// round corrects.
-int addShiftPoints(const core::PiecewiseTrajectory& traj, const ClearanceProfile& prof, const collision::Bounds& bounds,
+/// samples' shifts δ_i with raised-cosine weights τ_i(t) of half-width taper_s and urgencies
+/// u_i = tol / (c_i + tol) (c_i the sample's clearance, tol = tolerance_m),
+/// δ(t) = min(1, Σ τ_i) Σ τ_i u_i δ_i / Σ τ_i u_i (the shift itself inside a run of short samples,
+/// tapering to 0 beyond it; where the shifts of two nearby obstacles disagree, the closer one
+/// decides, so that the least clearance rises first), faded in and out at the trajectory's ends, and one point per
+/// sample at traj(t) + gain δ(t) over that sample's time step, δ(t) halved (at most kMaxShiftHalvings times, then
+/// dropped) while traj(t) + δ(t) is closer to an obstacle than min(target, the clearance at traj(t)), and the point
+/// kept 2 cm inside the bounds. With resemblance weight λr (to traj) and collision weight λc, gain = (λr + λc) / λc
+/// puts the QP's pointwise equilibrium at traj + δ; the smoothness term keeps it a little short, which the next round
+/// corrects.
+int addShiftPoints(const core::PiecewiseTrajectory& traj, const ClearanceProfile& prof, const collision::World& world,
                    const ClearanceOptions& o, double fraction, SplineQP& qp) {
+  const collision::Bounds& bounds = world.bounds();
   const double dt = o.sample_dt_s, T = traj.duration();
   const int reach = static_cast<int>(std::ceil(o.taper_s / dt));
-  std::vector<double> weight(static_cast<std::size_t>(prof.samples), 0.0);
+  // weight: Σ τ_i (the coverage); urgent_weight: Σ τ_i u_i; shift: Σ τ_i u_i δ_i.
+  std::vector<double> weight(static_cast<std::size_t>(prof.samples), 0.0), urgent_weight = weight;
   std::vector<Eigen::Vector3d> shift(static_cast<std::size_t>(prof.samples), Eigen::Vector3d::Zero());
   for (const ShortSample& s : prof.short_samples) {
+    const double urgency = o.tolerance_m / (std::max(0.0, s.clearance_m) + o.tolerance_m);
     for (int j = std::max(0, s.index - reach); j <= std::min(prof.samples - 1, s.index + reach); ++j) {
       const double u = (j - s.index) * dt / o.taper_s;
       if (std::abs(u) >= 1.0) continue;
       const double taper = 0.5 * (1.0 + std::cos(kPi * u));
-      weight[static_cast<std::size_t>(j)] += taper;
-      shift[static_cast<std::size_t>(j)] += taper * s.shift;
+      const std::size_t k = static_cast<std::size_t>(j);
+      weight[k] += taper;
+      urgent_weight[k] += taper * urgency;
+      shift[k] += taper * urgency * s.shift;
     }
   }
   const QPWeights& w = qp.weights();
-  const double gain = fraction * (w.resemblance + w.collision) / w.collision;
+  const double gain = (w.resemblance + w.collision) / w.collision;
   std::vector<AttractingPoint> tuples;
   int points = 0;
   for (int j = 0; j < prof.samples; ++j) {
@@ -130,7 +142,21 @@ int addShiftPoints(const core::PiecewiseTrajectory& traj, const ClearanceProfile
     const double envelope = 0.5 * (1.0 - std::cos(kPi * from_end));
     const std::size_t k = static_cast<std::size_t>(j);
     const Eigen::Vector3d p = traj.position(t);
-    const Eigen::Vector3d shifted = p + gain * envelope / std::max(1.0, weight[k]) * shift[k];
+    Eigen::Vector3d delta = Eigen::Vector3d::Zero();
+    if (weight[k] > 0.0) delta = fraction * envelope * std::min(1.0, weight[k]) / urgent_weight[k] * shift[k];
+    // A sample moved by its neighbours' shift (a bump is 2 taper_s wide) must not end up closer to
+    // an obstacle than it was or than the target: its shift is halved until it does not.
+    if (weight[k] > 0.0 && delta.squaredNorm() > 0.0) {
+      const double keep = std::min(o.target_margin_m, world.clearance(p)) - kMinStepM;
+      for (int halvings = 0; world.clearance(p + delta) < keep; ++halvings) {
+        if (halvings == kMaxShiftHalvings) {
+          delta.setZero();  // held in place
+          break;
+        }
+        delta *= 0.5;
+      }
+    }
+    const Eigen::Vector3d shifted = p + gain * delta;
     // Kept inside the bounds: a part that runs along a face (where the QP's smoothing alone can
     // carry it out by a millimetre) is held at the inset too.
     const Eigen::Vector3d q = shifted + envelope * (insideInset(bounds, shifted) - shifted);
@@ -227,7 +253,7 @@ ClearanceReport improveClearance(core::PiecewiseTrajectory& trajectory, const Cl
     // Each round stays like the last accepted iterate, shifted where it is short.
     qp.reset(current);
     qp.setWeights(o.weights);
-    report.points += addShiftPoints(current, profile, world.bounds(), o, fraction, qp);
+    report.points += addShiftPoints(current, profile, world, o, fraction, qp);
     ++report.rounds;
     SolveLoopOptions loop = in.loop;
     loop.max_iterations = std::min(solves_left, o.max_solves_per_round);

@@ -2,14 +2,18 @@
 // Internal: the refiner's clearance step (docs/optimizer.md, "Clearance step").
 //
 // Starting from a feasible trajectory (split into short pieces), each round samples the clearance
-// along it, finds for every sample the free place it can reach sideways (the local target,
-// localClearanceTarget), and where a sample is short of its target sets up a QP whose reference is
-// the trajectory and whose attracting points shift it smoothly (blended raised-cosine bumps in time)
-// towards the targets; then solves until feasible again (collisions repaired with the back-end's
-// mirrored rule about the last accepted iterate). An iterate is taken
-// when it is collision-free by the continuous checker, within the limits and the cost budget, and
-// better: a smaller total shortfall without a lower least clearance. A round that yields no such
-// iterate is retried with half the shift. The last taken iterate is returned, the input if none.
+// along it, finds for every sample the free place it can reach sideways inside the scene's bounds
+// (the local target, localClearanceTarget), and where a sample is short of its target sets up a QP
+// whose reference is the trajectory and whose attracting points shift it smoothly (blended
+// raised-cosine bumps in time) towards the targets, every point kept 2 cm inside the bounds; then
+// solves until feasible again (collisions repaired with the back-end's mirrored rule about the last
+// accepted iterate; over the limits, every duration stretched by 1 %, a few times at most). An
+// iterate is taken when it is collision-free by the continuous checker, within the limits and the
+// cost budget, and better: a smaller total shortfall, with a least clearance (continuous, to
+// 0.1 mm) not below the input's and not more than 1 mm below the last taken iterate's. A round that
+// yields no such iterate is retried with half the shift, a taken one lets the next ask for twice
+// as much (up to the full shift). The last taken iterate is returned, the input if none: the
+// returned least clearance is never below the input's (to 0.1 mm).
 // Units: m, s. Clearances are for the checker's world.
 
 #include <Eigen/Core>
@@ -32,7 +36,7 @@ struct ClearanceTarget {
 };
 
 /// Projected gradient ascent of world.clearance from p in the plane normal to `tangent` (a unit
-/// vector, or zero for "any direction"), until the clearance reaches target_m or no step of at
+/// vector, or zero for "any direction"), each step projected into the bounds shrunk by 2 cm, until the clearance reaches target_m or no step of at
 /// least 1 mm raises it (the middle of a gap narrower than 2 target_m). The result's clearance is
 /// min(target_m, what the local free space gives) to the ascent's resolution, and >= the
 /// clearance at p. The ascent moves at most 2 target_m from p.
@@ -55,7 +59,9 @@ struct ClearanceStepInput {
 core::PiecewiseTrajectory subdivided(const core::PiecewiseTrajectory& t, double max_piece_s);
 
 /// Runs the step from `trajectory` (feasible). On return `trajectory` holds the best accepted
-/// iterate (split into pieces of at most options.max_piece_s), unchanged if none was better.
+/// iterate (split into pieces of at most options.max_piece_s), unchanged if none was better; its
+/// least clearance is never below the input's (report.min_clearance_after_m >=
+/// report.min_clearance_before_m, both TrajectoryChecker::minClearance at 0.1 mm resolution).
 ClearanceReport improveClearance(core::PiecewiseTrajectory& trajectory, const ClearanceStepInput& input,
                                  const ClearanceOptions& options);
 

@@ -14,6 +14,11 @@ namespace {
 constexpr double kMinRelativeGain = 1e-6;
 // Times this close (s) to a node count as the node (no zero-length edge piece).
 constexpr double kTimeEpsilonS = 1e-9;
+// An unsnapped end this close (s) to a node is the node: splitting an edge there would leave a
+// piece of a few µs in the tree, on which the back-end's QP (one piece per edge, its Hessian
+// scaling with T⁻⁵) is not positive definite (a 41 µs piece in a cave front-end made the refiner
+// and every round of its clearance step fail).
+constexpr double kMinSplitPieceS = 0.02;
 // The clearance (m) a shortcut edge keeps (solution_shortcut.h): well above the checker's
 // resolution, and enough that the back-end refiners still find room around a taut path (with 2 mm
 // the paper's refiner failed on 2 of 5 forest front ends of `bench --suite backend`).
@@ -48,8 +53,8 @@ PathPoint SolutionShortcutter::pointAt(double time, bool snap, double rho) const
   const double T = child->edge.trajectory.duration();
   const double local = std::clamp(time - edge_start, 0.0, T);
   PathPoint p;
-  const bool at_end = snap ? local >= 0.5 * T : local >= T - kTimeEpsilonS;
-  const bool at_start = !at_end && (snap || local <= kTimeEpsilonS);
+  const bool at_end = snap ? local >= 0.5 * T : local >= T - kMinSplitPieceS;
+  const bool at_start = !at_end && (snap || local <= kMinSplitPieceS);
   if (at_end || at_start) {
     p.child = at_end ? child : child->parent;  // the parent of the first path edge is the root
     p.at_node = true;

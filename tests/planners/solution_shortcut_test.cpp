@@ -60,8 +60,8 @@ TEST(SolutionShortcut, EdgePiecesReproduceTheEdgeAndSplitItsCost) {
 }
 
 // A path that stops half-way (start -> rest at 10 m -> goal at 20 m): every shortcut found must be a
-// feasible edge between the two chosen path states that is cheaper than the path between them, and
-// some must be found.
+// feasible edge between the two chosen path states that is cheaper than the path between them, its
+// interior ends at least 20 ms from their edge's ends, and some must be found.
 TEST(SolutionShortcut, ProposalsAreFeasibleAndCheaperThanTheStretchTheyReplace) {
   auto world = okr_test::emptyWorld();
   planners::EdgeConnector c(world, edgeOptions(), false);
@@ -75,12 +75,20 @@ TEST(SolutionShortcut, ProposalsAreFeasibleAndCheaperThanTheStretchTheyReplace) 
 
   planners::SolutionShortcutter shortcutter(world, planners::SolutionShortcutOptions{});
   std::mt19937_64 rng(3);
-  int found = 0, interior_ends = 0;
+  constexpr double kMinSplitPieceS = 0.02;  // solution_shortcut.cpp
+  int found = 0, interior_ends = 0, near_checks = 0;
   for (int attempt = 0; attempt < 200; ++attempt) {
     planners::Shortcut s;
     if (!shortcutter.propose(goal, c, kRho, rng, s)) continue;
     ++found;
     interior_ends += (s.from.at_node ? 0 : 1) + (s.to.at_node ? 0 : 1);
+    // An interior end leaves pieces of at least 20 ms on both sides (no µs edges in the tree).
+    for (const planners::PathPoint* e : {&s.from, &s.to}) {
+      if (e->at_node) continue;
+      EXPECT_GE(e->t, kMinSplitPieceS);
+      EXPECT_LE(e->t, e->child->edge.trajectory.duration() - kMinSplitPieceS);
+      ++near_checks;
+    }
     const auto report = validator.validate(s.edge.trajectory, s.from.x, s.to.x);
     EXPECT_TRUE(report.valid) << report.message;
     EXPECT_NEAR(s.edge.cost, dynamics::trajectoryCost(s.edge.trajectory, kRho), 1e-9 * s.edge.cost);
@@ -95,6 +103,7 @@ TEST(SolutionShortcut, ProposalsAreFeasibleAndCheaperThanTheStretchTheyReplace) 
   }
   EXPECT_GT(found, 10);
   EXPECT_GT(interior_ends, 0);
+  EXPECT_EQ(near_checks, interior_ends);
 }
 
 // In the planner: a share of the iterations shortcuts, some succeed, the tree stays consistent, the

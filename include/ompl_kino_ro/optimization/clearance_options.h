@@ -4,8 +4,9 @@
 // the refinement fails but the input is feasible), attracting points shift the parts closer than
 // `target_margin_m` to an obstacle sideways, away from it, as far as the local free space allows
 // (towards the middle of a gap narrower than twice the margin). The margin is soft: every returned
-// trajectory is collision-free by the continuous checker and within the limits, and if no iterate
-// improves the clearance the starting trajectory is kept.
+// trajectory is collision-free by the continuous checker and within the limits, its least clearance
+// is never below the starting trajectory's (to 0.1 mm), and if no iterate improves the clearance
+// the starting trajectory is kept.
 // Units: m, s. Clearances are for the refiner's world (its robot radius).
 
 #include "ompl_kino_ro/optimization/spline_qp.h"
@@ -64,7 +65,8 @@ struct ClearanceReport {
   int rounds = 0;          ///< rounds that added attracting points
   int solves = 0;          ///< QP solves of the step
   int points = 0;          ///< attracting points the step added
-  /// Minimum clearance (m, the checker's minClearance) of the starting and of the returned trajectory.
+  /// Minimum clearance (m, continuous: TrajectoryChecker::minClearance at 0.1 mm resolution) of the
+  /// starting and of the returned trajectory; after >= before.
   double min_clearance_before_m = 0.0;
   double min_clearance_after_m = 0.0;
   /// Smallest target the trajectory's places allow (m): min over its samples of
