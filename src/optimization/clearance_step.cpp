@@ -55,13 +55,15 @@ struct ClearanceProfile {
   double min_local_target_m = 0.0;
 };
 
-/// An iterate is better when its total shortfall is smaller and its least clearance (the fine
-/// checker's, continuous) is not below the step's input's, nor lower than the last taken iterate's
-/// by more than the ascent's resolution (a gain elsewhere never pays for getting closer).
+/// An iterate is better when its least clearance (the fine checker's, continuous) is not below the
+/// step's input's and either rises by at least the ascent's resolution (the worst place first, even
+/// if the total shortfall grows a little elsewhere), or does not drop by more than that while the
+/// total shortfall shrinks.
 bool better(const ClearanceProfile& a, double a_min_clearance_m, const ClearanceProfile& b, double b_min_clearance_m,
             double input_min_clearance_m) {
-  return a.total_shortfall_m < b.total_shortfall_m - kMinGainM &&
-         a_min_clearance_m >= std::max(input_min_clearance_m, b_min_clearance_m - kMinStepM);
+  if (a_min_clearance_m < input_min_clearance_m) return false;
+  if (a_min_clearance_m >= b_min_clearance_m + kMinStepM) return true;
+  return a.total_shortfall_m < b.total_shortfall_m - kMinGainM && a_min_clearance_m >= b_min_clearance_m - kMinStepM;
 }
 
 /// q clamped into the bounds shrunk by kBoundsInsetM.

@@ -9,8 +9,9 @@
 // solves until feasible again (collisions repaired with the back-end's mirrored rule about the last
 // accepted iterate; over the limits, every duration stretched by 1 %, a few times at most). An
 // iterate is taken when it is collision-free by the continuous checker, within the limits and the
-// cost budget, and better: a smaller total shortfall, with a least clearance (continuous, to
-// 0.1 mm) not below the input's and not more than 1 mm below the last taken iterate's. A round that
+// cost budget, and better: a least clearance (continuous, to 0.1 mm) not below the input's that
+// either rises by 1 mm over the last taken iterate's, or drops by at most 1 mm while the total
+// shortfall shrinks. A round that
 // yields no such iterate is retried with half the shift, a taken one lets the next ask for twice
 // as much (up to the full shift). The last taken iterate is returned, the input if none: the
 // returned least clearance is never below the input's (to 0.1 mm).
