@@ -37,10 +37,10 @@ struct ClearanceTarget {
 };
 
 /// Projected gradient ascent of world.clearance from p in the plane normal to `tangent` (a unit
-/// vector, or zero for "any direction"), each step projected into the bounds shrunk by 2 cm, until the clearance reaches target_m or no step of at
-/// least 1 mm raises it (the middle of a gap narrower than 2 target_m). The result's clearance is
-/// min(target_m, what the local free space gives) to the ascent's resolution, and >= the
-/// clearance at p. The ascent moves at most 2 target_m from p.
+/// vector, or zero for "any direction"), each step projected into the bounds shrunk by 2 cm, until the clearance
+/// reaches target_m or no step of at least 1 mm raises it (the middle of a gap narrower than 2 target_m). The result's
+/// clearance is min(target_m, what the local free space gives) to the ascent's resolution, and >= the clearance at p.
+/// The ascent moves at most 2 target_m from p.
 ClearanceTarget localClearanceTarget(const collision::World& world, const Eigen::Vector3d& p,
                                      const Eigen::Vector3d& tangent, double target_m);
 
