@@ -4,8 +4,9 @@
 // the refinement fails but the input is feasible), attracting points shift the parts closer than
 // `target_margin_m` to an obstacle sideways, away from it, as far as the local free space allows
 // (towards the middle of a gap narrower than twice the margin). The margin is soft: every returned
-// trajectory is collision-free by the continuous checker and within the limits, and if no iterate
-// improves the clearance the starting trajectory is kept.
+// trajectory is collision-free by the continuous checker and within the limits, its least clearance
+// is never below the starting trajectory's (to 0.1 mm), and if no iterate improves the clearance
+// the starting trajectory is kept.
 // Units: m, s. Clearances are for the refiner's world (its robot radius).
 
 #include "ompl_kino_ro/optimization/spline_qp.h"
@@ -30,6 +31,11 @@ struct ClearanceOptions {
   /// over a bump of half-width W needs a jerk of about (d / 2)(π / W)³ and adds about
   /// (d / 2)² (π / W)⁶ W / 2 to J: wide bumps are cheap (d = 0.075 m, W = 0.8 s: 2.3 m/s³, J/ρ + 0.04 at ρ = 50).
   double taper_s = 0.8;
+  /// Time enlargement within a round (the solve loop's, every duration times enlarge_factor) while
+  /// an iterate is collision-free but over the limits, at most max_enlargements times: a taut
+  /// trajectory runs at its speed limit, and a sideways shift lengthens it a little.
+  double enlarge_factor = 1.01;
+  int max_enlargements = 4;
   /// An iterate whose cost J exceeds the starting trajectory's by more than this fraction is not taken.
   double max_cost_increase = 0.25;
   /// The step re-solves on the trajectory split into pieces of at most this duration (s): one piece
@@ -59,7 +65,8 @@ struct ClearanceReport {
   int rounds = 0;          ///< rounds that added attracting points
   int solves = 0;          ///< QP solves of the step
   int points = 0;          ///< attracting points the step added
-  /// Minimum clearance (m, the checker's minClearance) of the starting and of the returned trajectory.
+  /// Minimum clearance (m, continuous: TrajectoryChecker::minClearance at 0.1 mm resolution) of the
+  /// starting and of the returned trajectory; after >= before.
   double min_clearance_before_m = 0.0;
   double min_clearance_after_m = 0.0;
   /// Smallest target the trajectory's places allow (m): min over its samples of
