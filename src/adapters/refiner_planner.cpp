@@ -81,6 +81,7 @@ void RefinerPlanner::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
   if (!solved_) return;
   data.properties["refine time REAL"] = ::ompl::toString(last_.time_s);
+  data.properties["refine cpu time REAL"] = ::ompl::toString(last_.cpu_time_s);
   data.properties["iterations INTEGER"] = std::to_string(last_.iterations);
   data.properties["distance field time REAL"] = ::ompl::toString(last_.distance_field_time_s);
   data.properties["refine success BOOLEAN"] = last_.success ? "1" : "0";

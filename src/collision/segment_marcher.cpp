@@ -130,6 +130,7 @@ std::optional<SegmentMarcher::Entry> SegmentMarcher::firstHit(double a, double b
 
 std::optional<double> SegmentMarcher::firstExit(double a, double b) {
   double t = a, last_hit = a;
+  const double min_step = options_.exit_step_m > 0.0 ? options_.exit_step_m : options_.min_step_m;
   for (;;) {
     const Eigen::Vector3d p = position(t);
     tick();
@@ -138,7 +139,7 @@ std::optional<double> SegmentMarcher::firstExit(double a, double b) {
     last_hit = t;
     // Depth r - d(p) certifies a colliding ball (d is 1-Lipschitz).
     const double depth = -clearanceAt(p);
-    t = advance(t, std::max(depth, options_.min_step_m), b);
+    t = advance(t, std::max(depth, min_step), b);
   }
   if (t == a) return a;
   double lo = last_hit, hi = t;

@@ -3,6 +3,7 @@
 #include "ompl_kino_ro/collision/trajectory_checker.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -72,6 +73,8 @@ TrajectoryChecker::TrajectoryChecker(std::shared_ptr<const World> world, const T
   if (!world_) throw std::invalid_argument("TrajectoryChecker needs a world");
   if (!(options_.time_tolerance_s > 0.0) || !(options_.min_step_m > 0.0))
     throw std::invalid_argument("TrajectoryChecker: time_tolerance_s and min_step_m must be > 0");
+  if (!(options_.exit_step_m >= 0.0) || !std::isfinite(options_.exit_step_m))
+    throw std::invalid_argument("TrajectoryChecker: exit_step_m must be finite and >= 0");
 }
 
 std::optional<double> TrajectoryChecker::firstCollision(const core::PolySegment& s) const {

@@ -14,18 +14,22 @@ std::optional<Eigen::Vector3d> regionalAttractingPosition(const Eigen::Vector3d&
 }
 
 Eigen::Vector3d mirroredAttractingPosition(const Eigen::Vector3d& reference_point,
-                                           const Eigen::Vector3d& colliding_point) {
-  return 2.0 * reference_point - colliding_point;
+                                           const Eigen::Vector3d& colliding_point, bool later_revision) {
+  constexpr double kLaterMinGain = 2.0;  // the later code's floor on the reflection's gain
+  const Eigen::Vector3d away = reference_point - colliding_point;
+  const double gain = later_revision ? std::max(away.norm(), kLaterMinGain) : 1.0;
+  return reference_point + gain * away;
 }
 
 int addMirroredPoints(const core::PiecewiseTrajectory& trajectory,
                       const std::vector<collision::CollisionInterval>& intervals,
                       const std::vector<core::PolySegment>& reference, double window_s, double sample_dt_s,
-                      SplineQP& qp) {
+                      SplineQP& qp, const MirrorRule& rule) {
   // Last attracting time per piece in this call (a new point when the piece has none yet or more
   // than window_s of collision has passed).
   std::vector<double> last_point(reference.size(), -std::numeric_limits<double>::infinity());
   int added = 0;
+  std::vector<AttractingPoint> carried;
   for (const collision::CollisionInterval& c : intervals) {
     for (double t = c.t_entry; t <= c.t_exit; t += sample_dt_s) {
       const auto [k, local] = trajectory.locate(t);
@@ -35,7 +39,14 @@ int addMirroredPoints(const core::PiecewiseTrajectory& trajectory,
       const Eigen::Vector3d p_r = reference[k].position(local / Tk * reference[k].duration);
       AttractingPoint ap;
       ap.piece = static_cast<int>(k);
-      ap.position = mirroredAttractingPosition(p_r, trajectory.position(t));
+      ap.position = mirroredAttractingPosition(p_r, trajectory.position(t), rule.later_revision);
+      if (rule.carry_over_pieces) {
+        carried.clear();
+        appendWindowOverPieces(ap.position, t - window_s, t + window_s, qp.durations(), carried);
+        for (const AttractingPoint& part : carried) qp.addAttractingPoint(part);
+        added += carried.empty() ? 0 : 1;
+        continue;
+      }
       ap.t_begin = std::max(0.0, local - window_s);
       ap.t_end = std::min(Tk, local + window_s);
       if (!(ap.t_end > ap.t_begin)) continue;

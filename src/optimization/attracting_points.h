@@ -24,21 +24,27 @@ namespace ompl_kino_ro::optimization {
 std::optional<Eigen::Vector3d> regionalAttractingPosition(const Eigen::Vector3d& path_middle,
                                                           const Eigen::Vector3d& colliding_point, double min_push_m);
 
-/// The back-end's rule (the paper's version, Fig. 2b): the colliding point
-/// mirrored through its reference point, P_a = P_r + (P_r - P_c).
+/// The back-end's rule (Fig. 2b): the colliding point mirrored through its reference point,
+/// P_a = P_r + g (P_r - P_c), with g = 1 (the paper's version) or, with `later_revision`,
+/// g = max(|P_r - P_c| / 1 m, 2) (the authors' later code: at least twice as far beyond P_r).
 Eigen::Vector3d mirroredAttractingPosition(const Eigen::Vector3d& reference_point,
-                                           const Eigen::Vector3d& colliding_point);
+                                           const Eigen::Vector3d& colliding_point, bool later_revision = false);
 
 /// The back-end rule along the collision intervals of `trajectory` (the current iterate of `qp`, global
 /// times): per interval a point at the entry and then one whenever more than `window_s` of colliding
 /// time has passed on the same piece (candidate times every `sample_dt_s`). For a colliding point P_c
 /// at local time t of piece k, P_r is `reference[k]` at the same normalized time (durations may have
 /// been enlarged since), P_a = mirroredAttractingPosition(P_r, P_c), window [t - window_s, t + window_s]
-/// on piece k. Returns the number of points added to `qp`.
+/// on piece k (with `carry_over_pieces`, the window [t - window_s, t + window_s] continues into
+/// the neighbouring pieces, as appendWindowOverPieces). Returns the number of points added to `qp`.
+struct MirrorRule {
+  bool later_revision = false;     ///< mirroredAttractingPosition's gain
+  bool carry_over_pieces = false;  ///< windows cross piece boundaries
+};
 int addMirroredPoints(const core::PiecewiseTrajectory& trajectory,
                       const std::vector<collision::CollisionInterval>& intervals,
                       const std::vector<core::PolySegment>& reference, double window_s, double sample_dt_s,
-                      SplineQP& qp);
+                      SplineQP& qp, const MirrorRule& rule = {});
 
 /// Splits the global window [t_begin, t_end] (clipped to [0, Σ durations]) over consecutive pieces
 /// of the given durations and appends one tuple per piece it touches (unlike the

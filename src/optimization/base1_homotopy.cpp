@@ -1,6 +1,5 @@
 #include "ompl_kino_ro/optimization/base1_homotopy.h"
 
-#include <chrono>
 #include <stdexcept>
 
 #include "ompl_kino_ro/optimization/spline_qp.h"
@@ -24,7 +23,7 @@ void Base1Options::validate() const {
 std::string Base1Refiner::name() const { return options_.include_identity ? "Base1_ref" : "Base1"; }
 
 RefineResult Base1Refiner::refine(const core::PiecewiseTrajectory& front_end) const {
-  const auto t0 = std::chrono::steady_clock::now();
+  const RefineClock clock;
   RefineResult result;
   result.trajectory = front_end;
   result.status = checkRefineInput(front_end);
@@ -56,7 +55,7 @@ RefineResult Base1Refiner::refine(const core::PiecewiseTrajectory& front_end) co
       }
     }
   }
-  result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  clock.stop(result);
   return result;
 }
 

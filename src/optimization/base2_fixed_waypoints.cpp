@@ -1,7 +1,6 @@
 #include "ompl_kino_ro/optimization/base2_fixed_waypoints.h"
 
 #include <algorithm>
-#include <chrono>
 #include <stdexcept>
 #include <vector>
 
@@ -34,7 +33,7 @@ void Base2Options::validate() const {
 std::string Base2Refiner::name() const { return "Base2"; }
 
 RefineResult Base2Refiner::refine(const core::PiecewiseTrajectory& front_end) const {
-  const auto t0 = std::chrono::steady_clock::now();
+  const RefineClock clock;
   RefineResult result;
   result.trajectory = front_end;
   result.status = checkRefineInput(front_end);
@@ -97,7 +96,7 @@ RefineResult Base2Refiner::refine(const core::PiecewiseTrajectory& front_end) co
       spans.swap(next);
     }
   }
-  result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  clock.stop(result);
   return result;
 }
 

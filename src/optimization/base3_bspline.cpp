@@ -1,7 +1,6 @@
 #include "ompl_kino_ro/optimization/base3_bspline.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -65,13 +64,13 @@ std::string Base3Refiner::name() const { return "Base3"; }
 double Base3Refiner::distanceFieldTimeS() const { return field_->buildTimeS(); }
 
 RefineResult Base3Refiner::refine(const core::PiecewiseTrajectory& front_end) const {
-  const auto t0 = std::chrono::steady_clock::now();
+  const RefineClock clock;
   const Base3Options& o = options_;
   RefineResult result;
   result.trajectory = front_end;
   result.distance_field_time_s = field_->buildTimeS();
   auto finish = [&]() {
-    result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    clock.stop(result);
     return result;
   };
   result.status = checkRefineInput(front_end);

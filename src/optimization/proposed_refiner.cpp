@@ -1,7 +1,7 @@
 #include "ompl_kino_ro/optimization/proposed_refiner.h"
 
 #include <algorithm>
-#include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -11,12 +11,22 @@
 #include "optimization/refine_support.h"
 
 namespace ompl_kino_ro::optimization {
+namespace {
+
+collision::TrajectoryCheckOptions iterateCheckOptions(const ProposedRefinerOptions& o) {
+  collision::TrajectoryCheckOptions c;
+  c.exit_step_m = o.exit_step_m;
+  return c;
+}
+
+}  // namespace
 
 ProposedRefiner::ProposedRefiner(std::shared_ptr<const collision::World> world, const dynamics::DynamicLimits& limits,
                                  double rho, const ProposedRefinerOptions& options)
     : world_(std::move(world)),
       checker_(
-          (checkRefinerArguments("ProposedRefiner", world_, limits, rho, options.loop), options.validate(), world_)),
+          (checkRefinerArguments("ProposedRefiner", world_, limits, rho, options.loop), options.validate(), world_),
+          iterateCheckOptions(options)),
       limits_(limits),
       rho_(rho),
       options_(options) {}
@@ -26,6 +36,8 @@ void ProposedRefinerOptions::validate() const {
   clearance.validate();
   if (!(window_s > 0.0) || !(sample_dt_s > 0.0))
     throw std::invalid_argument("ProposedRefiner: window_s and sample_dt_s must be > 0");
+  if (!(max_piece_s >= 0.0) || !std::isfinite(max_piece_s) || !(exit_step_m >= 0.0) || !std::isfinite(exit_step_m))
+    throw std::invalid_argument("ProposedRefiner: max_piece_s and exit_step_m must be finite and >= 0");
   if (!(weights.resemblance > 0.0) || !(weights_after_collision.resemblance > 0.0))
     throw std::invalid_argument("ProposedRefiner: the resemblance weights must be > 0 (the QP needs them)");
 }
@@ -34,17 +46,18 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end)
 
 RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end,
                                      const std::function<bool()>& should_stop) const {
-  const auto t0 = std::chrono::steady_clock::now();
+  const RefineClock clock;
   RefineResult result;
   result.trajectory = front_end;
   auto finish = [&]() {
-    result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    clock.stop(result);
     return result;
   };
   result.status = checkRefineInput(front_end);
   if (result.status != RefineStatus::kSuccess) return finish();
   const ProposedRefinerOptions& o = options_;
-  const std::vector<core::PolySegment>& front = front_end.segments();
+  const core::PiecewiseTrajectory split = o.max_piece_s > 0.0 ? subdivided(front_end, o.max_piece_s) : front_end;
+  const std::vector<core::PolySegment>& front = split.segments();
 
   SplineQP qp;
   qp.reset(front);  // §8.1: one piece per segment, front-end durations, target = front-end
@@ -54,29 +67,34 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end,
   // Consecutive iterates differ little away from their new attracting points: those segments are
   // certified by their distance to the last marched free one (same intervals as a full march).
   collision::IncrementalChecker incremental(checker_);
-  if (o.incremental_check && o.remember_front_end) incremental.collisionIntervals(front_end);
+  if (o.incremental_check && o.remember_front_end) incremental.collisionIntervals(split);
   auto intervals_of = [&](const core::PiecewiseTrajectory& c) {
     return o.incremental_check ? incremental.collisionIntervals(c) : checker_.collisionIntervals(c);
   };
 
   core::PiecewiseTrajectory candidate;
   bool interrupted = false;
-  const SolveLoopResult r =
-      solveUntilFeasibleWith(qp, intervals_of, limits_, o.loop, candidate,
-                             [&](const core::PiecewiseTrajectory& traj,
-                                 const std::vector<collision::CollisionInterval>& intervals, SplineQP& q) {
-                               if (should_stop && should_stop()) {
-                                 interrupted = true;
-                                 return false;
-                               }
-                               if (!switched) {
-                                 q.setWeights(o.weights_after_collision);
-                                 switched = true;
-                               }
-                               // docs/reference.md §8.2: P_r = the front-end at the same normalized time of the same
-                               // piece.
-                               return addMirroredPoints(traj, intervals, front, o.window_s, o.sample_dt_s, q) > 0;
-                             });
+  auto on_collision = [&](const core::PiecewiseTrajectory& traj,
+                          const std::vector<collision::CollisionInterval>& intervals, SplineQP& q) {
+    if (should_stop && should_stop()) {
+      interrupted = true;
+      return false;
+    }
+    if (!switched) {
+      q.setWeights(o.weights_after_collision);
+      switched = true;
+    }
+    // docs/reference.md §8.2: P_r = the front-end at the same normalized time of the same piece.
+    return addMirroredPoints(traj, intervals, front, o.window_s, o.sample_dt_s, q,
+                             {o.later_mirror_rule, o.carry_windows}) > 0;
+  };
+  SolveLoopResult r;
+  try {
+    r = solveUntilFeasibleWith(qp, intervals_of, limits_, o.loop, candidate, on_collision);
+  } catch (const std::runtime_error&) {
+    // The checker refuses an absurd iterate (more than 10^7 samples on one segment): no refinement.
+    r.status = SolveLoopStatus::kSolveFailed;
+  }
   result.iterations = r.iterations;
   result.enlargements = r.enlargements;
   result.attracting_points = static_cast<int>(qp.attractingPoints().size());

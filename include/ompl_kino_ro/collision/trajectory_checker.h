@@ -44,6 +44,11 @@ struct TrajectoryCheckOptions {
   /// contact shallower than min_step_m / 2 between two free samples can go unseen; anything
   /// deeper (and any obstacle thicker than that) cannot. Also the tolerance of minClearance().
   double min_step_m = 1e-3;
+  /// Smallest step (m) inside a collision while its exit is searched (0 = min_step_m). Larger
+  /// values make the exit of a shallow contact cheaper to find, at the price of intervals that may
+  /// run on past the exit by up to this distance (and swallow free gaps shorter than it). Whether a
+  /// trajectory is free does not depend on it.
+  double exit_step_m = 0.0;
   /// Use only FCL queries (World::isFreeExact / clearanceExact) instead of the fast grid: the
   /// same certified marching, as a ground-truth reference (10-100x slower).
   bool exact_only = false;

@@ -49,6 +49,20 @@ struct ProposedRefinerOptions {
   double window_s = 0.2;
   /// Spacing (s) of the candidate colliding times inside a collision interval.
   double sample_dt_s = 0.02;
+  /// The attracting point's reflection P_a = P_r + g (P_r - P_c): false, g = 1 (the paper's
+  /// version); true, g = max(|P_r - P_c| / 1 m, 2) (the authors' later code). The later rule is the
+  /// default: on front-ends that pass obstacles at a few centimetres (kRRT* shortcuts) the paper's
+  /// reflection stalls with the iterate still in contact (docs/optimizer.md, "Faster back-end").
+  bool later_mirror_rule = true;
+  /// true: an attracting window near a junction continues into the neighbouring piece (as the
+  /// regional optimizer's); false: it is clipped to its own piece (the paper's version), which
+  /// leaves a contact next to a junction pulled from one side only.
+  bool carry_windows = true;
+  /// > 0: the front-end is first split into equal pieces of at most this duration (s), the same
+  /// curve (the target, the first guess and P_r are unchanged), so that an attracting point can
+  /// bend a part of a long front-end edge without moving the whole edge; 0 = one piece per
+  /// front-end segment (the paper's version).
+  double max_piece_s = 0.0;
   /// The clearance step after a successful refinement (off by default: target_margin_m = 0).
   ClearanceOptions clearance;
   /// true (default): an iterate's segments are certified free by their distance to the last
@@ -59,6 +73,14 @@ struct ProposedRefinerOptions {
   /// With incremental_check: march the front-end first, so that the first iterate can already be
   /// certified by its distance to it (costs one march of the front-end).
   bool remember_front_end = false;
+  /// With incremental_check: a segment that no remembered march certifies is tried with separating
+  /// planes of the obstacles near it (collision::IncrementalChecker) before it is marched.
+  bool plane_certificate = true;
+  /// The iterates' checker's collision::TrajectoryCheckOptions::exit_step_m (m): inside a collision
+  /// the exit is searched in steps of at least this (the default 1 mm would take hundreds of
+  /// samples through a shallow contact). Only the attracting points' sample times can change;
+  /// whether an iterate is free does not.
+  double exit_step_m = 0.01;
 
   /// Throws std::invalid_argument unless the loop and the clearance options are valid, window_s and
   /// sample_dt_s are > 0 and both resemblance weights are > 0 (the QP needs them).

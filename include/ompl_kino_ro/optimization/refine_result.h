@@ -28,8 +28,9 @@ struct RefineResult {
   bool success = false;
   /// The refined trajectory, collision-free and within the limits; == the input on failure.
   core::PiecewiseTrajectory trajectory;
-  int iterations = 0;   ///< QP solves (Base 3: objective evaluations)
-  double time_s = 0.0;  ///< wall time of refine()
+  int iterations = 0;       ///< QP solves (Base 3: objective evaluations)
+  double time_s = 0.0;      ///< wall time of refine()
+  double cpu_time_s = 0.0;  ///< CPU time of the calling thread in refine() (less preemption than time_s)
   RefineStatus status = RefineStatus::kInvalidInput;
   int enlargements = 0;       ///< time enlargements in the returned iterate
   int attracting_points = 0;  ///< attracting-point tuples at the end (Proposed)
