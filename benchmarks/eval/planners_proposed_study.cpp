@@ -5,8 +5,10 @@
 //   eval_planners_proposed_study --trials 20 --scenes forest,cave,corridor --variants paper,split:0.5 --json p.json
 //
 // A variant is `paper` (one QP piece per front-end segment) or `split:S` (pieces of at most S s),
-// optionally with `+march` (every iterate marched whole, no incremental check) or `+memory` (the
-// incremental check's remembered-march certificate only, no separating-plane certificate).
+// optionally with `+march` (every iterate marched whole, no incremental check), `+halfspace` (the
+// incremental check also tries the half-space certificate), `+papermirror` (the paper's reflection
+// instead of the later one), `+clip` (attracting windows clipped to their piece), `+fineexit`
+// (collision exits searched in 1 mm steps) or `+window:S` (another window half-width).
 // Per trial: kRRT* (`--time` s, as `ompl_kino_ro plan` makes it) gives the front-end; each refiner
 // runs `--repeats` times, interleaved, and its times are the medians of those.
 
@@ -45,7 +47,7 @@ Variant parseVariant(const std::string& text) {
     return true;
   };
   if (take("+march")) v.options.incremental_check = false;
-  if (take("+memory")) v.options.plane_certificate = false;
+  if (take("+halfspace")) v.options.half_space_certificate = true;
   if (take("+papermirror")) v.options.later_mirror_rule = false;
   if (take("+fineexit")) v.options.exit_step_m = 0.0;
   if (take("+clip")) v.options.carry_windows = false;
@@ -60,7 +62,9 @@ Variant parseVariant(const std::string& text) {
     v.options.max_piece_s = std::stod(rest.substr(6));
     return v;
   }
-  throw std::invalid_argument("unknown variant '" + text + "' (paper or split:S, optionally +march, +memory)");
+  throw std::invalid_argument(
+      "unknown variant '" + text +
+      "' (paper or split:S with +march, +halfspace, +papermirror, +clip, +fineexit, +window:S)");
 }
 
 struct Tally {

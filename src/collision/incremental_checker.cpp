@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "bernstein_bounds.h"
+#include "half_space_certificate.h"
 #include "segment_intervals.h"
 
 namespace ompl_kino_ro::collision {
@@ -18,7 +19,8 @@ double largestNorm(const core::PolySegment::Coefficients& points) {
 
 }  // namespace
 
-IncrementalChecker::IncrementalChecker(const TrajectoryChecker& checker) : checker_(checker) {}
+IncrementalChecker::IncrementalChecker(const TrajectoryChecker& checker, bool half_space_certificate)
+    : checker_(checker), half_space_certificate_(half_space_certificate) {}
 
 bool IncrementalChecker::certifiesFree(std::size_t k, const core::PolySegment& s) const {
   if (k >= memory_.size() || !memory_[k].valid) return false;
@@ -42,12 +44,30 @@ std::vector<CollisionInterval> IncrementalChecker::collisionIntervals(const core
   // The checker's per-segment intervals, offsets and merging; a certified segment has none there.
   std::vector<CollisionInterval> out;
   std::vector<detail::MarchSample> samples;
+  std::vector<detail::HalfSpaceCertificate::Part> parts;
   double t0 = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k) {
     const core::PolySegment& s = t.segments()[k];
     if (certifiesFree(k, s)) {
       ++counts_.certified_segments;
       t0 += s.duration;
+      continue;
+    }
+    if (half_space_certificate_ && detail::hullInsideBounds(s, checker_.world().bounds()) &&
+        detail::HalfSpaceCertificate(checker_.world(), planes_).certifiesFree(s, &parts)) {
+      ++counts_.certified_segments;
+      ++counts_.half_space_certified_segments;
+      t0 += s.duration;
+      // The parts' bounds hold for every curve that close to this one: remember them like a march's.
+      Memory& m = memory_[k];
+      m.valid = true;
+      m.scaled = detail::normalizedCoefficients(s);
+      m.steps.clear();
+      m.min_bound = std::numeric_limits<double>::infinity();
+      for (const detail::HalfSpaceCertificate::Part& part : parts) {
+        m.steps.push_back({part.tau_a, part.tau_b, part.bound});
+        m.min_bound = std::min(m.min_bound, part.bound);
+      }
       continue;
     }
     ++counts_.marched_segments;

@@ -69,6 +69,23 @@ struct Primitive {
 
   double distance(const Eigen::Vector3d& p) const { return std::sqrt(squaredDistance(p)); }
 
+  /// The support function max over the solid of n · y (the half-space n · y <= support(n)
+  /// contains the solid; |n| = 1 not required).
+  double support(const Eigen::Vector3d& n) const {
+    const double along = n.dot(center);
+    switch (type) {
+      case Obstacle::Type::kBox: {
+        const double nu = cos_yaw * n.x() + sin_yaw * n.y(), nv = -sin_yaw * n.x() + cos_yaw * n.y();
+        return along + std::abs(nu) * half.x() + std::abs(nv) * half.y() + std::abs(n.z()) * half.z();
+      }
+      case Obstacle::Type::kCylinder:
+        return along + radius * std::hypot(n.x(), n.y()) + half_height * std::abs(n.z());
+      case Obstacle::Type::kSphere:
+        return along + radius * n.norm();
+    }
+    return along;
+  }
+
   /// The point of the solid nearest to p (p itself if inside).
   Eigen::Vector3d nearestPoint(const Eigen::Vector3d& p) const {
     const Eigen::Vector3d d = p - center;

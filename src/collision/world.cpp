@@ -170,6 +170,31 @@ double World::clearance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) con
 
 double World::clearanceExact(const Eigen::Vector3d& p) const { return impl_->exactClearance(p); }
 
+double World::halfSpaceRange() const { return impl_->lists.range(); }
+
+bool World::obstacleHalfSpaces(const Eigen::Vector3d& p, double radius, std::vector<ObstacleHalfSpace>& out) const {
+  // Covers the rounding of the closed forms (support value, nearest point), far below any margin that matters.
+  constexpr double kOutward = 1e-9;
+  const Impl& m = *impl_;
+  out.clear();
+  int ix, iy, iz;
+  if (!(radius <= m.lists.range()) || !m.grid.cellOf(p, ix, iy, iz)) return false;
+  // The block's list holds every primitive within range of any point of the block (sorted by gap).
+  for (const detail::Candidate *c = m.lists.begin(ix, iy, iz), *e = m.lists.end(ix, iy, iz); c != e; ++c) {
+    if (static_cast<double>(c->gap) > radius) break;
+    const detail::Primitive& prim = m.prims[c->id];
+    const Eigen::Vector3d away = p - prim.nearestPoint(p);
+    const double d = away.norm();
+    if (d > radius) continue;
+    if (!(d > 0.0)) return false;  // inside the solid: no separating plane
+    ObstacleHalfSpace h;
+    h.normal = away / d;
+    h.offset = prim.support(h.normal) + kOutward;
+    out.push_back(h);
+  }
+  return true;
+}
+
 double World::clearanceLowerBound(const Eigen::Vector3d& p) const {
   const Impl& m = *impl_;
   int ix, iy, iz;

@@ -66,7 +66,7 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end,
 
   // Consecutive iterates differ little away from their new attracting points: those segments are
   // certified by their distance to the last marched free one (same intervals as a full march).
-  collision::IncrementalChecker incremental(checker_);
+  collision::IncrementalChecker incremental(checker_, o.half_space_certificate);
   if (o.incremental_check && o.remember_front_end) incremental.collisionIntervals(split);
   auto intervals_of = [&](const core::PiecewiseTrajectory& c) {
     return o.incremental_check ? incremental.collisionIntervals(c) : checker_.collisionIntervals(c);

@@ -20,6 +20,12 @@
 // code, so the result is exactly the checker's. Durations may differ (time enlargement scales all
 // of them): the comparison is in normalized time.
 //
+// Half-spaces. A segment that no remembered march certifies is then tried with the separating
+// half-spaces of the obstacles near it (Bernstein control points of sub-parts against each
+// obstacle's supporting plane, src/collision/half_space_certificate.h): that certificate keeps
+// working where the curve passes an obstacle at millimetres, where the march steps by the
+// clearance. It also vouches only for truly free segments; the rest is marched.
+//
 // Bounds are the checker's own lower bounds less kBoundMarginM, which covers the analytic
 // clearance's documented agreement with the exact distance (1e-6 m) and rounding. A step forced
 // to the checker's min_step_m (a grazing sample) gets a bound <= 0 and never certifies. Not
@@ -35,8 +41,9 @@ namespace ompl_kino_ro::collision {
 
 /// Tallies of IncrementalChecker::collisionIntervals() calls (for studies and tests).
 struct IncrementalCheckCounts {
-  long certified_segments = 0;  ///< certified free without marching
-  long marched_segments = 0;    ///< marched by the checker
+  long certified_segments = 0;             ///< certified free without marching (either certificate)
+  long half_space_certified_segments = 0;  ///< of those, by the half-space certificate
+  long marched_segments = 0;               ///< marched by the checker
 };
 
 class IncrementalChecker {
@@ -45,7 +52,8 @@ class IncrementalChecker {
   static constexpr double kBoundMarginM = 1e-5;
 
   /// Uses the world, options and march of `checker`, which must outlive this object.
-  explicit IncrementalChecker(const TrajectoryChecker& checker);
+  /// `half_space_certificate`: try the half-space certificate before marching (see above).
+  explicit IncrementalChecker(const TrajectoryChecker& checker, bool half_space_certificate = true);
 
   /// Exactly checker.collisionIntervals(t). Throws what the checker throws on invalid input.
   std::vector<CollisionInterval> collisionIntervals(const core::PiecewiseTrajectory& t);
@@ -68,6 +76,8 @@ class IncrementalChecker {
     double min_bound = 0.0;
   };
   const TrajectoryChecker& checker_;
+  bool half_space_certificate_;
+  std::vector<ObstacleHalfSpace> planes_;  ///< the half-space certificate's scratch
   std::vector<Memory> memory_;
   IncrementalCheckCounts counts_;
 };

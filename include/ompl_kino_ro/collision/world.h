@@ -65,6 +65,12 @@ struct GridInfo {
   double padding = 0.0;                              ///< m the grid extends beyond each bounds face
 };
 
+/// A closed half-space {y : normal · y <= offset} (|normal| = 1) that contains one obstacle.
+struct ObstacleHalfSpace {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();
+  double offset = 0.0;  ///< m
+};
+
 class World {
  public:
   /// Builds FCL geometry and the fast grid. Throws std::invalid_argument on bad input
@@ -105,6 +111,16 @@ class World {
   /// clearance(p) and its gradient with respect to p (unit vector from the nearest obstacle
   /// point towards p; zero where p is inside an obstacle or there are no obstacles).
   double clearance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const;
+
+  /// One half-space per obstacle that comes within `radius` (m) of p: its plane passes through the
+  /// obstacle's point nearest to p with the normal towards p, and contains the obstacle (the
+  /// obstacles are convex; the offset is the obstacle's support value, rounded outward). Every
+  /// obstacle not listed is farther than `radius` from p. Replaces `out`. Returns false (no
+  /// verdict) if p lies inside an obstacle or its grid cell, or if `radius` exceeds
+  /// halfSpaceRange().
+  bool obstacleHalfSpaces(const Eigen::Vector3d& p, double radius, std::vector<ObstacleHalfSpace>& out) const;
+  /// The largest radius (m) obstacleHalfSpaces() answers for (the candidate lists' range).
+  double halfSpaceRange() const;
 
  private:
   struct Impl;

@@ -73,9 +73,11 @@ struct ProposedRefinerOptions {
   /// With incremental_check: march the front-end first, so that the first iterate can already be
   /// certified by its distance to it (costs one march of the front-end).
   bool remember_front_end = false;
-  /// With incremental_check: a segment that no remembered march certifies is tried with separating
-  /// planes of the obstacles near it (collision::IncrementalChecker) before it is marched.
-  bool plane_certificate = true;
+  /// With incremental_check: a segment that no remembered march certifies is tried with the
+  /// supporting half-spaces of the obstacles near it (collision::IncrementalChecker) before it is
+  /// marched. Off by default: same results, but on kRRT* front-ends it cost more than it saved
+  /// (docs/optimizer.md, "Faster back-end").
+  bool half_space_certificate = false;
   /// The iterates' checker's collision::TrajectoryCheckOptions::exit_step_m (m): inside a collision
   /// the exit is searched in steps of at least this (the default 1 mm would take hundreds of
   /// samples through a shallow contact). Only the attracting points' sample times can change;
