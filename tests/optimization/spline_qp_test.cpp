@@ -269,6 +269,40 @@ TEST(SplineQP, AttractingPointRules) {
             1e-12);
   EXPECT_FALSE(optimization::regionalAttractingPosition(pm, pm, 0.6).has_value());
   EXPECT_LT((optimization::mirroredAttractingPosition(pm, pc) - Eigen::Vector3d(1.1, 0, 0)).norm(), 1e-12);
+  // The later rule: at least twice the deviation beyond P_r, |d| times it beyond 2 m.
+  EXPECT_LT((optimization::mirroredAttractingPosition(pm, pc, true) - Eigen::Vector3d(1.2, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((optimization::mirroredAttractingPosition(pm, Eigen::Vector3d(-2, 0, 0), true) - Eigen::Vector3d(10, 0, 0))
+                .norm(),
+            1e-12);
+}
+
+// With carry_over_pieces, a window near a junction continues into the next piece; without, it is
+// clipped to its own piece.
+TEST(SplineQP, MirroredPointsCarryOverJunctionsOnRequest) {
+  std::mt19937 rng(12);
+  const core::PiecewiseTrajectory reference(okr_test::randomReference(rng, 3));
+  const double t_end0 = reference.segments()[0].duration;
+  collision::CollisionInterval c;
+  c.p_entry = c.p_exit = Eigen::Vector3d::Zero();
+  c.t_entry = t_end0 - 0.05;  // 50 ms before the first junction
+  c.t_exit = t_end0 - 0.04;
+  for (const bool carry : {false, true}) {
+    SplineQP qp;
+    qp.reset(reference);
+    const int added =
+        optimization::addMirroredPoints(reference, {c}, reference.segments(), 0.2, 0.02, qp, {false, carry});
+    EXPECT_EQ(added, 1);
+    const auto& points = qp.attractingPoints();
+    ASSERT_EQ(points.size(), carry ? 2u : 1u);
+    EXPECT_EQ(points[0].piece, 0);
+    EXPECT_NEAR(points[0].t_end, t_end0, 1e-12);
+    if (carry) {
+      EXPECT_EQ(points[1].piece, 1);
+      EXPECT_NEAR(points[1].t_begin, 0.0, 1e-12);
+      EXPECT_NEAR(points[1].t_end, 0.15, 1e-9);  // 0.2 s after the sample at t_end0 - 0.05
+      EXPECT_EQ(points[1].position, points[0].position);
+    }
+  }
 }
 
 TEST(SplineQP, PositiveDefiniteness) {

@@ -53,7 +53,7 @@ class IncrementalChecker {
 
   /// Uses the world, options and march of `checker`, which must outlive this object.
   /// `half_space_certificate`: try the half-space certificate before marching (see above).
-  explicit IncrementalChecker(const TrajectoryChecker& checker, bool half_space_certificate = true);
+  explicit IncrementalChecker(const TrajectoryChecker& checker, bool half_space_certificate = false);
 
   /// Exactly checker.collisionIntervals(t). Throws what the checker throws on invalid input.
   std::vector<CollisionInterval> collisionIntervals(const core::PiecewiseTrajectory& t);
