@@ -15,10 +15,8 @@ std::optional<Eigen::Vector3d> regionalAttractingPosition(const Eigen::Vector3d&
 
 Eigen::Vector3d mirroredAttractingPosition(const Eigen::Vector3d& reference_point,
                                            const Eigen::Vector3d& colliding_point, bool later_revision) {
-  constexpr double kLaterMinGain = 2.0;  // the later code's floor on the reflection's gain
-  const Eigen::Vector3d away = reference_point - colliding_point;
-  const double gain = later_revision ? std::max(away.norm(), kLaterMinGain) : 1.0;
-  return reference_point + gain * away;
+  constexpr double kLaterGain = 2.0;  // the later code's gain for deviations below 2 m
+  return reference_point + (later_revision ? kLaterGain : 1.0) * (reference_point - colliding_point);
 }
 
 int addMirroredPoints(const core::PiecewiseTrajectory& trajectory,

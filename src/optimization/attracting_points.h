@@ -25,8 +25,9 @@ std::optional<Eigen::Vector3d> regionalAttractingPosition(const Eigen::Vector3d&
                                                           const Eigen::Vector3d& colliding_point, double min_push_m);
 
 /// The back-end's rule (Fig. 2b): the colliding point mirrored through its reference point,
-/// P_a = P_r + g (P_r - P_c), with g = 1 (the paper's version) or, with `later_revision`,
-/// g = max(|P_r - P_c| / 1 m, 2) (the authors' later code: at least twice as far beyond P_r).
+/// P_a = P_r + g (P_r - P_c), with g = 1 (the paper's version) or, with `later_revision`, g = 2
+/// (the authors' later code for deviations below 2 m; its gain |P_r - P_c| / 1 m beyond 2 m is left
+/// out: it placed points tens of metres away and the iterates diverged).
 Eigen::Vector3d mirroredAttractingPosition(const Eigen::Vector3d& reference_point,
                                            const Eigen::Vector3d& colliding_point, bool later_revision = false);
 

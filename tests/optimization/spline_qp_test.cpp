@@ -269,11 +269,11 @@ TEST(SplineQP, AttractingPointRules) {
             1e-12);
   EXPECT_FALSE(optimization::regionalAttractingPosition(pm, pm, 0.6).has_value());
   EXPECT_LT((optimization::mirroredAttractingPosition(pm, pc) - Eigen::Vector3d(1.1, 0, 0)).norm(), 1e-12);
-  // The later rule: at least twice the deviation beyond P_r, |d| times it beyond 2 m.
+  // The later rule: twice the deviation beyond P_r, also for large deviations.
   EXPECT_LT((optimization::mirroredAttractingPosition(pm, pc, true) - Eigen::Vector3d(1.2, 0, 0)).norm(), 1e-12);
-  EXPECT_LT((optimization::mirroredAttractingPosition(pm, Eigen::Vector3d(-2, 0, 0), true) - Eigen::Vector3d(10, 0, 0))
-                .norm(),
-            1e-12);
+  EXPECT_LT(
+      (optimization::mirroredAttractingPosition(pm, Eigen::Vector3d(-2, 0, 0), true) - Eigen::Vector3d(7, 0, 0)).norm(),
+      1e-12);
 }
 
 // With carry_over_pieces, a window near a junction continues into the next piece; without, it is

@@ -50,9 +50,10 @@ struct ProposedRefinerOptions {
   /// Spacing (s) of the candidate colliding times inside a collision interval.
   double sample_dt_s = 0.02;
   /// The attracting point's reflection P_a = P_r + g (P_r - P_c): false, g = 1 (the paper's
-  /// version); true, g = max(|P_r - P_c| / 1 m, 2) (the authors' later code). The later rule is the
-  /// default: on front-ends that pass obstacles at a few centimetres (kRRT* shortcuts) the paper's
-  /// reflection stalls with the iterate still in contact (docs/optimizer.md, "Faster back-end").
+  /// version); true, g = 2 (the authors' later code below 2 m of deviation; its growth beyond is
+  /// left out). The later rule is the default: on front-ends that pass obstacles at a few
+  /// centimetres (kRRT* shortcuts) the paper's reflection stalls with the iterate still in contact
+  /// (docs/optimizer.md, "Faster back-end").
   bool later_mirror_rule = true;
   /// true: an attracting window near a junction continues into the neighbouring piece (as the
   /// regional optimizer's); false: it is clipped to its own piece (the paper's version), which
