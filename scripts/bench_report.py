@@ -334,7 +334,8 @@ def backend_section(runs, skipped, figs, plt, out_dir):
     lines = ["## Back-end (`--suite backend`)", "",
              "Per scene and trial seed the front-end (kRRT\\* with RO, `--time`) plans once; the refiners then "
              "refine that same trajectory as OMPL planners (`adapters::RefinerPlanner`). Time is the refiner's own "
-             "wall time (`refine time`); success = refiner success and the independent re-validation passed "
+             "wall time (`refine time`; CPU = the refining thread's CPU time, `refine cpu time`, less exposed to "
+             "preemption on a loaded machine); success = refiner success and the independent re-validation passed "
              "(only then is the solution exact). Iterations = QP solves (Base 3: NLopt objective evaluations). "
              "Length and ∫|j|² are means over successes. Distance field = the build time of the distance field a "
              "refiner needs before it can run (Base 3; built once per world, not part of its refine time), median "
@@ -342,9 +343,9 @@ def backend_section(runs, skipped, figs, plt, out_dir):
     if skipped:
         lines += [f"Trials without a validated front-end trajectory (not refined): {len(skipped)} — " +
                   ", ".join(sorted(skipped)), ""]
-    hdr = ("| scene | method | n | time median ms | time mean ms | iterations | length m | ∫\\|j\\|² | success % "
-           "| distance field ms |")
-    sep = "|" + "---|" * 10
+    hdr = ("| scene | method | n | time median ms | time mean ms | CPU mean ms | iterations | length m | ∫\\|j\\|² "
+           "| success % | distance field ms |")
+    sep = "|" + "---|" * 11
     for scene in scenes_of(runs):
         col = SCENE_COLUMN.get(scene)
         lines += [f"### {scene}", ""]
@@ -364,17 +365,18 @@ def backend_section(runs, skipped, figs, plt, out_dir):
                     continue
                 ok = [r for r in rs if r.get("solved") and r.get("validated")]
                 t = [1e3 * r["refine_time"] for r in rs if r.get("refine_time") is not None]
+                cpu = [1e3 * r["refine_cpu_time"] for r in rs if r.get("refine_cpu_time") is not None]
                 df = [1e3 * r["distance_field_time"] for r in rs if r.get("distance_field_time")]
                 lines.append(f"| {scene} | ours {vlabel} | {len(rs)} | {fmt(median(t), 2)} | {fmt(mean(t), 2)} "
-                             f"| {fmt(mean([r.get('iterations') for r in rs]))} "
+                             f"| {fmt(mean(cpu), 2) if cpu else '—'} | {fmt(mean([r.get('iterations') for r in rs]))} "
                              f"| {fmt(mean([r.get('trajectory_length') for r in ok]))} "
                              f"| {fmt(mean([r.get('jerk_integral') for r in ok]))} "
                              f"| {fmt(rate([r.get('solved') and r.get('validated') for r in rs]))} "
                              f"| {fmt(median(df)) if df else '—'} |")
             if not variants:
-                lines.append(f"| {scene} | ours {label} | not implemented | | | | | | | |")
+                lines.append(f"| {scene} | ours {label} | not implemented | | | | | | | | |")
             if col is not None:
-                lines.append(f"| {scene} | paper {label} | 300 | — | {vals[0][col]} | {vals[1][col]} | {vals[2][col]} "
+                lines.append(f"| {scene} | paper {label} | 300 | — | {vals[0][col]} | — | {vals[1][col]} | {vals[2][col]} "
                              f"| {vals[3][col]} | {vals[4][col]} | {PAPER_DISTANCE_FIELD_MS.get(label, '—')} |")
         lines.append("")
     if plt is not None and runs:
