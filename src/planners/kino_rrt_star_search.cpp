@@ -37,13 +37,15 @@ constexpr double kBallBackwardShare = 0.25, kBallForwardShare = 0.75;
 ob::PlannerStatus KinoRRTstar::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
   solve_start_ = Clock::now();
+  ob::PlannerStatus status;
+  if (!initialize(ptc, status)) return status;
+  // From here on long steps within a sample poll the condition (the initialization's direct goal
+  // shot is one bounded attempt and always runs).
   ptc_ = &ptc;
   const struct ForgetCondition {
     const ob::PlannerTerminationCondition*& ptc;
     ~ForgetCondition() { ptc = nullptr; }
   } forget{ptc_};
-  ob::PlannerStatus status;
-  if (!initialize(ptc, status)) return status;
 
   while (searchBudgetLeft(ptc)) {
     ++stats_.iterations;
