@@ -8,7 +8,8 @@
 // optionally with `+march` (every iterate marched whole, no incremental check), `+halfspace` (the
 // incremental check also tries the half-space certificate), `+papermirror` (the paper's reflection
 // instead of the later one), `+clip` (attracting windows clipped to their piece), `+fineexit`
-// (collision exits searched in 1 mm steps) or `+window:S` (another window half-width).
+// (collision exits searched in 1 mm steps), `+certified` (no sampled collision search: every
+// iterate checked by the certified checker) or `+window:S` (another window half-width).
 // Per trial: kRRT* (`--time` s, as `ompl_kino_ro plan` makes it) gives the front-end; each refiner
 // runs `--repeats` times, interleaved, and its times are the medians of those.
 
@@ -47,6 +48,7 @@ Variant parseVariant(const std::string& text) {
     return true;
   };
   if (take("+march")) v.options.incremental_check = false;
+  if (take("+certified")) v.options.sampled_collision_search = false;
   if (take("+halfspace")) v.options.half_space_certificate = true;
   if (take("+papermirror")) v.options.later_mirror_rule = false;
   if (take("+fineexit")) v.options.exit_step_m = 0.0;
@@ -64,7 +66,7 @@ Variant parseVariant(const std::string& text) {
   }
   throw std::invalid_argument(
       "unknown variant '" + text +
-      "' (paper or split:S with +march, +halfspace, +papermirror, +clip, +fineexit, +window:S)");
+      "' (paper or split:S with +march, +certified, +halfspace, +papermirror, +clip, +fineexit, +window:S)");
 }
 
 struct Tally {

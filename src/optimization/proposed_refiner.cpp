@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ompl_kino_ro/collision/incremental_checker.h"
+#include "ompl_kino_ro/collision/sampled_collision_search.h"
 #include "optimization/attracting_points.h"
 #include "optimization/clearance_step.h"
 #include "optimization/refine_support.h"
@@ -69,6 +70,10 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end,
   collision::IncrementalChecker incremental(checker_, o.half_space_certificate);
   if (o.incremental_check && o.remember_front_end) incremental.collisionIntervals(split);
   auto intervals_of = [&](const core::PiecewiseTrajectory& c) {
+    if (o.sampled_collision_search) {
+      std::vector<collision::CollisionInterval> found = collision::sampledCollisionIntervals(*world_, c, o.sample_dt_s);
+      if (!found.empty()) return found;  // proven colliding: no certified march needed
+    }
     return o.incremental_check ? incremental.collisionIntervals(c) : checker_.collisionIntervals(c);
   };
 

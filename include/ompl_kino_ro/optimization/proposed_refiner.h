@@ -71,6 +71,13 @@ struct ProposedRefinerOptions {
   /// marched; false: every iterate is marched whole. The collision intervals, hence every result,
   /// are the same either way; only the time differs (docs/optimizer.md, "Checking the iterates").
   bool incremental_check = true;
+  /// true (default): an iterate is first searched for collisions by exact point tests every
+  /// `sample_dt_s` (collision::sampledCollisionIntervals); a colliding sample proves it collides and
+  /// the runs of colliding samples are the intervals its attracting points are placed on, without a
+  /// certified march. Only an iterate with no colliding sample is checked by the certified checker
+  /// (incremental or marching), so every success is certified as before. false: every iterate is
+  /// checked by the certified checker (its exact intervals; the method as first measured).
+  bool sampled_collision_search = true;
   /// With incremental_check: march the front-end first, so that the first iterate can already be
   /// certified by its distance to it (costs one march of the front-end).
   bool remember_front_end = false;
