@@ -28,14 +28,11 @@ std::vector<CollisionInterval> sampledCollisionIntervals(const World& world, con
     throw std::invalid_argument("sampledCollisionIntervals: more than 1e7 samples (absurd duration or dt_s?)");
   std::vector<CollisionInterval> out;
   bool in_run = false;
-  auto sample = [&](double time, const Eigen::Vector3d& p) {
-    if (!p.allFinite()) throw std::invalid_argument("sampledCollisionIntervals: the trajectory is not finite");
-    const bool in_bounds = world.bounds().contains(p);
-    if (in_bounds && world.isFree(p)) {
-      if (in_run) out.back().exits = true;
-      in_run = false;
-      return;
-    }
+  auto free_sample = [&]() {
+    if (in_run) out.back().exits = true;
+    in_run = false;
+  };
+  auto colliding_sample = [&](double time, const Eigen::Vector3d& p, bool in_bounds) {
     if (!in_run) {
       CollisionInterval c;
       c.t_entry = time;
@@ -50,6 +47,21 @@ std::vector<CollisionInterval> sampledCollisionIntervals(const World& world, con
     c.exits = false;
     c.out_of_bounds = c.out_of_bounds || !in_bounds;
   };
+  // One point test; returns the grid's clearance lower bound there (<= 0 when it proves nothing).
+  auto sample = [&](double time, const Eigen::Vector3d& p) {
+    if (!p.allFinite()) throw std::invalid_argument("sampledCollisionIntervals: the trajectory is not finite");
+    if (!world.bounds().contains(p)) {
+      colliding_sample(time, p, false);
+      return 0.0;
+    }
+    const double bound = world.clearanceLowerBound(p);
+    if (bound > 0.0 || world.isFree(p)) {
+      free_sample();
+      return bound;
+    }
+    colliding_sample(time, p, true);
+    return 0.0;
+  };
   // Per segment with local times. A sample whose grid clearance bound is c > 0 proves every sample
   // within c / (the segment's speed bound) of it clear of obstacles: those are only tested against
   // the scene bounds (same verdicts, fewer point tests).
@@ -58,18 +70,21 @@ std::vector<CollisionInterval> sampledCollisionIntervals(const World& world, con
   for (const core::PolySegment& s : t.segments()) {
     const double t1 = t0 + s.duration;
     const double speed = detail::speedBound(s, 0.0, s.duration);
+    const bool inside = detail::hullInsideBounds(s, world.bounds());
     double free_until = -std::numeric_limits<double>::infinity();  // local time
     for (double g = static_cast<double>(next) * dt_s; g < t1; g = static_cast<double>(++next) * dt_s) {
       const double local = std::max(0.0, g - t0);
-      const Eigen::Vector3d p = positionAt(s, local);
-      if (local <= free_until && world.bounds().contains(p)) {  // the bound ignores the scene bounds
-        if (in_run) out.back().exits = true;
-        in_run = false;
+      if (local <= free_until && inside) {  // clear of obstacles, and in the bounds by the hull
+        free_sample();
         continue;
       }
-      const double bound = world.bounds().contains(p) ? world.clearanceLowerBound(p) : -1.0;
+      const Eigen::Vector3d p = positionAt(s, local);
+      if (local <= free_until && world.bounds().contains(p)) {
+        free_sample();
+        continue;
+      }
+      const double bound = sample(g, p);
       if (bound > 0.0 && speed > 0.0) free_until = local + bound / speed;
-      sample(g, p);
     }
     t0 = t1;
   }
