@@ -53,6 +53,12 @@ Variant parseVariant(const std::string& text) {
   if (take("+papermirror")) v.options.later_mirror_rule = false;
   if (take("+fineexit")) v.options.exit_step_m = 0.0;
   if (take("+clip")) v.options.carry_windows = false;
+  for (std::size_t at = rest.find("+push:"); at != std::string::npos; at = rest.find("+push:")) {
+    std::size_t end = rest.find('+', at + 1);
+    if (end == std::string::npos) end = rest.size();
+    v.options.normal_push_m = std::stod(rest.substr(at + 6, end - at - 6));
+    rest.erase(at, end - at);
+  }
   for (std::size_t at = rest.find("+window:"); at != std::string::npos; at = rest.find("+window:")) {
     std::size_t end = rest.find('+', at + 1);
     if (end == std::string::npos) end = rest.size();
@@ -136,6 +142,8 @@ int main(int argc, char** argv) try {
         row[name] = {{"success", valid},
                      {"status", optimization::toString(res.status)},
                      {"iterations", res.iterations},
+                     {"enlargements", res.enlargements},
+                     {"attracting_points", res.attracting_points},
                      {"wall_ms", median(wall[k])},
                      {"cpu_ms", median(cpu[k])}};
       }

@@ -1,6 +1,7 @@
 #include "optimization/attracting_points.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace ompl_kino_ro::optimization {
@@ -37,7 +38,13 @@ int addMirroredPoints(const core::PiecewiseTrajectory& trajectory,
       const Eigen::Vector3d p_r = reference[k].position(local / Tk * reference[k].duration);
       AttractingPoint ap;
       ap.piece = static_cast<int>(k);
-      ap.position = mirroredAttractingPosition(p_r, trajectory.position(t), rule.later_revision);
+      const Eigen::Vector3d p_c = trajectory.position(t);
+      ap.position = mirroredAttractingPosition(p_r, p_c, rule.later_revision);
+      if (rule.world && rule.normal_push_m > 0.0) {
+        Eigen::Vector3d out_of_obstacle;
+        const double c = rule.world->clearance(p_c, &out_of_obstacle);  // zero vector deep inside
+        if (std::isfinite(c)) ap.position += out_of_obstacle * std::max(0.0, rule.normal_push_m - c);
+      }
       if (rule.carry_over_pieces) {
         carried.clear();
         appendWindowOverPieces(ap.position, t - window_s, t + window_s, qp.durations(), carried);

@@ -41,6 +41,11 @@ Eigen::Vector3d mirroredAttractingPosition(const Eigen::Vector3d& reference_poin
 struct MirrorRule {
   bool later_revision = false;     ///< mirroredAttractingPosition's gain
   bool carry_over_pieces = false;  ///< windows cross piece boundaries
+  /// With a world and normal_push_m > 0: P_a moves further by (normal_push_m - c) along the unit
+  /// vector from the obstacle nearest to P_c to P_c, c = the (negative) clearance at P_c, so the
+  /// pull also points out of the obstacle by the depth plus this margin (m). No world: the mirror only.
+  const collision::World* world = nullptr;
+  double normal_push_m = 0.0;
 };
 int addMirroredPoints(const core::PiecewiseTrajectory& trajectory,
                       const std::vector<collision::CollisionInterval>& intervals,

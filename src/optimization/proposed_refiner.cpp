@@ -91,7 +91,7 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end,
     }
     // docs/reference.md §8.2: P_r = the front-end at the same normalized time of the same piece.
     return addMirroredPoints(traj, intervals, front, o.window_s, o.sample_dt_s, q,
-                             {o.later_mirror_rule, o.carry_windows}) > 0;
+                             {o.later_mirror_rule, o.carry_windows, world_.get(), o.normal_push_m}) > 0;
   };
   SolveLoopResult r;
   try {

@@ -59,6 +59,10 @@ struct ProposedRefinerOptions {
   /// regional optimizer's); false: it is clipped to its own piece (the paper's version), which
   /// leaves a contact next to a junction pulled from one side only.
   bool carry_windows = true;
+  /// > 0: each attracting point is also moved out of the obstacle nearest to its colliding point,
+  /// along the direction away from it, by the depth plus this margin (m); 0 = the mirror alone
+  /// (the paper's rule).
+  double normal_push_m = 0.0;
   /// > 0: the front-end is first split into equal pieces of at most this duration (s), the same
   /// curve (the target, the first guess and P_r are unchanged), so that an attracting point can
   /// bend a part of a long front-end edge without moving the whole edge; 0 = one piece per
