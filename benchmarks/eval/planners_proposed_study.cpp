@@ -9,9 +9,11 @@
 // incremental check also tries the half-space certificate), `+papermirror` (the paper's reflection
 // instead of the later one), `+clip` (attracting windows clipped to their piece), `+fineexit`
 // (collision exits searched in 1 mm steps), `+certified` (no sampled collision search: every
-// iterate checked by the certified checker) or `+window:S` (another window half-width).
-// Per trial: kRRT* (`--time` s, as `ompl_kino_ro plan` makes it) gives the front-end; each refiner
-// runs `--repeats` times, interleaved, and its times are the medians of those.
+// iterate checked by the certified checker), `+slow` (limits met by slowing a rest-to-rest iterate,
+// not by enlarging and re-solving), `+certifyall` (iterates over the limits certified too), `+push:M` (attracting
+// points pushed M m out of the obstacle) or `+window:S` (another window half-width). Per trial: kRRT* (`--time` s, as
+// `ompl_kino_ro plan` makes it) gives the front-end; each refiner runs `--repeats` times, interleaved, and its times
+// are the medians of those.
 
 #include <ompl/util/Console.h>
 
@@ -49,6 +51,8 @@ Variant parseVariant(const std::string& text) {
   };
   if (take("+march")) v.options.incremental_check = false;
   if (take("+certified")) v.options.sampled_collision_search = false;
+  if (take("+slow")) v.options.time_scale_at_rest = true;
+  if (take("+certifyall")) v.options.certify_only_within_limits = false;
   if (take("+halfspace")) v.options.half_space_certificate = true;
   if (take("+papermirror")) v.options.later_mirror_rule = false;
   if (take("+fineexit")) v.options.exit_step_m = 0.0;
@@ -70,9 +74,9 @@ Variant parseVariant(const std::string& text) {
     v.options.max_piece_s = std::stod(rest.substr(6));
     return v;
   }
-  throw std::invalid_argument(
-      "unknown variant '" + text +
-      "' (paper or split:S with +march, +certified, +halfspace, +papermirror, +clip, +fineexit, +window:S)");
+  throw std::invalid_argument("unknown variant '" + text +
+                              "' (paper or split:S with +march, +certified, +slow, +certifyall, +push:M, +halfspace, "
+                              "+papermirror, +clip, +fineexit, +window:S)");
 }
 
 struct Tally {

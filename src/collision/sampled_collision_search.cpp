@@ -20,7 +20,7 @@ Eigen::Vector3d positionAt(const core::PolySegment& s, double t) {
 }  // namespace
 
 std::vector<CollisionInterval> sampledCollisionIntervals(const World& world, const core::PiecewiseTrajectory& t,
-                                                         double dt_s) {
+                                                         double dt_s, SampledSearchMemory* memory) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s))
     throw std::invalid_argument("sampledCollisionIntervals: dt_s must be finite and > 0");
   constexpr double kMaxSamples = 1e7;  // a guard against absurd input, as the checker's
@@ -28,6 +28,7 @@ std::vector<CollisionInterval> sampledCollisionIntervals(const World& world, con
     throw std::invalid_argument("sampledCollisionIntervals: more than 1e7 samples (absurd duration or dt_s?)");
   std::vector<CollisionInterval> out;
   bool in_run = false;
+  long next = 0;  // index of the next global sample time next * dt_s (the final sample at T: the last index)
   auto free_sample = [&]() {
     if (in_run) out.back().exits = true;
     in_run = false;
@@ -54,7 +55,19 @@ std::vector<CollisionInterval> sampledCollisionIntervals(const World& world, con
       colliding_sample(time, p, false);
       return 0.0;
     }
-    const double bound = world.clearanceLowerBound(p);
+    double bound = -1.0;
+    const auto j = static_cast<std::size_t>(next);
+    if (memory && j < memory->size()) {  // d(p) >= b - |p - q| (1-Lipschitz): no grid lookup
+      const SampledSearchMemory::Entry& e = (*memory)[j];
+      bound = e.bound - (p - e.position).norm();
+    }
+    if (!(bound > 0.0)) {
+      bound = world.clearanceLowerBound(p);
+      if (memory) {
+        if (memory->size() <= j) memory->resize(j + 1);
+        (*memory)[j] = {p, bound};
+      }
+    }
     if (bound > 0.0 || world.isFree(p)) {
       free_sample();
       return bound;
@@ -66,7 +79,6 @@ std::vector<CollisionInterval> sampledCollisionIntervals(const World& world, con
   // within c / (the segment's speed bound) of it clear of obstacles: those are only tested against
   // the scene bounds (same verdicts, fewer point tests).
   double t0 = 0.0;
-  long next = 0;  // index of the next global sample time next * dt_s
   for (const core::PolySegment& s : t.segments()) {
     const double t1 = t0 + s.duration;
     const double speed = detail::speedBound(s, 0.0, s.duration);

@@ -7,12 +7,22 @@
 
 #include "ompl_kino_ro/collision/incremental_checker.h"
 #include "ompl_kino_ro/collision/sampled_collision_search.h"
+#include "ompl_kino_ro/dynamics/derivative_limits.h"
 #include "optimization/attracting_points.h"
 #include "optimization/clearance_step.h"
 #include "optimization/refine_support.h"
+#include "optimization/rest_time_scaling.h"
+#include "optimization/solve_loop.h"
 
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
 namespace ompl_kino_ro::optimization {
 namespace {
+timespec ts;
+clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 collision::TrajectoryCheckOptions iterateCheckOptions(const ProposedRefinerOptions& o) {
   collision::TrajectoryCheckOptions c;
@@ -39,6 +49,8 @@ void ProposedRefinerOptions::validate() const {
     throw std::invalid_argument("ProposedRefiner: window_s and sample_dt_s must be > 0");
   if (!(max_piece_s >= 0.0) || !std::isfinite(max_piece_s) || !(exit_step_m >= 0.0) || !std::isfinite(exit_step_m))
     throw std::invalid_argument("ProposedRefiner: max_piece_s and exit_step_m must be finite and >= 0");
+  if (!(normal_push_m >= 0.0) || !std::isfinite(normal_push_m))
+    throw std::invalid_argument("ProposedRefiner: normal_push_m must be finite and >= 0");
   if (!(weights.resemblance > 0.0) || !(weights_after_collision.resemblance > 0.0))
     throw std::invalid_argument("ProposedRefiner: the resemblance weights must be > 0 (the QP needs them)");
 }
@@ -69,10 +81,14 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end,
   // certified by their distance to the last marched free one (same intervals as a full march).
   collision::IncrementalChecker incremental(checker_, o.half_space_certificate);
   if (o.incremental_check && o.remember_front_end) incremental.collisionIntervals(split);
+  collision::SampledSearchMemory sampled_memory;
   auto intervals_of = [&](const core::PiecewiseTrajectory& c) {
     if (o.sampled_collision_search) {
-      std::vector<collision::CollisionInterval> found = collision::sampledCollisionIntervals(*world_, c, o.sample_dt_s);
+      std::vector<collision::CollisionInterval> found =
+          collision::sampledCollisionIntervals(*world_, c, o.sample_dt_s, &sampled_memory);
       if (!found.empty()) return found;  // proven colliding: no certified march needed
+      // Over the limits it is enlarged and re-solved anyway; only an iterate that can be returned is certified.
+      if (o.certify_only_within_limits && !dynamics::withinLimits(c, limits_)) return found;
     }
     return o.incremental_check ? incremental.collisionIntervals(c) : checker_.collisionIntervals(c);
   };
@@ -95,7 +111,10 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end,
   };
   SolveLoopResult r;
   try {
-    r = solveUntilFeasibleWith(qp, intervals_of, limits_, o.loop, candidate, on_collision);
+    auto repair_limits = [&](core::PiecewiseTrajectory& c) {
+      return o.time_scale_at_rest && timeScaleAtRest(c, limits_);
+    };
+    r = solveUntilFeasibleWith(qp, intervals_of, limits_, o.loop, candidate, on_collision, repair_limits);
   } catch (const std::runtime_error&) {
     // The checker refuses an absurd iterate (more than 10^7 samples on one segment): no refinement.
     r.status = SolveLoopStatus::kSolveFailed;

@@ -43,10 +43,13 @@ struct SolveLoopResult {
 /// `on_collision(const core::PiecewiseTrajectory& candidate,
 ///               const std::vector<collision::CollisionInterval>& intervals /* global times */,
 ///               SplineQP& qp) -> bool` adjusts the problem and returns false to stop.
-template <class IntervalsOf, class OnCollision>
+/// `repair_limits(core::PiecewiseTrajectory& candidate) -> bool` may first try to bring a free
+/// iterate over the limits within them without a re-solve (true: `candidate` is now feasible and
+/// returned; counts as an enlargement); false falls back to enlarging the durations.
+template <class IntervalsOf, class OnCollision, class RepairLimits>
 SolveLoopResult solveUntilFeasibleWith(SplineQP& qp, IntervalsOf&& intervals_of, const dynamics::DynamicLimits& limits,
                                        const SolveLoopOptions& options, core::PiecewiseTrajectory& candidate,
-                                       OnCollision&& on_collision) {
+                                       OnCollision&& on_collision, RepairLimits&& repair_limits) {
   SolveLoopResult r;
   while (r.iterations < options.max_iterations) {
     ++r.iterations;
@@ -66,6 +69,11 @@ SolveLoopResult solveUntilFeasibleWith(SplineQP& qp, IntervalsOf&& intervals_of,
         r.status = SolveLoopStatus::kLimitsNotMet;
         return r;
       }
+      if (repair_limits(candidate)) {
+        ++r.enlargements;
+        r.status = SolveLoopStatus::kFeasible;
+        return r;
+      }
       qp.scaleDurations(options.enlarge_factor);
       ++r.enlargements;
       continue;
@@ -77,6 +85,16 @@ SolveLoopResult solveUntilFeasibleWith(SplineQP& qp, IntervalsOf&& intervals_of,
   }
   r.status = SolveLoopStatus::kMaxIterations;
   return r;
+}
+
+/// The loop with plain duration enlargement on a limit violation.
+template <class IntervalsOf, class OnCollision>
+SolveLoopResult solveUntilFeasibleWith(SplineQP& qp, IntervalsOf&& intervals_of, const dynamics::DynamicLimits& limits,
+                                       const SolveLoopOptions& options, core::PiecewiseTrajectory& candidate,
+                                       OnCollision&& on_collision) {
+  return solveUntilFeasibleWith(qp, std::forward<IntervalsOf>(intervals_of), limits, options, candidate,
+                                std::forward<OnCollision>(on_collision),
+                                [](const core::PiecewiseTrajectory&) { return false; });
 }
 
 /// The loop with every iterate marched by `checker` (TrajectoryChecker::collisionIntervals).

@@ -59,10 +59,16 @@ struct ProposedRefinerOptions {
   /// regional optimizer's); false: it is clipped to its own piece (the paper's version), which
   /// leaves a contact next to a junction pulled from one side only.
   bool carry_windows = true;
+  /// true: a free iterate over the limits that starts and ends at rest is traversed
+  /// slower instead (p(t / s), the smallest s that meets the limits): the same curve, so it needs
+  /// neither a re-solve nor a new check (counts as an enlargement). false (default), or moving end
+  /// states: the durations are enlarged with the boundary states kept and the QP re-solved (the
+  /// paper's way; smoother: in the study slowing saved ~3 % CPU for +14 % ∫j²).
+  bool time_scale_at_rest = false;
   /// > 0: each attracting point is also moved out of the obstacle nearest to its colliding point,
   /// along the direction away from it, by the depth plus this margin (m); 0 = the mirror alone
   /// (the paper's rule).
-  double normal_push_m = 0.0;
+  double normal_push_m = 0.15;
   /// > 0: the front-end is first split into equal pieces of at most this duration (s), the same
   /// curve (the target, the first guess and P_r are unchanged), so that an attracting point can
   /// bend a part of a long front-end edge without moving the whole edge; 0 = one piece per
@@ -82,6 +88,10 @@ struct ProposedRefinerOptions {
   /// (incremental or marching), so every success is certified as before. false: every iterate is
   /// checked by the certified checker (its exact intervals; the method as first measured).
   bool sampled_collision_search = true;
+  /// With sampled_collision_search: an iterate with no colliding sample that is over the limits is
+  /// enlarged without the certified check (it cannot be returned; the enlarged iterate is checked).
+  /// A contact the samples missed is then found on a later iterate instead.
+  bool certify_only_within_limits = true;
   /// With incremental_check: march the front-end first, so that the first iterate can already be
   /// certified by its distance to it (costs one march of the front-end).
   bool remember_front_end = false;
