@@ -25,7 +25,7 @@ std::vector<CollisionInterval> sampledCollisionIntervals(const World& world, con
     throw std::invalid_argument("sampledCollisionIntervals: dt_s must be finite and > 0");
   constexpr double kMaxSamples = 1e7;  // a guard against absurd input, as the checker's
   if (!(t.duration() / dt_s < kMaxSamples))
-    throw std::invalid_argument("sampledCollisionIntervals: more than 1e7 samples (absurd duration or dt_s?)");
+    throw std::runtime_error("sampledCollisionIntervals: more than 1e7 samples (absurd duration or dt_s?)");
   std::vector<CollisionInterval> out;
   bool in_run = false;
   long next = 0;  // index of the next global sample time next * dt_s (the final sample at T: the last index)

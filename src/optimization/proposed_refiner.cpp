@@ -14,15 +14,8 @@
 #include "optimization/rest_time_scaling.h"
 #include "optimization/solve_loop.h"
 
-#include <cstdio>
-#include <cstdlib>
-#include <ctime>
 namespace ompl_kino_ro::optimization {
 namespace {
-timespec ts;
-clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 collision::TrajectoryCheckOptions iterateCheckOptions(const ProposedRefinerOptions& o) {
   collision::TrajectoryCheckOptions c;

@@ -34,6 +34,7 @@ struct SampledSearchMemory {
 /// one), p_entry / p_exit the positions there, exits = the run ends before the trajectory does,
 /// out_of_bounds = a sample of the run lies outside the scene bounds. Empty: no sample collides.
 /// `memory` (optional) is read and extended (same verdicts with or without it). Throws
+/// std::runtime_error past 1e7 samples (absurd input, as TrajectoryChecker) and
 /// std::invalid_argument for a bad dt_s or a non-finite trajectory.
 std::vector<CollisionInterval> sampledCollisionIntervals(const World& world, const core::PiecewiseTrajectory& t,
                                                          double dt_s, SampledSearchMemory* memory = nullptr);
