@@ -345,3 +345,37 @@ TEST(SplineQP, BadInputIsRejected) {
 }
 
 }  // namespace
+
+// The normal push: an attracting point made for a colliding point ends up `normal_push_m` clear of
+// the obstacle along its outward direction (here P_r = P_c, so the mirror alone would not move it);
+// without a world the rule is the mirror alone.
+TEST(SplineQP, NormalPushMovesAttractingPointsOutOfTheObstacle) {
+  collision::WorldOptions wo;
+  wo.robot_radius = 0.3;
+  const collision::World world(collision::Bounds{Eigen::Vector3d(-3, -2, -3), Eigen::Vector3d(3, 3, 3)},
+                               {collision::Obstacle::box(Eigen::Vector3d(0, 1.0, 0), Eigen::Vector3d(4, 1, 4))}, wo);
+  // A straight piece along x at y = 0.35: 0.15 m from the face y = 0.5, 0.15 m inside the robot's reach.
+  core::PolySegment s;
+  s.duration = 2.0;
+  s.coeffs.setZero();
+  s.coeffs(0, 0) = -1.0;
+  s.coeffs(0, 1) = 1.0;
+  s.coeffs(1, 0) = 0.35;
+  const core::PiecewiseTrajectory traj({s});
+  collision::CollisionInterval c;
+  c.t_entry = 0.9;
+  c.t_exit = 0.9;
+  c.p_entry = c.p_exit = traj.position(0.9);
+  for (const double push : {0.0, 0.15}) {
+    SplineQP qp;
+    qp.reset(traj);
+    ASSERT_EQ(optimization::addMirroredPoints(traj, {c}, traj.segments(), 0.2, 0.02, qp, {true, true, &world, push}),
+              1);
+    const Eigen::Vector3d p = qp.attractingPoints().front().position;
+    const Eigen::Vector3d expected(-0.1, 0.35 - (push > 0.0 ? push + 0.15 : 0.0), 0.0);
+    EXPECT_LT((p - expected).norm(), 1e-9) << "push " << push << ": " << p.transpose();
+    if (push > 0.0) {
+      EXPECT_NEAR(world.clearance(p), push, 1e-9);
+    }
+  }
+}
