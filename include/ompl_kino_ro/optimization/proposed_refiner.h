@@ -16,6 +16,11 @@
 // the same collision intervals as a full march. Never returns a worse trajectory than its input: on failure the
 // result holds the input unchanged and success = false.
 //
+// By default colliding iterates are found by a sampled search (exact point tests every sample_dt_s)
+// instead of the certified march, attracting points are also pushed out of the obstacle
+// (normal_push_m), and only an iterate that could be returned (no colliding sample, within the
+// limits) is certified; docs/optimizer.md, "Faster back-end, second pass".
+//
 // Optionally (options.clearance.target_margin_m > 0) a clearance step follows a success: attracting
 // points push the parts closer than the target margin to an obstacle away from it, as far as the
 // local free space allows; its iterates are checked like the refiner's, and the plain refined
