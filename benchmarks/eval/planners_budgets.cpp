@@ -134,7 +134,7 @@ int main(int argc, char** argv) try {
   const Args args = parse(argc, argv);
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   std::vector<double> overrun, finish, cpu_overrun, detection, poll_gap;
-  double worst = -1.0, worst_gap = 0.0, qp_per_sample_sum = 0.0;
+  double worst = -1.0, worst_gap = 0.0, worst_gap_from_s = 0.0, qp_per_sample_sum = 0.0;
   std::string worst_gap_scene;
   int worst_run = -1, exact = 0, ro_samples = 0;
   std::string worst_scene;
@@ -156,10 +156,13 @@ int main(int argc, char** argv) try {
     // The condition notes the process CPU time when it first answers true: the CPU time spent
     // after that is the work the planner did past its deadline, whatever the machine's load (the
     // time from the deadline to that first check is printed apart).
-    double cpu_at_fire = -1.0, at_fire = -1.0, last_poll = -1.0, longest_gap = 0.0;
+    double cpu_at_fire = -1.0, at_fire = -1.0, last_poll = -1.0, longest_gap = 0.0, longest_gap_from_s = 0.0;
     const ob::PlannerTerminationCondition ptc([&] {
       const double t = now();
-      if (last_poll >= 0) longest_gap = std::max(longest_gap, t - last_poll);
+      if (last_poll >= 0 && t - last_poll > longest_gap) {
+        longest_gap = t - last_poll;
+        longest_gap_from_s = last_poll - t0;
+      }
       last_poll = t;
       const bool fired = t - t0 >= args.time_s;
       if (fired && cpu_at_fire < 0) {
@@ -175,6 +178,7 @@ int main(int argc, char** argv) try {
     poll_gap.push_back(longest_gap);
     if (longest_gap > worst_gap) {
       worst_gap = longest_gap;
+      worst_gap_from_s = longest_gap_from_s;
       worst_gap_scene = type + " seed " + std::to_string(seed);
     }
     if (at_fire >= 0) detection.push_back(at_fire - args.time_s);
@@ -210,8 +214,11 @@ int main(int argc, char** argv) try {
     std::printf("  from the deadline to the first check that saw it (ms): median %.2f, p99 %.2f, worst %.2f\n",
                 1e3 * quantile(detection, 0.5), 1e3 * quantile(detection, 0.99),
                 1e3 * *std::max_element(detection.begin(), detection.end()));
-  std::printf("  longest stretch between two polls of the condition (ms): median %.2f, p99 %.2f, worst %.2f (%s)\n",
-              1e3 * quantile(poll_gap, 0.5), 1e3 * quantile(poll_gap, 0.99), 1e3 * worst_gap, worst_gap_scene.c_str());
+  std::printf(
+      "  longest stretch between two polls of the condition (ms): median %.2f, p99 %.2f, worst %.2f (%s, from %.4f s "
+      "on)\n",
+      1e3 * quantile(poll_gap, 0.5), 1e3 * quantile(poll_gap, 0.99), 1e3 * worst_gap, worst_gap_scene.c_str(),
+      worst_gap_from_s);
   std::printf("  CPU time after the condition fired (ms): median %.2f, p99 %.2f, worst %.2f\n",
               1e3 * quantile(cpu_overrun, 0.5), 1e3 * quantile(cpu_overrun, 0.99),
               1e3 * *std::max_element(cpu_overrun.begin(), cpu_overrun.end()));

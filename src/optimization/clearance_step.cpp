@@ -250,8 +250,12 @@ ClearanceReport improveClearance(core::PiecewiseTrajectory& trajectory, const Cl
   SplineQP qp;
   int solves_left = o.max_solves;
   double fraction = 1.0;  // of the shift a round asks for; halved after a round that fails
+  const auto stop = [&in, &report] {
+    if (in.should_stop && *in.should_stop && (*in.should_stop)()) report.stopped = true;
+    return report.stopped;
+  };
   while (report.rounds < o.max_rounds && solves_left > 0 && !profile.short_samples.empty() &&
-         fraction >= kMinShiftFraction) {
+         fraction >= kMinShiftFraction && !stop()) {
     // Each round stays like the last accepted iterate, shifted where it is short.
     qp.reset(current);
     qp.setWeights(o.weights);
@@ -268,10 +272,12 @@ ClearanceReport improveClearance(core::PiecewiseTrajectory& trajectory, const Cl
         [&](const core::PiecewiseTrajectory& traj, const std::vector<collision::CollisionInterval>& intervals,
             SplineQP& q) {
           // Shifted into another obstacle: mirror back about the last accepted (free) iterate.
+          if (stop()) return false;
           return addMirroredPoints(traj, intervals, current.segments(), in.window_s, in.sample_dt_s, q) > 0;
         });
     solves_left -= r.iterations;
     report.solves += r.iterations;
+    if (report.stopped) break;
     if (r.status != SolveLoopStatus::kFeasible || dynamics::trajectoryCost(candidate, in.rho) > max_cost) {
       fraction *= 0.5;  // asked too much at once (into another obstacle, over the limits or the budget)
       continue;

@@ -18,6 +18,7 @@
 // Units: m, s. Clearances are for the checker's world.
 
 #include <Eigen/Core>
+#include <functional>
 
 #include "ompl_kino_ro/collision/trajectory_checker.h"
 #include "ompl_kino_ro/collision/world.h"
@@ -54,6 +55,9 @@ struct ClearanceStepInput {
   /// Collision repair: the back-end rule's window and candidate spacing (ProposedRefinerOptions).
   double window_s = 0.2;
   double sample_dt_s = 0.02;
+  /// The caller's budget (null = none): polled before every round and every repair solve; true
+  /// ends the step with the best iterate accepted so far.
+  const std::function<bool()>* should_stop = nullptr;
 };
 
 /// The same curve with every segment split into equal parts of at most max_piece_s (s).

@@ -103,7 +103,7 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end,
     result.success = true;
     result.trajectory = std::move(candidate);
   }
-  ClearanceStepInput clearance_input{&checker_, limits_, rho_, o.loop, o.window_s, o.sample_dt_s};
+  ClearanceStepInput clearance_input{&checker_, limits_, rho_, o.loop, o.window_s, o.sample_dt_s, &should_stop};
   applyClearanceStep(result, clearance_input, o.clearance);
   return finish();
 }

@@ -50,6 +50,8 @@ const char* toString(RegionalStatus s) {
       return "solve_failed";
     case RegionalStatus::kLimitsNotMet:
       return "limits_not_met";
+    case RegionalStatus::kStopped:
+      return "stopped";
   }
   return "unknown";
 }
@@ -91,7 +93,8 @@ void RegionalOptimizerOptions::validate() const {
 double RegionalOptimizer::cost(const core::PiecewiseTrajectory& t) const { return dynamics::trajectoryCost(t, rho_); }
 
 RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
-                                           const std::vector<collision::CollisionInterval>& collisions) const {
+                                           const std::vector<collision::CollisionInterval>& collisions,
+                                           const std::function<bool()>& should_stop) const {
   RegionalResult result;
   if (!edge.isFinite()) return result;  // kInvalidInput
   const RegionalOptimizerOptions& o = options_;
@@ -159,11 +162,15 @@ RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
     }
   }
 
-  bool ends_in_collision = false;
+  bool ends_in_collision = false, stopped = false;
   const SolveLoopResult r = solveUntilFeasible(
       qp, checker_, limits_, o.loop, result.trajectory,
       [&](const core::PiecewiseTrajectory& candidate, const std::vector<collision::CollisionInterval>& intervals,
           SplineQP&) {
+        if (should_stop && should_stop()) {
+          stopped = true;
+          return false;
+        }
         const PointsOutcome next = addPoints([&](double t) { return candidate.position(t); }, intervals);
         result.astar_failures += next.astar_failures;
         ends_in_collision = next.ends_in_collision;
@@ -178,7 +185,9 @@ RegionalResult RegionalOptimizer::optimize(const core::PolySegment& edge,
       result.status = RegionalStatus::kSuccess;
       break;
     case SolveLoopStatus::kStopped:
-      result.status = ends_in_collision ? RegionalStatus::kEndsInCollision : RegionalStatus::kNoAttractingPoint;
+      result.status = stopped             ? RegionalStatus::kStopped
+                      : ends_in_collision ? RegionalStatus::kEndsInCollision
+                                          : RegionalStatus::kNoAttractingPoint;
       break;
     case SolveLoopStatus::kMaxIterations:
       result.status = RegionalStatus::kMaxIterations;

@@ -83,10 +83,11 @@ bool EdgeConnector::eligible(const core::PolySegment& colliding, const optimizat
 }
 
 bool EdgeConnector::regionalConnect(const core::PolySegment& colliding,
-                                    const std::vector<collision::CollisionInterval>& intervals, Edge& out) {
+                                    const std::vector<collision::CollisionInterval>& intervals, Edge& out,
+                                    const std::function<bool()>& should_stop) {
   if (!optimizer_) return false;
   ++counters_.ro_calls;
-  const optimization::RegionalResult res = optimizer_->optimize(colliding, intervals);
+  const optimization::RegionalResult res = optimizer_->optimize(colliding, intervals, should_stop);
   counters_.ro_qp_solves += static_cast<unsigned long>(res.iterations);
   if (!res.success || res.trajectory.empty()) return false;
   // The optimizer's own checks are not trusted blindly: same ends, then the tests of a direct edge.

@@ -7,6 +7,7 @@
 // Counters (steer calls, collision checks, RO calls and successes) are kept per connector; the
 // planner reads them for its progress properties.
 
+#include <functional>
 #include <memory>
 
 #include "ompl_kino_ro/collision/trajectory_checker.h"
@@ -75,8 +76,9 @@ class EdgeConnector {
 
   /// Regional optimization of an eligible edge (Alg. 2 lines 9-10) with its intervals: the
   /// optimizer, then the same limit and collision tests as connect() and the edge's end states.
+  /// `should_stop` goes to RegionalOptimizer::optimize() (a stopped call fails).
   bool regionalConnect(const core::PolySegment& colliding, const std::vector<collision::CollisionInterval>& intervals,
-                       Edge& out);
+                       Edge& out, const std::function<bool()>& should_stop = {});
 
   const EdgeCounters& counters() const { return counters_; }
   void resetCounters() { counters_ = {}; }

@@ -338,7 +338,7 @@ RegionalAttempt KinoRRTstar::tryRegional(const core::PolySegment& colliding,
     return RegionalAttempt::kOverBudget;
   }
   const auto t0 = Clock::now();
-  const bool ok = connector_->regionalConnect(colliding, intervals_, out);
+  const bool ok = connector_->regionalConnect(colliding, intervals_, out, [this] { return stopRequested(); });
   stats_.ro_time_s += std::chrono::duration<double>(Clock::now() - t0).count();
   return ok ? RegionalAttempt::kSuccess : RegionalAttempt::kFailed;
 }

@@ -6,6 +6,8 @@
 // trajectories with the independent check (FCL at every millisecond, exact derivative maxima).
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -162,6 +164,40 @@ TEST(ClearanceStep, FailedRefinementFallsBackToAFeasibleInput) {
   EXPECT_FALSE(colliding.clearance.attempted);
 }
 
+// The caller's budget: a predicate that fires at once leaves the input as it is; one that fires
+// after a few polls ends the step early with an iterate that keeps the input's clearance.
+TEST(ClearanceStep, StopPredicateEndsTheStepWithTheBestIterateSoFar) {
+  const auto boxes = slotBoxes();
+  const auto world = worldOf(boxes);
+  const collision::TrajectoryChecker checker(world);
+  optimization::ClearanceOptions o;
+  o.target_margin_m = 0.15;
+  const core::PiecewiseTrajectory input = straightPass(kSlotSlackM - 0.005);
+  const double input_clearance = analyticMinClearance(input, boxes);
+
+  const std::function<bool()> now = [] { return true; };
+  core::PiecewiseTrajectory at_once = input;
+  const optimization::ClearanceReport none =
+      optimization::improveClearance(at_once, {&checker, dynamics::DynamicLimits{}, kRho, {}, 0.2, 0.02, &now}, o);
+  EXPECT_TRUE(none.stopped);
+  EXPECT_FALSE(none.improved);
+  EXPECT_EQ(none.solves, 0);
+  EXPECT_EQ(at_once.size(), input.size());
+
+  // A predicate that never fires changes nothing.
+  const std::function<bool()> never = [] { return false; };
+  core::PiecewiseTrajectory plain = input, polled = input;
+  const optimization::ClearanceReport a =
+      optimization::improveClearance(plain, {&checker, dynamics::DynamicLimits{}, kRho, {}, 0.2, 0.02}, o);
+  const optimization::ClearanceReport b =
+      optimization::improveClearance(polled, {&checker, dynamics::DynamicLimits{}, kRho, {}, 0.2, 0.02, &never}, o);
+  EXPECT_TRUE(a.improved);
+  EXPECT_FALSE(b.stopped);
+  EXPECT_EQ(a.solves, b.solves);
+  EXPECT_EQ(analyticMinClearance(plain, boxes), analyticMinClearance(polled, boxes));
+  EXPECT_GT(analyticMinClearance(plain, boxes), input_clearance);
+}
+
 TEST(ClearanceStep, LocalTargetIsTheSlotMiddleOrTheTarget) {
   const auto world = worldOf(slotBoxes());
   const Eigen::Vector3d tangent(0.0, 1.0, 0.0);
@@ -203,7 +239,7 @@ TEST(ClearanceStep, NeverReturnsLessClearanceThanItsInput) {
   constexpr int kTrials = 32, kTrees = 4;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  int improved = 0, cases = 0;
+  int improved = 0, cases = 0, stopped_cases = 0;
   for (int trial = 0; trial < kTrials; ++trial) {
     const double speed = 4.0 + 2.9 * u01(rng);
     std::vector<Tree> trees;
@@ -232,8 +268,30 @@ TEST(ClearanceStep, NeverReturnsLessClearanceThanItsInput) {
         << "trial " << trial << " at " << speed << " m/s";
     EXPECT_GE(report.min_clearance_after_m, report.min_clearance_before_m) << "trial " << trial;
     EXPECT_TRUE(okr_test::independentCheck(*world, out, dynamics::DynamicLimits{}).ok()) << "trial " << trial;
+    // The same, stopped half-way by the caller's budget (its predicate fires at the middle poll).
+    int polls = 0;
+    const std::function<bool()> count = [&polls] { return ++polls < 0; };
+    core::PiecewiseTrajectory counted = input;
+    optimization::ClearanceStepInput counting = in;
+    counting.should_stop = &count;
+    optimization::improveClearance(counted, counting, o);
+    if (polls < 2) continue;
+    const int stop_at = polls / 2 + 1;
+    polls = 0;
+    const std::function<bool()> half_way = [&polls, stop_at] { return ++polls >= stop_at; };
+    optimization::ClearanceStepInput stopping = in;
+    stopping.should_stop = &half_way;
+    core::PiecewiseTrajectory early = input;
+    const optimization::ClearanceReport partial = optimization::improveClearance(early, stopping, o);
+    ++stopped_cases;
+    EXPECT_TRUE(partial.stopped) << "trial " << trial;
+    EXPECT_LE(partial.solves, report.solves) << "trial " << trial;
+    EXPECT_GE(analyticTreeClearance(early, trees, kDtS), before - kToleranceM) << "trial " << trial << " (stopped)";
+    EXPECT_TRUE(okr_test::independentCheck(*world, early, dynamics::DynamicLimits{}).ok())
+        << "trial " << trial << " (stopped)";
   }
   EXPECT_GT(improved, cases / 2);  // the step does something on most of them
+  EXPECT_GT(stopped_cases, 0);
 }
 
 TEST(ClearanceStep, AlongABoundsFaceTheShiftSlidesOnIt) {

@@ -160,6 +160,40 @@ TEST(RegionalOptimizer, RepairsAnEdgeThroughAPillar) {
   }
 }
 
+// The stop predicate: polled before every QP solve after the first; true ends the call at once,
+// and a predicate that never fires changes nothing.
+TEST(RegionalOptimizer, StopPredicateEndsTheCallBeforeTheNextSolve) {
+  const auto w = smallForest(3, 14);
+  std::mt19937_64 rng(17);
+  const auto edges = okr_test::harvestEdges(w, rng, 80);
+  optimization::RegionalOptimizerOptions o;
+  o.astar.max_time_s = 0.0;  // deterministic: the expansion budget only
+  const RegionalOptimizer ro(w, dynamics::DynamicLimits{}, 50.0, o);
+  int multi_solve = 0;
+  for (const auto& e : edges) {
+    const optimization::RegionalResult plain = ro.optimize(e.edge, e.collisions);
+    int polls = 0;
+    const optimization::RegionalResult counted = ro.optimize(e.edge, e.collisions, [&polls] { return ++polls < 0; });
+    EXPECT_EQ(counted.success, plain.success);
+    EXPECT_EQ(counted.status, plain.status);
+    EXPECT_EQ(counted.iterations, plain.iterations);
+    EXPECT_LE(polls, plain.iterations);
+    if (plain.iterations < 2 || plain.enlargements > 0) continue;
+    ++multi_solve;
+    // A solve that ends the call (a feasible iterate, a failed QP) is not followed by a poll; a
+    // colliding last iterate is.
+    const bool ended_on_a_collision = plain.status == optimization::RegionalStatus::kMaxIterations ||
+                                      plain.status == optimization::RegionalStatus::kNoAttractingPoint ||
+                                      plain.status == optimization::RegionalStatus::kEndsInCollision;
+    EXPECT_EQ(polls, ended_on_a_collision ? plain.iterations : plain.iterations - 1);
+    const optimization::RegionalResult stopped = ro.optimize(e.edge, e.collisions, [] { return true; });
+    EXPECT_FALSE(stopped.success);
+    EXPECT_EQ(stopped.status, optimization::RegionalStatus::kStopped);
+    EXPECT_EQ(stopped.iterations, 1);
+  }
+  EXPECT_GE(multi_solve, 5);
+}
+
 TEST(RegionalOptimizer, FreeEdgeIsReturnedSplit) {
   const auto w = pillarWorld();
   const dynamics::KinoState from(Eigen::Vector3d(-5, -5, 1.5), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d::Zero());

@@ -65,6 +65,7 @@ struct ClearanceReport {
   int rounds = 0;          ///< rounds that added attracting points
   int solves = 0;          ///< QP solves of the step
   int points = 0;          ///< attracting points the step added
+  bool stopped = false;    ///< the caller's stop predicate ended the step (the best iterate so far is returned)
   /// Minimum clearance (m, continuous: TrajectoryChecker::minClearance at 0.1 mm resolution) of the
   /// starting and of the returned trajectory; after >= before.
   double min_clearance_before_m = 0.0;

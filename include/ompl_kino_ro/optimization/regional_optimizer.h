@@ -19,6 +19,7 @@
 // H. Ye, X. Liu, C. Xu, F. Gao, "Integrating Fast Regional Optimization into Sampling-based
 // Kinodynamic Planning for Multirotor Flight", §III-C, §III-D, Alg. 3, Fig. 2a.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,6 +81,7 @@ enum class RegionalStatus {
   kMaxIterations,
   kSolveFailed,
   kLimitsNotMet,
+  kStopped,  ///< the caller's stop predicate answered true before a QP solve
 };
 
 const char* toString(RegionalStatus s);
@@ -105,9 +107,11 @@ class RegionalOptimizer {
                     const RegionalOptimizerOptions& options = {});
 
   /// Repairs `edge`; `collisions` in edge-local time, as given by TrajectoryChecker::collisionIntervals(edge).
+  /// `should_stop` (if set) is polled before every QP solve after the first; true ends the call
+  /// with kStopped (a planner's termination condition: one call can take tens of milliseconds).
   /// Thread-safe (const, no shared scratch).
-  RegionalResult optimize(const core::PolySegment& edge,
-                          const std::vector<collision::CollisionInterval>& collisions) const;
+  RegionalResult optimize(const core::PolySegment& edge, const std::vector<collision::CollisionInterval>& collisions,
+                          const std::function<bool()>& should_stop = {}) const;
 
   /// J = Σ (ρ T_k + ½ ∫|j|²) of a result, the planner's edge cost.
   double cost(const core::PiecewiseTrajectory& t) const;
