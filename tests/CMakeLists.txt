@@ -56,6 +56,13 @@ if(_srcs)
     OKR_TEST_TIME_SCALE=${OKR_TEST_TIME_SCALE})
   add_dependencies(test_integration ompl_kino_ro_cli ${OKR_DEMOS})
   okr_apply_warnings(test_integration)
+  # GCC 12 reports libstdc++'s own <regex> code (a std::function in _NFA::_M_insert_subexpr_end) as
+  # maybe uninitialized when it is built instrumented at -O1: a false positive, an error under
+  # OKR_WERROR. Only this file includes <regex>; the normal build keeps the warning.
+  if(OKR_SANITIZER_FLAGS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_outputs_test.cpp
+                                PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  endif()
   gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration
                        ${OKR_SANITIZER_OMPL_TEST_PROPERTIES})  # `bench` runs control::SST
 endif()
