@@ -9,9 +9,11 @@
 //   eval_planners_kastar_study [--trials 20] [--first-seed 1] [--time 30]
 //                              [--scenes forest,cave,corridor,walls] [--set name=value]...
 //                              [--scene-set key=value]... [--cpu] [--json FILE] [--quiet]
+//                              [--record-best-known FILE]
 //
 // --cpu makes the budget the CPU time of the solving thread instead of wall time (on a shared,
-// loaded machine the wall time mostly measures waiting for a core).
+// loaded machine the wall time mostly measures waiting for a core). --record-best-known adds every
+// exact cost that the independent validator re-checked to FILE (evaluation::BestKnownCosts).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +34,7 @@
 #include "ompl_kino_ro/evaluation/trajectory_validator.h"
 #include "ompl_kino_ro/planners/kinodynamic_astar.h"
 #include "ompl_kino_ro/scenes/scene_generators.h"
+#include "study_best_known.h"
 #include "study_options.h"
 #include "study_statistics.h"
 
@@ -55,7 +58,7 @@ struct Trial {
   std::string status;
   bool exact = false, rechecked = false;
   double time_s = 0, cpu_s = 0, search_s = 0, validation_s = 0, guidance_s = 0, first_s = -1;
-  double cost = NAN, duration = NAN, length = NAN;
+  double cost = NAN, duration = NAN, length = NAN, rho = NAN;
   unsigned long expansions = 0, generated = 0, shots = 0;
   std::size_t nodes = 0;
   bool converged = false, exhausted = false;
@@ -99,7 +102,8 @@ Trial runTrial(const std::string& scene_name, unsigned long seed, double time_s,
   t.exhausted = s.exhausted;
   if (auto path = ss->trajectoryPath()) {
     const auto& traj = path->trajectory();
-    t.cost = dynamics::trajectoryCost(traj, ss->rho()) / ss->rho();
+    t.rho = ss->rho();
+    t.cost = dynamics::trajectoryCost(traj, t.rho) / t.rho;
     t.duration = traj.duration();
     t.length = traj.length();
     t.end = traj.position(traj.duration());
@@ -119,7 +123,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> scenes = {"forest", "cave", "corridor", "walls"};
   std::vector<std::pair<std::string, std::string>> params;
   std::map<std::string, double> scene_overrides;
-  std::string json_file;
+  std::string json_file, record_path;
   bool quiet = false, cpu_budget = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -153,6 +157,8 @@ int main(int argc, char** argv) {
       scene_overrides[kv.substr(0, eq)] = std::atof(kv.substr(eq + 1).c_str());
     } else if (a == "--json") {
       json_file = next();
+    } else if (a == "--record-best-known") {
+      record_path = next();
     } else if (a == "--cpu") {
       cpu_budget = true;
     } else if (a == "--quiet") {
@@ -160,7 +166,8 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: eval_planners_kastar_study [--trials N] [--first-seed K] [--time S] [--scenes a,b] "
-                   "[--set name=value]... [--scene-set key=value]... [--cpu] [--json FILE] [--quiet]\n");
+                   "[--set name=value]... [--scene-set key=value]... [--cpu] [--json FILE] [--quiet] "
+                   "[--record-best-known FILE]\n");
       return 2;
     }
   }
@@ -175,12 +182,17 @@ int main(int argc, char** argv) {
   std::printf("\n");
   nlohmann::json out = nlohmann::json::array();
   std::vector<std::string> summary;
+  std::string source = "KinodynamicAstar (eval_planners_kastar_study";
+  for (const auto& [k, v] : params) source += " " + k + "=" + v;
+  source += std::string(")") + (cpu_budget ? " CPU s" : "");
+  std::vector<okr_eval::ValidatedCost> validated;
   for (const std::string& scene : scenes) {
     std::vector<Trial> rows;
     for (long k = 0; k < trials; ++k) {
       rows.push_back(
           runTrial(scene, static_cast<unsigned long>(first_seed + k), time_s, cpu_budget, params, scene_overrides));
       const Trial& t = rows.back();
+      if (t.exact && t.rechecked) validated.push_back({t.scene, t.seed, t.cost, t.rho, source});
       if (!quiet)
         std::printf(
             "  %-8s seed %3lu  %-22s time %8.1f ms (cpu %8.1f, search %8.1f, field %5.1f, check %6.1f)  cost/rho %6.2f "
@@ -247,6 +259,10 @@ int main(int argc, char** argv) {
       "median L m | median expansions | paper ms | paper cost | paper success %% | cost ratio | time ratio | CPU time "
       "ratio |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& r : summary) std::printf("%s\n", r.c_str());
+  if (!record_path.empty()) {
+    std::vector<std::pair<std::string, double>> overrides(scene_overrides.begin(), scene_overrides.end());
+    okr_eval::recordBestKnown(record_path, evaluation::variantText(overrides), time_s, validated);
+  }
   if (!json_file.empty()) {
     std::ofstream f(json_file);
     f << out.dump(1) << "\n";

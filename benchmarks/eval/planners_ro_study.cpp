@@ -39,6 +39,7 @@
 #include "ompl_kino_ro/adapters/planner_study.h"
 #include "ompl_kino_ro/evaluation/best_known_costs.h"
 #include "ompl_kino_ro/planners/kino_rrt_star.h"
+#include "study_best_known.h"
 #include "study_options.h"
 #include "study_statistics.h"
 
@@ -457,19 +458,15 @@ int main(int argc, char** argv) try {
     printBestKnownRatios(all, split(scenes_arg), ro_modes, variant, time_s,
                          evaluation::BestKnownCosts::load(best_known_path));
   if (!record_path.empty()) {
-    evaluation::BestKnownCosts table = evaluation::BestKnownCosts::loadOrEmpty(record_path, dynamics::kDefaultRho);
     std::string source = "KinoRRTstar (eval_planners_ro_study";
     for (const auto& [k, v] : params) source += " " + k + "=" + v;
     source += ")";
-    int added = 0, improved = 0;
+    std::vector<okr_eval::ValidatedCost> costs;
     for (const Trial& t : all)
-      if (t.exact && t.validated) {
-        ++added;
-        const std::string src = source + (t.ro ? " RO on" : " RO off") + (cpu_time ? " CPU s" : "");
-        improved += table.add(t.scene, variant, t.seed, {t.final_cost, src, time_s}, t.rho) ? 1 : 0;
-      }
-    table.save(record_path);
-    std::printf("%s: %d validated costs added, %d new best\n", record_path.c_str(), added, improved);
+      if (t.exact && t.validated)
+        costs.push_back({t.scene, t.seed, t.final_cost, t.rho,
+                         source + (t.ro ? " RO on" : " RO off") + (cpu_time ? " CPU s" : "")});
+    okr_eval::recordBestKnown(record_path, variant, time_s, costs);
   }
   if (!json_path.empty()) {
     nlohmann::json j = nlohmann::json::array();
