@@ -213,8 +213,15 @@ bool runPlannerExperiment(const BenchOptions& o, const adapters::StudyProblem& p
 /// its trajectory.
 bool runBackendExperiment(const BenchOptions& o, const adapters::StudyProblem& problem, const fs::path& log) {
   const fs::path skipped = fs::path(log).replace_extension(".skipped");
+  // The refiners need room around the front end: its shortcuts keep the refiners' clearance.
+  const adapters::PlannerConfig front_config{
+      "krrtstar", [](const ::ompl::control::SpaceInformationPtr& si, unsigned long seed) {
+        auto planner = makePlanner({"krrtstar", true, seed}, si);
+        planner->params().setParam("shortcut_clearance", ::ompl::toString(planners::kRefinerShortcutClearanceM));
+        return planner;
+      }};
   const adapters::TrialRun front =
-      adapters::runTrial(problem, plannerConfig("krrtstar", true), {o.time_s}, adapters::GoalCheck::exact_ends);
+      adapters::runTrial(problem, front_config, {o.time_s}, adapters::GoalCheck::exact_ends);
   if (!front.record.problem_error.empty()) {
     writeSkipped(skipped, "invalid problem: " + front.record.problem_error);
     return false;

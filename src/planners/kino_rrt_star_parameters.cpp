@@ -242,6 +242,12 @@ Table makeTable() {
               "shortcut_node_snap", [](Options& o) -> double& { return o.shortcut.node_snap_probability; }, "0.:0.1:1.",
               "probability that a shortcut end is the nearest tree node of the path (else an interior state of "
               "a path edge, which splits the edge)"),
+          row<double>(
+              "shortcut_clearance", [](Options& o) -> double& { return o.shortcut.min_clearance_m; }, "0.002:0.01:0.5",
+              "clearance (m) a shortcut edge keeps from every obstacle (at least 2 mm: a shortcut touching an "
+              "obstacle may fail the independent check's contact tolerance); a taut path leaves the back-end refiners "
+              "no room (with 2 mm the paper's refiner failed on 2 of 5 forest front ends), but the clearance keeps the "
+              "shortcuts out of the tightest passages (docs/planner.md § Convergence)"),
           row<int>(
               "max_tree_size", [](Options& o) -> int& { return o.max_tree_size; }, "1000:1000:1000000",
               "stop growing the tree at this many nodes (memory bound)"),

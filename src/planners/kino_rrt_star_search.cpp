@@ -147,7 +147,9 @@ bool KinoRRTstar::initialize(const ob::PlannerTerminationCondition& ptc, ob::Pla
   sampler_ = std::make_unique<GuideSampler>(world_, edge_limits_, guide_path_, options_.sampler);
   for (const TreeNode& n : tree_->nodes()) sampler_->setProgress(sampler_->progressOf(n.x.p));
   solution_sampler_ = std::make_unique<SolutionSampler>(world_, edge_limits_, options_.solution_sampler);
-  shortcutter_ = std::make_unique<SolutionShortcutter>(world_, options_.shortcut);
+  SolutionShortcutOptions shortcut = options_.shortcut;
+  if (options_.refine) shortcut.min_clearance_m = std::max(shortcut.min_clearance_m, kRefinerShortcutClearanceM);
+  shortcutter_ = std::make_unique<SolutionShortcutter>(world_, shortcut);
   shortcut_credit_ = 0.0;
   sampled_solution_cost_ = std::numeric_limits<double>::infinity();
   followBestSolution();

@@ -19,10 +19,6 @@ constexpr double kTimeEpsilonS = 1e-9;
 // scaling with T⁻⁵) is not positive definite (a 41 µs piece in a cave front-end made the refiner
 // and every round of its clearance step fail).
 constexpr double kMinSplitPieceS = 0.02;
-// The clearance (m) a shortcut edge keeps (solution_shortcut.h): well above the checker's
-// resolution, and enough that the back-end refiners still find room around a taut path (with 2 mm
-// the paper's refiner failed on 2 of 5 forest front ends of `bench --suite backend`).
-constexpr double kMinClearanceM = 0.05;
 }  // namespace
 
 core::PiecewiseTrajectory subTrajectory(const core::PiecewiseTrajectory& t, double t0, double t1) {
@@ -40,8 +36,10 @@ core::PiecewiseTrajectory subTrajectory(const core::PiecewiseTrajectory& t, doub
 SolutionShortcutter::SolutionShortcutter(std::shared_ptr<const collision::World> world,
                                          const SolutionShortcutOptions& options)
     : checker_(std::move(world)), options_(options) {
-  if (!(options.min_span_s > 0) || !(options.node_snap_probability >= 0 && options.node_snap_probability <= 1))
-    throw std::invalid_argument("SolutionShortcutter: min_span_s must be > 0 and node_snap_probability in [0, 1]");
+  if (!(options.min_span_s > 0) || !(options.node_snap_probability >= 0 && options.node_snap_probability <= 1) ||
+      !(options.min_clearance_m >= 0))
+    throw std::invalid_argument(
+        "SolutionShortcutter: min_span_s must be > 0, node_snap_probability in [0, 1] and min_clearance_m >= 0");
 }
 
 PathPoint SolutionShortcutter::pointAt(double time, bool snap, double rho) const {
@@ -101,7 +99,7 @@ bool SolutionShortcutter::propose(TreeNode* goal, EdgeConnector& connector, doub
   if (connector.connect(out.from.x, out.to.x, out.edge) != ConnectOutcome::kFeasible) return false;
   if (!(out.edge.cost < limit)) return false;
   // minClearance() is at most min_step_m (1 mm) above the true minimum.
-  return checker_.minClearance(out.edge.trajectory) >= kMinClearanceM + checker_.options().min_step_m;
+  return checker_.minClearance(out.edge.trajectory) >= options_.min_clearance_m + checker_.options().min_step_m;
 }
 
 }  // namespace ompl_kino_ro::planners

@@ -19,7 +19,8 @@
 // Clearance: a shortcut pulls the path taut around obstacles, so its edges would end up touching
 // them (clearance ~0, which the edge test accepts and the independent check, with its 1e-6 m
 // contact tolerance, may not), and the back-end refiners would have no room left. A shortcut
-// edge must therefore keep a clearance of at least 5 cm (kMinClearanceM).
+// edge must therefore keep a clearance of at least options.min_clearance_m (parameter
+// `shortcut_clearance`; the checker's 1 mm step is added on top).
 //
 // This only ever replaces a stretch of the path by a cheaper feasible one, so the tree stays a
 // tree of feasible edges with exact costs; it adds no sample and removes none, which is why it

@@ -6,6 +6,8 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 
+#include <algorithm>
+#include <limits>
 #include <random>
 
 #include "../adapters/adapters_test_util.h"
@@ -104,6 +106,51 @@ TEST(SolutionShortcut, ProposalsAreFeasibleAndCheaperThanTheStretchTheyReplace) 
   EXPECT_GT(found, 10);
   EXPECT_GT(interior_ends, 0);
   EXPECT_EQ(near_checks, interior_ends);
+}
+
+// A path through a 2 m gap (start -> rest in the gap -> goal): shortcuts pull it towards the gap's
+// edges. With shortcut clearance c every proposal keeps at least c from the walls, judged by FCL
+// distances (World::clearanceExact) at 1 ms steps, not by the checker the shortcutter uses; a
+// smaller c accepts shortcuts that pass closer (the draws do not depend on c, so the larger c's
+// proposals are a subset of the smaller's).
+TEST(SolutionShortcut, ProposalsKeepTheirClearance) {
+  auto world = okr_test::wallWithGap(2.0);
+  planners::EdgeConnector c(world, edgeOptions(), false);
+  planners::KinoTree tree;
+  const dynamics::KinoState s0 = dynamics::KinoState::atRest({2, 3, 1.5}),
+                            s1 = dynamics::KinoState::atRest({10, 0, 1.5}),
+                            s2 = dynamics::KinoState::atRest({18, 3, 1.5});
+  planners::TreeNode* root = tree.addRoot(s0);
+  planners::TreeNode* mid = tree.add(s1, root, edgeBetween(c, s0, s1));
+  planners::TreeNode* goal = tree.add(s2, mid, edgeBetween(c, s1, s2), true);
+  const auto trueClearance = [&](const core::PiecewiseTrajectory& t) {
+    double m = std::numeric_limits<double>::infinity();
+    for (double s = 0; s <= t.duration(); s += 1e-3) m = std::min(m, world->clearanceExact(t.position(s)));
+    return std::min(m, world->clearanceExact(t.position(t.duration())));
+  };
+  constexpr double kWide = 0.3, kTight = 0.002;
+  int found_wide = 0, found_tight = 0, tight_below_wide = 0;
+  for (const double clearance : {kWide, kTight}) {
+    planners::SolutionShortcutOptions o;
+    o.min_clearance_m = clearance;
+    planners::SolutionShortcutter shortcutter(world, o);
+    std::mt19937_64 rng(5);
+    for (int attempt = 0; attempt < 300; ++attempt) {
+      planners::Shortcut s;
+      if (!shortcutter.propose(goal, c, kRho, rng, s)) continue;
+      const double m = trueClearance(s.edge.trajectory);
+      EXPECT_GE(m, clearance) << attempt;
+      if (clearance == kWide) {
+        ++found_wide;
+      } else {
+        ++found_tight;
+        tight_below_wide += m < kWide ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(found_wide, 0);
+  EXPECT_GT(tight_below_wide, 0);
+  EXPECT_LT(found_wide, found_tight);
 }
 
 // In the planner: a share of the iterations shortcuts, some succeed, the tree stays consistent, the

@@ -64,7 +64,16 @@ struct SolutionShortcutOptions {
   double min_span_s = 0.5;  ///< shortest stretch of the path a shortcut replaces (s)
   double node_snap_probability =
       0.5;  ///< each end is the nearest path node (else an interior state) with this probability
+  /// Clearance (m) every shortcut edge keeps from the obstacles (robot radius excluded), at least
+  /// kRefinerShortcutClearanceM when the planner refines (src/planners/solution_shortcut.h).
+  double min_clearance_m = 0.05;
 };
+
+/// The shortcut clearance (m) a front end for the back-end refiners needs: with 1 cm (and 2 mm)
+/// the paper's refiner failed on taut forest front ends of `bench --suite backend`, with 5 cm not
+/// (docs/planner.md § Measured). The planner uses at least this with `refine` on, and the backend
+/// suite's front end sets it.
+inline constexpr double kRefinerShortcutClearanceM = 0.05;
 
 /// Regional optimization of colliding edges (paper Alg. 2, Alg. 3).
 struct RegionalEdgeOptions {
