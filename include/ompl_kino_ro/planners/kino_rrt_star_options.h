@@ -65,8 +65,9 @@ struct SolutionShortcutOptions {
   double node_snap_probability =
       0.5;  ///< each end is the nearest path node (else an interior state) with this probability
   /// Clearance (m) every shortcut edge keeps from the obstacles (robot radius excluded), at least
-  /// kRefinerShortcutClearanceM when the planner refines (src/planners/solution_shortcut.h).
-  double min_clearance_m = 0.05;
+  /// kRefinerShortcutClearanceM when the planner refines (src/planners/solution_shortcut.h). 1 cm:
+  /// against 5 cm, the median cost at 1 s drops 2-12 % in every scene (docs/planner.md § Measured).
+  double min_clearance_m = 0.01;
 };
 
 /// The shortcut clearance (m) a front end for the back-end refiners needs: with 1 cm (and 2 mm)
