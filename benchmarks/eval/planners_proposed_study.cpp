@@ -8,9 +8,12 @@
 // optionally with `+march` (every iterate marched whole, no incremental check), `+halfspace` (the
 // incremental check also tries the half-space certificate), `+papermirror` (the paper's reflection
 // instead of the later one), `+clip` (attracting windows clipped to their piece), `+fineexit`
-// (collision exits searched in 1 mm steps) or `+window:S` (another window half-width).
-// Per trial: kRRT* (`--time` s, as `ompl_kino_ro plan` makes it) gives the front-end; each refiner
-// runs `--repeats` times, interleaved, and its times are the medians of those.
+// (collision exits searched in 1 mm steps), `+certified` (no sampled collision search: every
+// iterate checked by the certified checker), `+slow` (limits met by slowing a rest-to-rest iterate,
+// not by enlarging and re-solving), `+certifyall` (iterates over the limits certified too), `+push:M` (attracting
+// points pushed M m out of the obstacle) or `+window:S` (another window half-width). Per trial: kRRT* (`--time` s, as
+// `ompl_kino_ro plan` makes it) gives the front-end; each refiner runs `--repeats` times, interleaved, and its times
+// are the medians of those.
 
 #include <ompl/util/Console.h>
 
@@ -47,10 +50,19 @@ Variant parseVariant(const std::string& text) {
     return true;
   };
   if (take("+march")) v.options.incremental_check = false;
+  if (take("+certified")) v.options.sampled_collision_search = false;
+  if (take("+slow")) v.options.time_scale_at_rest = true;
+  if (take("+certifyall")) v.options.certify_only_within_limits = false;
   if (take("+halfspace")) v.options.half_space_certificate = true;
   if (take("+papermirror")) v.options.later_mirror_rule = false;
   if (take("+fineexit")) v.options.exit_step_m = 0.0;
   if (take("+clip")) v.options.carry_windows = false;
+  for (std::size_t at = rest.find("+push:"); at != std::string::npos; at = rest.find("+push:")) {
+    std::size_t end = rest.find('+', at + 1);
+    if (end == std::string::npos) end = rest.size();
+    v.options.normal_push_m = std::stod(rest.substr(at + 6, end - at - 6));
+    rest.erase(at, end - at);
+  }
   for (std::size_t at = rest.find("+window:"); at != std::string::npos; at = rest.find("+window:")) {
     std::size_t end = rest.find('+', at + 1);
     if (end == std::string::npos) end = rest.size();
@@ -62,9 +74,9 @@ Variant parseVariant(const std::string& text) {
     v.options.max_piece_s = std::stod(rest.substr(6));
     return v;
   }
-  throw std::invalid_argument(
-      "unknown variant '" + text +
-      "' (paper or split:S with +march, +halfspace, +papermirror, +clip, +fineexit, +window:S)");
+  throw std::invalid_argument("unknown variant '" + text +
+                              "' (paper or split:S with +march, +certified, +slow, +certifyall, +push:M, +halfspace, "
+                              "+papermirror, +clip, +fineexit, +window:S)");
 }
 
 struct Tally {
@@ -134,6 +146,8 @@ int main(int argc, char** argv) try {
         row[name] = {{"success", valid},
                      {"status", optimization::toString(res.status)},
                      {"iterations", res.iterations},
+                     {"enlargements", res.enlargements},
+                     {"attracting_points", res.attracting_points},
                      {"wall_ms", median(wall[k])},
                      {"cpu_ms", median(cpu[k])}};
       }
