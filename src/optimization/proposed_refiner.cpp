@@ -105,7 +105,10 @@ RefineResult ProposedRefiner::refine(const core::PiecewiseTrajectory& front_end,
   SolveLoopResult r;
   try {
     auto repair_limits = [&](core::PiecewiseTrajectory& c) {
-      return o.time_scale_at_rest && timeScaleAtRest(c, limits_);
+      if (!o.time_scale_at_rest || !timeScaleAtRest(c, limits_)) return false;
+      // The slowed iterate is returned as it is: certify its path, which intervals_of skipped when
+      // it only sampled an iterate over the limits.
+      return !(o.sampled_collision_search && o.certify_only_within_limits) || checker_.collisionIntervals(c).empty();
     };
     r = solveUntilFeasibleWith(qp, intervals_of, limits_, o.loop, candidate, on_collision, repair_limits);
   } catch (const std::runtime_error&) {
