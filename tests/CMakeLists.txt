@@ -72,6 +72,11 @@ foreach(_demo ${OKR_DEMOS})
   add_test(NAME ${_demo} COMMAND ${_demo} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   set_tests_properties(${_demo} PROPERTIES LABELS demo TIMEOUT 300 ${OKR_SANITIZER_TEST_PROPERTIES})
 endforeach()
+# Demo 05 benchmarks OMPL's control::SST beside our planners: its leak reports need the slow
+# unwinder to reach the OMPL function the suppression names (cmake/sanitizers.cmake).
+if(TARGET demo_05_benchmark_vs_ompl AND OKR_SANITIZER_OMPL_TEST_PROPERTIES)
+  set_tests_properties(demo_05_benchmark_vs_ompl PROPERTIES ${OKR_SANITIZER_OMPL_TEST_PROPERTIES})
+endif()
 # Demo 06's result folder opens in the viewer.
 if(TARGET demo_06_plan_and_fly)
   set_tests_properties(demo_06_plan_and_fly PROPERTIES FIXTURES_SETUP demo_06_out)
