@@ -12,6 +12,7 @@
 #include "../oracle/from_library.h"
 #include "../oracle/oracle.h"
 #include "../oracle/random_world.h"
+#include "../support/hermite_segment.h"
 #include "collision/bernstein_bounds.h"
 #include "ompl_kino_ro/collision/incremental_checker.h"
 #include "ompl_kino_ro/collision/trajectory_checker.h"
@@ -35,20 +36,7 @@ core::PolySegment randomSegment(std::mt19937_64& rng) {
   Eigen::Vector3d b = a + Eigen::Vector3d(u(rng), u(rng), 0.3 * u(rng)) * 3.0;
   b = b.cwiseMax(Eigen::Vector3d(0.5, -4.5, 0.3)).cwiseMin(Eigen::Vector3d(19.5, 4.5, 2.7));
   const Eigen::Vector3d va = Eigen::Vector3d(u(rng), u(rng), u(rng)), vb = Eigen::Vector3d(u(rng), u(rng), u(rng));
-  const double T = dur(rng);
-  // Quintic Hermite with zero end accelerations (coefficients in t).
-  core::PolySegment s;
-  s.duration = T;
-  for (int k = 0; k < 3; ++k) {
-    const double p0 = a[k], p1 = b[k], v0 = va[k], v1 = vb[k];
-    s.coeffs(k, 0) = p0;
-    s.coeffs(k, 1) = v0;
-    s.coeffs(k, 2) = 0.0;
-    s.coeffs(k, 3) = (20 * (p1 - p0) - (8 * v1 + 12 * v0) * T) / (2 * T * T * T);
-    s.coeffs(k, 4) = (30 * (p0 - p1) + (14 * v1 + 16 * v0) * T) / (2 * T * T * T * T);
-    s.coeffs(k, 5) = (12 * (p1 - p0) - 6 * (v1 + v0) * T) / (2 * T * T * T * T * T);
-  }
-  return s;
+  return okr_test::hermiteSegment(a, va, b, vb, dur(rng));
 }
 
 // `s` moved by at most `shift_m` at every τ (a random constant offset of that length).

@@ -15,6 +15,7 @@
 #include "../oracle/from_library.h"
 #include "../oracle/oracle.h"
 #include "../oracle/random_world.h"
+#include "../support/hermite_segment.h"
 
 using namespace ompl_kino_ro;
 
@@ -28,19 +29,7 @@ core::PiecewiseTrajectory randomChain(std::mt19937_64& rng) {
   std::vector<core::PolySegment> segments;
   for (int n = count(rng); n > 0; --n) {
     const Eigen::Vector3d b(px(rng), py(rng), pz(rng)), vb(u(rng), u(rng), u(rng));
-    const double T = dur(rng);
-    core::PolySegment s;
-    s.duration = T;
-    for (int k = 0; k < 3; ++k) {  // quintic Hermite with zero end accelerations
-      const double p0 = a[k], p1 = b[k], v0 = va[k], v1 = vb[k];
-      s.coeffs(k, 0) = p0;
-      s.coeffs(k, 1) = v0;
-      s.coeffs(k, 2) = 0.0;
-      s.coeffs(k, 3) = (20 * (p1 - p0) - (8 * v1 + 12 * v0) * T) / (2 * T * T * T);
-      s.coeffs(k, 4) = (30 * (p0 - p1) + (14 * v1 + 16 * v0) * T) / (2 * T * T * T * T);
-      s.coeffs(k, 5) = (12 * (p1 - p0) - 6 * (v1 + v0) * T) / (2 * T * T * T * T * T);
-    }
-    segments.push_back(s);
+    segments.push_back(okr_test::hermiteSegment(a, va, b, vb, dur(rng)));
     a = b;
     va = vb;
   }

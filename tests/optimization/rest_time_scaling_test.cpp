@@ -9,6 +9,7 @@
 
 #include "../oracle/from_library.h"
 #include "../oracle/oracle.h"
+#include "../support/hermite_segment.h"
 
 using namespace ompl_kino_ro;
 
@@ -16,24 +17,9 @@ namespace {
 
 // Two rest-to-rest-or-moving quintics through a middle waypoint, 10 m in 1.2 s: far over the limits.
 core::PiecewiseTrajectory twoPieces(const Eigen::Vector3d& end_velocity) {
-  core::PolySegment a, b;
-  a.duration = 0.6;
-  b.duration = 0.6;
   const Eigen::Vector3d p0(0, 0, 1), p1(5, 1, 1.5), p2(10, 0, 1), v1(8, 0, 0), z = Eigen::Vector3d::Zero();
-  for (int k = 0; k < 3; ++k) {
-    auto fill = [k](core::PolySegment& s, double q0, double u0, double q1, double u1) {
-      const double T = s.duration;
-      s.coeffs(k, 0) = q0;
-      s.coeffs(k, 1) = u0;
-      s.coeffs(k, 2) = 0.0;
-      s.coeffs(k, 3) = (20 * (q1 - q0) - (8 * u1 + 12 * u0) * T) / (2 * T * T * T);
-      s.coeffs(k, 4) = (30 * (q0 - q1) + (14 * u1 + 16 * u0) * T) / (2 * T * T * T * T);
-      s.coeffs(k, 5) = (12 * (q1 - q0) - 6 * (u1 + u0) * T) / (2 * T * T * T * T * T);
-    };
-    fill(a, p0[k], z[k], p1[k], v1[k]);
-    fill(b, p1[k], v1[k], p2[k], end_velocity[k]);
-  }
-  return core::PiecewiseTrajectory({a, b});
+  return core::PiecewiseTrajectory(
+      {okr_test::hermiteSegment(p0, z, p1, v1, 0.6), okr_test::hermiteSegment(p1, v1, p2, end_velocity, 0.6)});
 }
 
 }  // namespace
